@@ -1,0 +1,166 @@
+#pragma once
+/// @file mesh.hpp
+/// A conformal mesh of D-cubes (quads for D = 2, hexes for D = 3) that keeps,
+/// for each element, the original cell it descends from (SPEC §1 "Element").
+///
+/// Every element lists its 2^D nodes in the Cube<D> bit order, and its local
+/// axis d is the grid's axis d: pillowing never rotates an element, because a
+/// pillow element is carved from the shrink-set element it borders and takes
+/// that element's orientation (thesis §2.1).
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "cube.hpp"
+#include "structured_grid.hpp"
+
+namespace pillow {
+
+using NodeId = std::int32_t;
+using ElementId = std::int32_t;
+
+/// What the refinement knows about one element.
+struct ElementInfo {
+  std::int64_t cell = 0;       ///< original cell it descends from
+  std::int8_t created_pass = 0;  ///< 0: original cell; k: created by pass X_k
+  /// Bit a set: the element is crossed by its original cell's dual sheet
+  /// normal to axis a, i.e. it is not a thin element that a pillow created on
+  /// a face normal to a (SPEC §1 "Congruence").
+  std::uint8_t sheet_mask = 0xff;
+  /// First pass (0-based) in whose shrink set the element was, or by whose
+  /// pillow it was created; -1 if none (rule C, thesis §2.3.3).
+  std::int8_t shrink_pass = -1;
+};
+
+/// A facet of an element: element id and local facet index (Cube<D>).
+struct Facet {
+  ElementId element = -1;
+  int facet = -1;
+  bool operator==(const Facet&) const = default;
+  auto operator<=>(const Facet&) const = default;
+};
+
+template <int D>
+class Mesh {
+ public:
+  using Corners = std::array<NodeId, Cube<D>::corners>;
+  using FacetNodes = std::array<NodeId, Cube<D>::corners_per_facet>;
+
+  /// The original grid as a mesh: one element per cell.
+  explicit Mesh(const StructuredGrid<D>& grid) : grid_(&grid) {
+    const std::int64_t nn = grid.node_count();
+    param_.reserve(static_cast<std::size_t>(nn));
+    x_ = grid.nodes();
+    for (std::int64_t k = 0; k < nn; ++k) param_.push_back(grid.node_index_to_param(k));
+    node_elements_.resize(static_cast<std::size_t>(nn));
+    const std::int64_t nc = grid.cell_count();
+    cell_elements_.resize(static_cast<std::size_t>(nc));
+    for (std::int64_t id = 0; id < nc; ++id) {
+      const Index<D> c = grid.cell_index(id);
+      Corners v{};
+      for (int k = 0; k < Cube<D>::corners; ++k) {
+        Index<D> n = c;
+        for (int d = 0; d < D; ++d) n[d] += Cube<D>::coordinate(k, d);
+        v[k] = static_cast<NodeId>(grid.node_id(n));
+      }
+      ElementInfo info;
+      info.cell = id;
+      add_element(v, info);
+    }
+  }
+
+  const StructuredGrid<D>& grid() const { return *grid_; }
+  std::int32_t element_count() const { return static_cast<std::int32_t>(elements_.size()); }
+  std::int32_t node_count() const { return static_cast<std::int32_t>(param_.size()); }
+
+  const Corners& element(ElementId e) const { return elements_[e]; }
+  const ElementInfo& info(ElementId e) const { return info_[e]; }
+  ElementInfo& info(ElementId e) { return info_[e]; }
+  const std::vector<Corners>& elements() const { return elements_; }
+  const std::vector<ElementInfo>& infos() const { return info_; }
+
+  const Point<D>& param(NodeId n) const { return param_[n]; }
+  const Point<D>& x(NodeId n) const { return x_[n]; }
+  const std::vector<Point<D>>& points() const { return x_; }
+  /// Move node n to parametric position p (and its physical image).
+  void place(NodeId n, const Point<D>& p) {
+    param_[n] = p;
+    x_[n] = grid_->map(p);
+  }
+
+  const std::vector<ElementId>& elements_of_node(NodeId n) const { return node_elements_[n]; }
+  const std::vector<ElementId>& elements_of_cell(std::int64_t cell) const { return cell_elements_[static_cast<std::size_t>(cell)]; }
+
+  /// Original-cell layer of element e along axis d.
+  int layer(ElementId e, int d) const { return grid_->cell_index(info_[e].cell)[d]; }
+
+  FacetNodes facet_nodes(ElementId e, int f) const {
+    FacetNodes out{};
+    for (int k = 0; k < Cube<D>::corners_per_facet; ++k) out[k] = elements_[e][Cube<D>::facet_corner(f, k)];
+    return out;
+  }
+
+  /// The element on the other side of facet f of e, and its facet index;
+  /// nullopt when f lies on the domain boundary.
+  std::optional<Facet> across(ElementId e, int f) const {
+    const FacetNodes fn = facet_nodes(e, f);
+    for (ElementId o : node_elements_[fn[0]]) {
+      if (o == e) continue;
+      const int g = facet_with_nodes(o, fn);
+      if (g >= 0) return Facet{o, g};
+    }
+    return std::nullopt;
+  }
+
+  /// Local facet of e whose node set equals fn, or -1.
+  int facet_with_nodes(ElementId e, const FacetNodes& fn) const {
+    int mask = 0;  // corners of e that are in fn
+    for (int k = 0; k < Cube<D>::corners; ++k)
+      if (std::find(fn.begin(), fn.end(), elements_[e][k]) != fn.end()) mask |= 1 << k;
+    for (int f = 0; f < Cube<D>::facets; ++f) {
+      int fm = 0;
+      for (int k = 0; k < Cube<D>::corners_per_facet; ++k) fm |= 1 << Cube<D>::facet_corner(f, k);
+      if (fm == mask) return f;
+    }
+    return -1;
+  }
+
+  NodeId add_node(const Point<D>& p) {
+    param_.push_back(p);
+    x_.push_back(grid_->map(p));
+    node_elements_.emplace_back();
+    return static_cast<NodeId>(param_.size() - 1);
+  }
+
+  ElementId add_element(const Corners& v, const ElementInfo& info) {
+    const ElementId e = static_cast<ElementId>(elements_.size());
+    elements_.push_back(v);
+    info_.push_back(info);
+    for (NodeId n : v) node_elements_[n].push_back(e);
+    cell_elements_[static_cast<std::size_t>(info.cell)].push_back(e);
+    return e;
+  }
+
+  /// Replace node `from` by node `to` in element e (incidence kept in step).
+  void replace_node(ElementId e, NodeId from, NodeId to) {
+    for (NodeId& n : elements_[e])
+      if (n == from) n = to;
+    auto& a = node_elements_[from];
+    a.erase(std::remove(a.begin(), a.end(), e), a.end());
+    node_elements_[to].push_back(e);
+  }
+
+ private:
+  const StructuredGrid<D>* grid_;
+  std::vector<Point<D>> param_;
+  std::vector<Point<D>> x_;
+  std::vector<Corners> elements_;
+  std::vector<ElementInfo> info_;
+  std::vector<std::vector<ElementId>> node_elements_;
+  std::vector<std::vector<ElementId>> cell_elements_;
+};
+
+}  // namespace pillow

@@ -1,0 +1,68 @@
+#pragma once
+/// @file corner_jacobian.hpp
+/// Corner Jacobians of a D-cube element and the thesis's scaled Jacobian
+/// (thesis Fig. 1-1; SPEC §3 "Scaled Jacobian"): at each corner the
+/// determinant of the D unit edge vectors toward its neighbours, the minimum
+/// over the 2^D corners. A unit cube gives +1, an inverted corner a negative
+/// value. One generic loop over Cube<D> corners; no corner is unrolled.
+
+#include <Eigen/Dense>
+#include <array>
+#include <limits>
+
+#include "../cube.hpp"
+#include "../structured_grid.hpp"
+
+namespace pillow {
+
+template <int D>
+using CornerPoints = std::array<Point<D>, Cube<D>::corners>;
+
+/// Jacobian matrix at corner c: column d is the edge from c toward
+/// c ^ (1 << d), oriented along +axis d of the reference cube.
+template <int D>
+Eigen::Matrix<double, D, D> corner_jacobian(const CornerPoints<D>& x, int c) {
+  Eigen::Matrix<double, D, D> j;
+  for (int d = 0; d < D; ++d) {
+    const double sign = Cube<D>::coordinate(c, d) ? -1.0 : 1.0;
+    j.col(d) = sign * (x[Cube<D>::neighbour(c, d)] - x[c]);
+  }
+  return j;
+}
+
+/// Determinant of the corner Jacobian at c.
+template <int D>
+double corner_determinant(const CornerPoints<D>& x, int c) {
+  return corner_jacobian<D>(x, c).determinant();
+}
+
+/// Scaled corner Jacobian: determinant of the unit edge vectors; 0 when an
+/// edge at the corner has zero length.
+template <int D>
+double scaled_corner_jacobian(const CornerPoints<D>& x, int c) {
+  Eigen::Matrix<double, D, D> j = corner_jacobian<D>(x, c);
+  for (int d = 0; d < D; ++d) {
+    const double n = j.col(d).norm();
+    if (n == 0) return 0;
+    j.col(d) /= n;
+  }
+  return j.determinant();
+}
+
+/// The thesis's scaled Jacobian of an element (Fig. 1-1): minimum over corners.
+template <int D>
+double scaled_jacobian(const CornerPoints<D>& x) {
+  double m = std::numeric_limits<double>::infinity();
+  for (int c = 0; c < Cube<D>::corners; ++c) m = std::min(m, scaled_corner_jacobian<D>(x, c));
+  return m;
+}
+
+/// Number of corners with a non-positive determinant.
+template <int D>
+int nonpositive_corners(const CornerPoints<D>& x) {
+  int n = 0;
+  for (int c = 0; c < Cube<D>::corners; ++c) n += corner_determinant<D>(x, c) <= 0;
+  return n;
+}
+
+}  // namespace pillow

@@ -1,0 +1,167 @@
+#pragma once
+/// @file shrink_set.hpp
+/// Selecting the shrink set S of one processed slice pair (thesis §2.2.1,
+/// §2.3.1–2.3.3, §3.1; SPEC §1 "Shrink set", "Congruence", "Manifold
+/// condition", "Saddle condition").
+///
+/// S = the elements of the pair's two layers that are in R or share a node
+/// with an element of R; then (Alternatives B, C, D) closed across faces
+/// normal to the pass axis through elements crossed by the layers' original
+/// dual sheets; then repaired until its pillow surface F is a manifold and
+/// saddle-free.
+
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+#include "alternative.hpp"
+#include "element_marks.hpp"
+#include "mesh.hpp"
+#include "pillow_surface.hpp"
+#include "slice_pair.hpp"
+#include "uniform_refinement_zone.hpp"
+
+namespace pillow {
+
+/// How S is gathered from R.
+enum class ShrinkSetSelection {
+  Element,    ///< SPEC §1 element-level rule (default; reproduces SPEC §2)
+  WholeCell,  ///< SPEC §2 option: whole original cells, footprint of R dilated by one cell, same in both layers
+};
+
+struct ShrinkSetOptions {
+  ShrinkSetSelection selection = ShrinkSetSelection::Element;
+  bool congruence = true;
+  bool saddle_repair = true;
+};
+
+/// One repair of S (SPEC §1: "Report every repair (pass, pair, elements added)").
+struct Repair {
+  enum class Kind { Manifold, Saddle };
+  Kind kind = Kind::Manifold;
+  int pass = 0;        ///< 0-based pass
+  int first_layer = 0; ///< the pair's lowest layer
+  int nodes = 0;       ///< defective nodes repaired
+  int elements_added = 0;
+};
+
+/// The shrink set of one pair, with its pillow surface.
+struct ShrinkSet {
+  SlicePair pair;
+  std::vector<ElementId> elements;  ///< increasing ids
+  std::vector<Facet> surface;       ///< F, increasing
+  std::vector<Repair> repairs;
+  int residual_saddles = 0;         ///< saddle nodes left (only with saddle repair off)
+};
+
+/// Select the shrink set of a processed pair.
+/// @param candidate_cells  original cells of the pair that may hold R elements
+///                         (Ω_URZ cells, and for rule C cells with shrink-set history).
+/// @param pass             0-based pass index; rule C counts history of earlier passes only.
+/// @param marks            scratch membership, empty on entry, returned holding S.
+/// @post every element of S lies in the pair's layers; F is a manifold (and
+///       saddle-free if opt.saddle_repair).
+template <int D>
+ShrinkSet select_shrink_set(const Mesh<D>& mesh, const UniformRefinementZone<D>& urz, const SlicePair& pair,
+                            const std::vector<std::int64_t>& candidate_cells, int pass, RefinementRule rule,
+                            const ShrinkSetOptions& opt, Marks& marks) {
+  const int d = pair.axis;
+  auto in_pair = [&](ElementId e) { return pair.contains_layer(mesh.layer(e, d)); };
+  auto in_r = [&](ElementId e) {
+    const ElementInfo& i = mesh.info(e);
+    if (urz.contains(i.cell)) return true;
+    return rule == RefinementRule::C && i.shrink_pass >= 0 && i.shrink_pass < pass;
+  };
+
+  std::vector<ElementId> r;
+  for (std::int64_t c : candidate_cells)
+    for (ElementId e : mesh.elements_of_cell(c))
+      if (in_r(e)) r.push_back(e);
+
+  ShrinkSet out;
+  out.pair = pair;
+
+  if (opt.selection == ShrinkSetSelection::Element) {
+    for (ElementId e : r) {
+      marks.insert(e);
+      for (NodeId n : mesh.element(e))
+        for (ElementId o : mesh.elements_of_node(n))
+          if (in_pair(o)) marks.insert(o);
+    }
+  } else {
+    // Footprint of R's cells projected along d, dilated by one cell.
+    const auto& grid = mesh.grid();
+    std::vector<std::int64_t> cells;
+    for (ElementId e : r) {
+      Index<D> c = grid.cell_index(mesh.info(e).cell);
+      Index<D> lo = c, hi = c;
+      for (int a = 0; a < D; ++a) {
+        if (a == d) {
+          lo[a] = pair.first_layer;
+          hi[a] = pair.first_layer + pair.layers - 1;
+        } else {
+          lo[a] = std::max(0, c[a] - 1);
+          hi[a] = std::min(grid.extent(a) - 1, c[a] + 1);
+        }
+      }
+      Index<D> k = lo;
+      while (true) {
+        cells.push_back(grid.cell_id(k));
+        int a = 0;
+        for (; a < D; ++a) {
+          if (++k[a] <= hi[a]) break;
+          k[a] = lo[a];
+        }
+        if (a == D) break;
+      }
+    }
+    std::sort(cells.begin(), cells.end());
+    cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+    for (std::int64_t c : cells)
+      for (ElementId e : mesh.elements_of_cell(c)) marks.insert(e);
+  }
+
+  // Congruence: close S across faces normal to d inside the pair, through
+  // elements crossed by the layers' original dual sheets only.
+  auto close_congruent = [&]() {
+    std::vector<ElementId> work = marks.members();
+    while (!work.empty()) {
+      const ElementId e = work.back();
+      work.pop_back();
+      for (int side = 0; side < 2; ++side) {
+        const auto nb = mesh.across(e, Cube<D>::facet(d, side));
+        if (!nb || !in_pair(nb->element)) continue;
+        if (!(mesh.info(nb->element).sheet_mask >> d & 1)) continue;
+        if (marks.insert(nb->element)) work.push_back(nb->element);
+      }
+    }
+  };
+  if (opt.congruence) close_congruent();
+
+  // Manifold and saddle repair.
+  while (true) {
+    out.elements = marks.sorted();
+    out.surface = pillow_surface(mesh, out.elements, marks, pair);
+    const SurfaceDefects defects = surface_defects(mesh, out.surface, opt.saddle_repair);
+    if (defects.empty()) break;
+    auto grow = [&](const std::vector<NodeId>& nodes, Repair::Kind kind) {
+      if (nodes.empty()) return;
+      Repair rep{kind, pass, pair.first_layer, static_cast<int>(nodes.size()), 0};
+      for (NodeId n : nodes)
+        for (ElementId o : mesh.elements_of_node(n))
+          if (in_pair(o) && marks.insert(o)) ++rep.elements_added;
+      out.repairs.push_back(rep);
+    };
+    const std::size_t before = marks.size();
+    grow(defects.manifold, Repair::Kind::Manifold);
+    grow(defects.saddle, Repair::Kind::Saddle);
+    if (marks.size() == before) throw std::logic_error("shrink-set repair made no progress");
+  }
+  if (!opt.saddle_repair) {
+    const SurfaceDefects s = surface_defects(mesh, out.surface, true);
+    out.residual_saddles = static_cast<int>(s.saddle.size());
+  }
+  return out;
+}
+
+}  // namespace pillow

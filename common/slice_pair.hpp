@@ -1,0 +1,48 @@
+#pragma once
+/// @file slice_pair.hpp
+/// Slice pairs (thesis §2.3.1 "grabbing two sheets of hexes at a time", §2.2.1
+/// "two columns of quads at a time"; SPEC §1 "Slice pair").
+///
+/// Along axis d the original layers are grouped {o, o+1}, {o+2, o+3}, ...
+/// counted from the domain origin (offset o = 0, the default). With o = 1 the
+/// first layer stands alone; an odd last layer forms a pair of one.
+
+#include <vector>
+
+namespace pillow {
+
+struct SlicePair {
+  int axis = 0;         ///< pass axis d (0-based)
+  int first_layer = 0;  ///< lowest original layer index along d
+  int layers = 2;       ///< 2, or 1 for a one-layer pair at either end
+  bool contains_layer(int l) const { return l >= first_layer && l < first_layer + layers; }
+  bool operator==(const SlicePair&) const = default;
+};
+
+/// The slice pair that holds layer l of an axis with `extent` layers.
+/// @param offset 0 or 1: parity of the first full pair's lowest layer.
+inline SlicePair slice_pair_of_layer(int axis, int extent, int offset, int l) {
+  SlicePair p;
+  p.axis = axis;
+  if (offset == 1 && l == 0) {
+    p.first_layer = 0;
+    p.layers = 1;
+    return p;
+  }
+  p.first_layer = l - ((l - offset) & 1);
+  p.layers = p.first_layer + 1 < extent ? 2 : 1;
+  return p;
+}
+
+/// Every slice pair of an axis, in increasing order.
+inline std::vector<SlicePair> slice_pairs(int axis, int extent, int offset) {
+  std::vector<SlicePair> out;
+  for (int l = 0; l < extent;) {
+    SlicePair p = slice_pair_of_layer(axis, extent, offset, l);
+    out.push_back(p);
+    l = p.first_layer + p.layers;
+  }
+  return out;
+}
+
+}  // namespace pillow
