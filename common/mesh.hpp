@@ -128,7 +128,8 @@ class Mesh {
     return -1;
   }
 
-  NodeId add_node(const Point<D>& p) {
+  /// @param p taken by value: it may refer into this mesh's own storage.
+  NodeId add_node(Point<D> p) {
     param_.push_back(p);
     x_.push_back(grid_->map(p));
     node_elements_.emplace_back();

@@ -26,6 +26,7 @@
 
 #include "element_marks.hpp"
 #include "mesh.hpp"
+#include "pillow_surface.hpp"
 #include "quality/element_quality.hpp"
 
 namespace pillow {
@@ -35,6 +36,135 @@ struct PlacementOptions {
   int max_halvings = 60;     ///< validity loop bound
   int search_sweeps = 2;     ///< max–min sweeps (0: structured guess only)
 };
+
+namespace detail {
+/// Unit normal of facet f of e in parametric space, pointing into e.
+template <int D>
+Point<D> inward_facet_normal(const Mesh<D>& mesh, ElementId e, int f) {
+  const auto fn = mesh.facet_nodes(e, f);
+  Point<D> n;
+  if constexpr (D == 2) {
+    const Point<D> t = mesh.param(fn[1]) - mesh.param(fn[0]);
+    n << -t[1], t[0];
+  } else {
+    // Cross product of the facet's diagonals (corners 0-3 and 1-2 in bit order).
+    const Eigen::Vector3d d1 = mesh.param(fn[3]) - mesh.param(fn[0]);
+    const Eigen::Vector3d d2 = mesh.param(fn[2]) - mesh.param(fn[1]);
+    n = d1.cross(d2);
+  }
+  Point<D> inside = Point<D>::Zero(), on = Point<D>::Zero();
+  for (NodeId v : mesh.element(e)) inside += mesh.param(v);
+  for (NodeId v : fn) on += mesh.param(v);
+  inside /= Cube<D>::corners;
+  on /= Cube<D>::corners_per_facet;
+  if (n.dot(inside - on) < 0) n = -n;
+  const double len = n.norm();
+  return len > 0 ? Point<D>(n / len) : Point<D>(Point<D>::Zero());
+}
+}  // namespace detail
+
+/// Step 1: the structured step of every node of F (parametric, at rho = 1).
+///
+/// The faces of F around node n are grouped by label (axis a, inward side);
+/// each group contributes delta_g * u_g, where u_g is the group's mean inward
+/// unit normal and delta_g the shortest extent along u_g, seen from n, of the
+/// elements of S lying inward of n along a (twice the centroid's offset: the
+/// edge length for a box). On an undistorted grid this is the structured
+/// sum_a s_a delta_a e_a. If the sum leaves the cone {v : v . N_f > 0 for every
+/// face f of F at n} (tilted faces made by earlier pillows), it is bent back
+/// into it. Components normal to a domain plane that no face of F at n lies
+/// on are zero: such duplicates slide within the boundary.
+/// @param nodes  the nodes of F, increasing.
+/// @return one step per node, same order.
+template <int D>
+std::vector<Point<D>> structured_steps(const Mesh<D>& mesh, const std::vector<ElementId>& shrink_set, const std::vector<Facet>& surface,
+                                       const std::vector<NodeId>& nodes) {
+  const auto& grid = mesh.grid();
+  const std::size_t nn = nodes.size();
+  auto slot = [&](NodeId n) -> int {
+    const auto it = std::lower_bound(nodes.begin(), nodes.end(), n);
+    return it != nodes.end() && *it == n ? static_cast<int>(it - nodes.begin()) : -1;
+  };
+  // Per node and label g = 2a + side: summed normals; per node: faces' normals; covered planes.
+  std::vector<Point<D>> group_normal(nn * 2 * D, Point<D>::Zero());
+  std::vector<std::vector<Point<D>>> face_normals(nn);
+  std::vector<std::uint8_t> covers(nn * 2 * D, 0);
+  for (const Facet& f : surface) {
+    const Point<D> n = detail::inward_facet_normal(mesh, f.element, f.facet);
+    const bool boundary = !mesh.across(f.element, f.facet).has_value();
+    const BoundaryPlane plane = boundary ? boundary_plane_of_facet(mesh, f.element, f.facet) : BoundaryPlane{};
+    for (NodeId v : mesh.facet_nodes(f.element, f.facet)) {
+      const int i = slot(v);
+      group_normal[i * 2 * D + f.facet] += n;
+      face_normals[i].push_back(n);
+      if (plane.axis >= 0) covers[i * 2 * D + 2 * plane.axis + plane.side] = 1;
+    }
+  }
+  for (auto& g : group_normal)
+    if (g.norm() > 0) g.normalize();
+
+  std::vector<double> delta(nn * 2 * D, std::numeric_limits<double>::infinity());
+  for (ElementId e : shrink_set) {
+    const auto& v = mesh.element(e);
+    Point<D> centroid = Point<D>::Zero();
+    for (NodeId n : v) centroid += mesh.param(n);
+    centroid /= Cube<D>::corners;
+    for (int c = 0; c < Cube<D>::corners; ++c) {
+      const int i = slot(v[c]);
+      if (i < 0) continue;
+      for (int a = 0; a < D; ++a) {
+        // The a-edge at c points to the side opposite c's a-coordinate; the
+        // faces of F it enters are labelled (a, that coordinate).
+        const int g = Cube<D>::facet(a, Cube<D>::coordinate(c, a));
+        const Point<D>& u = group_normal[i * 2 * D + g];
+        if (u.norm() == 0) continue;
+        const double extent = 2 * u.dot(centroid - mesh.param(v[c]));
+        if (extent > 0) delta[i * 2 * D + g] = std::min(delta[i * 2 * D + g], extent);
+      }
+    }
+  }
+
+  std::vector<Point<D>> out(nn, Point<D>::Zero());
+  for (std::size_t i = 0; i < nn; ++i) {
+    Point<D> step = Point<D>::Zero();
+    double shortest = std::numeric_limits<double>::infinity();
+    for (int g = 0; g < 2 * D; ++g) {
+      const double dg = delta[i * 2 * D + g];
+      if (!std::isfinite(dg)) continue;
+      step += dg * group_normal[i * 2 * D + g];
+      shortest = std::min(shortest, dg);
+    }
+    const Point<D>& p = mesh.param(nodes[i]);
+    auto constrain = [&](Point<D>& v) {
+      for (int a = 0; a < D; ++a)
+        for (int side = 0; side < 2; ++side)
+          if (grid.on_boundary(p, a, side) && !covers[i * 2 * D + 2 * a + side]) v[a] = 0;
+    };
+    constrain(step);
+    // Bend the step into the cone of valid directions if it left it.
+    auto worst = [&](const Point<D>& u, Point<D>& normal) {
+      double m = std::numeric_limits<double>::infinity();
+      for (const Point<D>& n : face_normals[i])
+        if (u.dot(n) < m) m = u.dot(n), normal = n;
+      return m;
+    };
+    const double len = step.norm();
+    constexpr double cone_margin = 0.25;  // cosine to the closest face plane that is asked for
+    Point<D> n;
+    if (len > 0 && worst(step / len, n) < cone_margin) {
+      Point<D> w = step / len;
+      for (int it = 0; it < 64 && worst(w, n) < cone_margin; ++it) {
+        w += 0.25 * n;  // toward the face whose plane the step is closest to crossing
+        constrain(w);
+        if (w.norm() == 0) break;
+        w.normalize();
+      }
+      if (w.norm() > 0 && worst(w, n) > worst(step / len, n)) step = std::min(len, shortest) * w;
+    }
+    out[i] = step;
+  }
+  return out;
+}
 
 /// One duplicated node of F.
 template <int D>

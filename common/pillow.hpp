@@ -14,6 +14,7 @@
 #include "element_marks.hpp"
 #include "mesh.hpp"
 #include "node_placement.hpp"
+#include "pillow_surface.hpp"
 #include "shrink_set.hpp"
 
 namespace pillow {
@@ -35,65 +36,18 @@ PillowResult pillow(Mesh<D>& mesh, const ShrinkSet& s, int pass, const Placement
   PillowResult out;
   const auto& grid = mesh.grid();
 
-  // Nodes of F, the inward signs of F's faces around each, and F's boundary planes.
-  struct NodeData {
-    NodeId node;
-    int sign[D];          // inward sign per axis: +1, -1 or 0
-    bool covers_plane[D][2];  // some face of F at this node lies on that domain plane
-  };
+  // Nodes of F, and the structured step of each duplicate (node_placement.hpp).
   std::vector<NodeId> nodes;
   for (const Facet& f : s.surface)
     for (NodeId n : mesh.facet_nodes(f.element, f.facet)) nodes.push_back(n);
   std::sort(nodes.begin(), nodes.end());
   nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
   auto slot = [&](NodeId n) { return static_cast<int>(std::lower_bound(nodes.begin(), nodes.end(), n) - nodes.begin()); };
-
-  std::vector<NodeData> data(nodes.size());
-  for (std::size_t i = 0; i < nodes.size(); ++i) {
-    data[i].node = nodes[i];
-    for (int a = 0; a < D; ++a) data[i].sign[a] = 0, data[i].covers_plane[a][0] = data[i].covers_plane[a][1] = false;
-  }
-  for (const Facet& f : s.surface) {
-    const int a = Cube<D>::facet_axis(f.facet);
-    const int inward = Cube<D>::facet_side(f.facet) == 0 ? 1 : -1;
-    const BoundaryPlane plane = mesh.across(f.element, f.facet) ? BoundaryPlane{} : boundary_plane_of_facet(mesh, f.element, f.facet);
-    for (NodeId n : mesh.facet_nodes(f.element, f.facet)) {
-      NodeData& nd = data[slot(n)];
-      nd.sign[a] = inward;  // saddle-free: one sign per axis (a saddle keeps the last)
-      if (plane.axis >= 0) nd.covers_plane[plane.axis][plane.side] = true;
-    }
-  }
-
-  // Structured step: delta_a = shortest inward a-extent of S's edges at n.
+  const std::vector<Point<D>> steps = structured_steps(mesh, s.elements, s.surface, nodes);
   std::vector<Duplicate<D>> dups(nodes.size());
-  std::vector<double> delta(nodes.size() * D, std::numeric_limits<double>::infinity());
-  for (ElementId e : s.elements) {
-    const auto& v = mesh.element(e);
-    for (int c = 0; c < Cube<D>::corners; ++c) {
-      const auto it = std::lower_bound(nodes.begin(), nodes.end(), v[c]);
-      if (it == nodes.end() || *it != v[c]) continue;
-      const int i = static_cast<int>(it - nodes.begin());
-      for (int a = 0; a < D; ++a) {
-        const int dir = Cube<D>::coordinate(c, a) ? -1 : 1;  // the a-edge leaves c toward dir
-        if (data[i].sign[a] != dir) continue;
-        const double len = std::abs(mesh.param(v[Cube<D>::neighbour(c, a)])[a] - mesh.param(v[c])[a]);
-        delta[i * D + a] = std::min(delta[i * D + a], len);
-      }
-    }
-  }
   for (std::size_t i = 0; i < nodes.size(); ++i) {
-    Point<D> step = Point<D>::Zero();
-    const Point<D>& p = mesh.param(nodes[i]);
-    for (int a = 0; a < D; ++a) {
-      if (data[i].sign[a] == 0 || !std::isfinite(delta[i * D + a])) continue;
-      step[a] = data[i].sign[a] * delta[i * D + a];
-    }
-    // Stay on every domain plane that F does not cover at this node.
-    for (int a = 0; a < D; ++a)
-      for (int side = 0; side < 2; ++side)
-        if (grid.on_boundary(p, a, side) && !data[i].covers_plane[a][side]) step[a] = 0;
     dups[i].original = nodes[i];
-    dups[i].step = step;
+    dups[i].step = steps[i];
     dups[i].rho = placement.rho;
   }
 
