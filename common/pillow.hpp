@@ -34,7 +34,6 @@ struct PillowResult {
 template <int D>
 PillowResult pillow(Mesh<D>& mesh, const ShrinkSet& s, int pass, const PlacementOptions& placement) {
   PillowResult out;
-  const auto& grid = mesh.grid();
 
   // Nodes of F, and the structured step of each duplicate (node_placement.hpp).
   std::vector<NodeId> nodes;

@@ -1,0 +1,107 @@
+/// @file main.cpp
+/// `pillowref`: the command line (CLI11). Subcommands: refine, table, demo.
+/// A --grid of two extents (or a 2D --shape) runs the quad front end
+/// (src2d/), three the hex front end (src3d/).
+
+#include <CLI/CLI.hpp>
+
+#include <filesystem>
+#include <iostream>
+#include <string>
+
+#include "../../src2d/thesis_figures.hpp"
+#include "../../src3d/table_3_1.hpp"
+#include "../../src3d/table_3_1_shapes.hpp"
+#include "refine_command.hpp"
+
+namespace {
+
+using pillow::app::RefineRequest;
+
+/// Dimension of a request: from --grid, else from the shape's name.
+int dimension_of(const RefineRequest& q) {
+  if (!q.grid.empty()) return static_cast<int>(q.grid.size());
+  for (const auto& s : pillow::thesis_figures_2d())
+    if (s.name == q.shape) return 2;
+  return 3;
+}
+
+int refine(const RefineRequest& q) {
+  return dimension_of(q) == 2 ? pillow::app::run_refine<2>(q, std::cout) : pillow::app::run_refine<3>(q, std::cout);
+}
+
+/// The main job on the built-in default: the thesis's 3D shapes and 2D figures.
+int demo(const std::string& dir) {
+  std::filesystem::create_directories(dir);
+  int status = 0;
+  auto one = [&](const std::string& shape, const std::string& file) {
+    RefineRequest q;
+    q.shape = shape;
+    q.output = (std::filesystem::path(dir) / file).string();
+    q.summary = (std::filesystem::path(dir) / (shape + ".json")).string();
+    std::cout << "== " << shape << " (Alternative D) -> " << q.output << "\n";
+    status |= refine(q);
+  };
+  for (const auto& s : pillow::thesis_figures_2d()) one(s.name, s.name + ".vtu");
+  for (const auto& s : pillow::table_3_1_shapes()) one(s.name, s.name + ".vtu");
+  std::cout << "\nwrote meshes and JSON summaries to " << dir << "/\n";
+  return status;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"pillowref: conformal two-refinement by pillowing of structured quad and hex grids (Malone, BYU)"};
+  app.require_subcommand(1);
+
+  RefineRequest q;
+  std::string grid, axes;
+  auto* refine_cmd = app.add_subcommand("refine", "refine a structured grid on a selected region (Ω_URZ)");
+  refine_cmd->add_option("--grid", grid, "cells per axis, e.g. 12x12x12 (two extents: 2D)");
+  refine_cmd->add_option("--nodes", q.nodes_file, "node coordinates, one 'x y [z]' a line, axis 1 fastest (default: unit spacing)");
+  refine_cmd->add_option("--select", q.select, "box:a:b,c:d[,e:f] (half-open cell ranges) or sphere:cx,cy[,cz],r; repeatable");
+  refine_cmd->add_option("--unselect", q.unselect, "remove a box or sphere from the selection; repeatable");
+  refine_cmd->add_option("--select-file", q.select_files, "file of cells, one 'i j [k]' a line; repeatable");
+  refine_cmd->add_option("--shape", q.shape, "a built-in region: cube, stair, tripod, chopped-odd, chopped-even, fig-1-3, fig-1-4, fig-1-5, example-2d");
+  refine_cmd->add_option("--alternative", q.alternative, "A, B, C or D (thesis §3.1)")->capture_default_str();
+  refine_cmd->add_option("--axes", axes, "pass axes in order, e.g. 1,2,3 (one axis: 1-to-2 refinement)");
+  refine_cmd->add_option("--pair-offset", q.pair_offset, "0: slice pairs {0,1},{2,3},... from the origin; 1: {0},{1,2},...")->capture_default_str();
+  refine_cmd->add_flag("--whole-cell", q.whole_cell, "gather shrink sets from whole original cells (SPEC §2 option)");
+  std::string saddle = "on";
+  refine_cmd->add_option("--saddle-repair", saddle, "on or off")->check(CLI::IsMember({"on", "off"}))->capture_default_str();
+  refine_cmd->add_option("-o,--output", q.output, "output mesh, .vtu or .vtk");
+  refine_cmd->add_option("--summary", q.summary, "write the summary as JSON");
+  refine_cmd->add_flag("-q,--quiet", q.quiet, "do not print the summary table");
+
+  app.add_subcommand("table", "thesis Table 3-1 beside our counts and minimum scaled Jacobians");
+  std::string demo_dir = "pillowref-demo";
+  auto* demo_cmd = app.add_subcommand("demo", "refine the thesis's 2D figures and 3D shapes into a folder, printing the summaries");
+  demo_cmd->add_option("-o,--output", demo_dir, "folder for the meshes and summaries")->capture_default_str();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  try {
+    if (app.got_subcommand("refine")) {
+      if (!grid.empty()) q.grid = pillow::app::parse_grid_extents(grid);
+      if (!axes.empty())
+        for (const auto& a : pillow::app::split(axes, ',')) q.axes.push_back(static_cast<int>(pillow::app::parse_integer(a, "--axes " + axes)));
+      q.saddle_repair = saddle == "on";
+      return refine(q);
+    }
+    if (app.got_subcommand("table")) {
+      const auto rows = pillow::compute_table_3_1();
+      std::cout << pillow::format_table_3_1(rows);
+      for (const auto& r : rows)
+        if (!r.conformal) return 3;
+      return 0;
+    }
+    if (app.got_subcommand("demo")) return demo(demo_dir);
+  } catch (const std::exception& e) {
+    std::cerr << "pillowref: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

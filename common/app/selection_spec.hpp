@@ -1,0 +1,155 @@
+#pragma once
+/// @file selection_spec.hpp
+/// Parsing the user's description of Ω_URZ: `box:a:b,c:d[,e:f]` (half-open
+/// cell-index ranges per axis), `sphere:cx,cy[,cz],r` (cells whose centre is
+/// inside, physical coordinates), and cell files with one `i j [k]` a line.
+/// Every error is one line naming the spec, or the file and line.
+
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "../structured_grid.hpp"
+#include "../uniform_refinement_zone.hpp"
+
+namespace pillow::app {
+
+inline std::vector<std::string> split(const std::string& s, char sep) {
+  std::vector<std::string> out;
+  std::string cur;
+  std::istringstream in(s);
+  while (std::getline(in, cur, sep)) out.push_back(cur);
+  if (!s.empty() && s.back() == sep) out.push_back("");
+  return out;
+}
+
+inline long parse_integer(const std::string& s, const std::string& what) {
+  std::size_t used = 0;
+  long v = 0;
+  try {
+    v = std::stol(s, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != s.size()) throw std::invalid_argument(what + ": '" + s + "' is not an integer");
+  return v;
+}
+
+inline double parse_real(const std::string& s, const std::string& what) {
+  std::size_t used = 0;
+  double v = 0;
+  try {
+    v = std::stod(s, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != s.size()) throw std::invalid_argument(what + ": '" + s + "' is not a number");
+  return v;
+}
+
+/// Parse "12x12x12" into extents; the number of factors is the dimension.
+inline std::vector<int> parse_grid_extents(const std::string& s) {
+  const auto parts = split(s, 'x');
+  if (parts.size() != 2 && parts.size() != 3) throw std::invalid_argument("--grid " + s + ": give two (2D) or three (3D) extents, e.g. 12x12x12");
+  std::vector<int> out;
+  for (const auto& p : parts) {
+    const long v = parse_integer(p, "--grid " + s);
+    if (v < 1 || v > 100000) throw std::invalid_argument("--grid " + s + ": every extent must be between 1 and 100000");
+    out.push_back(static_cast<int>(v));
+  }
+  return out;
+}
+
+/// Apply one selection spec to the zone (on = select, off = unselect).
+template <int D>
+void apply_selection(const std::string& spec, bool on, const StructuredGrid<D>& grid, UniformRefinementZone<D>& zone) {
+  const std::string flag = on ? "--select " : "--unselect ";
+  const auto colon = spec.find(':');
+  if (colon == std::string::npos) throw std::invalid_argument(flag + spec + ": expected box:... or sphere:...");
+  const std::string kind = spec.substr(0, colon), body = spec.substr(colon + 1);
+  if (kind == "box") {
+    const auto axes = split(body, ',');
+    if (static_cast<int>(axes.size()) != D) throw std::invalid_argument(flag + spec + ": a " + std::to_string(D) + "D box needs " + std::to_string(D) + " ranges lo:hi");
+    Index<D> lo{}, hi{};
+    for (int d = 0; d < D; ++d) {
+      const auto r = split(axes[d], ':');
+      if (r.size() != 2) throw std::invalid_argument(flag + spec + ": range '" + axes[d] + "' is not lo:hi");
+      const long a = parse_integer(r[0], flag + spec), b = parse_integer(r[1], flag + spec);
+      if (a < 0 || b > grid.extent(d) || a >= b)
+        throw std::invalid_argument(flag + spec + ": range " + axes[d] + " on axis " + std::to_string(d + 1) + " must satisfy 0 <= lo < hi <= " + std::to_string(grid.extent(d)));
+      lo[d] = static_cast<int>(a);
+      hi[d] = static_cast<int>(b);
+    }
+    zone.set_box(lo, hi, on);
+  } else if (kind == "sphere") {
+    const auto v = split(body, ',');
+    if (static_cast<int>(v.size()) != D + 1) throw std::invalid_argument(flag + spec + ": a " + std::to_string(D) + "D sphere needs " + std::to_string(D) + " centre coordinates and a radius");
+    Point<D> c;
+    for (int d = 0; d < D; ++d) c[d] = parse_real(v[d], flag + spec);
+    const double r = parse_real(v[D], flag + spec);
+    if (!(r > 0)) throw std::invalid_argument(flag + spec + ": the radius must be positive");
+    for (std::int64_t id = 0; id < grid.cell_count(); ++id) {
+      const Index<D> ci = grid.cell_index(id);
+      Point<D> p;
+      for (int d = 0; d < D; ++d) p[d] = ci[d] + 0.5;
+      if ((grid.map(p) - c).norm() < r) zone.set(id, on);
+    }
+  } else {
+    throw std::invalid_argument(flag + spec + ": unknown selection kind '" + kind + "' (box or sphere)");
+  }
+}
+
+/// Select the cells listed in a file, one "i j [k]" a line ('#' starts a comment).
+template <int D>
+void apply_cell_file(const std::string& path, const StructuredGrid<D>& grid, UniformRefinementZone<D>& zone) {
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument(path + ": cannot open cell file");
+  std::string line;
+  for (int lineno = 1; std::getline(in, line); ++lineno) {
+    if (const auto h = line.find('#'); h != std::string::npos) line.resize(h);
+    std::istringstream ls(line);
+    std::vector<std::string> tok;
+    for (std::string t; ls >> t;) tok.push_back(t);
+    if (tok.empty()) continue;
+    const std::string where = path + ":" + std::to_string(lineno);
+    if (static_cast<int>(tok.size()) != D) throw std::invalid_argument(where + ": expected " + std::to_string(D) + " cell indices, got " + std::to_string(tok.size()));
+    Index<D> c{};
+    for (int d = 0; d < D; ++d) {
+      const long v = parse_integer(tok[d], where);
+      if (v < 0 || v >= grid.extent(d)) throw std::invalid_argument(where + ": cell index " + tok[d] + " on axis " + std::to_string(d + 1) + " is outside 0.." + std::to_string(grid.extent(d) - 1));
+      c[d] = static_cast<int>(v);
+    }
+    zone.set(c, true);
+  }
+}
+
+/// Read node coordinates, one "x y [z]" a line, lexicographic with axis 1 fastest.
+template <int D>
+std::vector<Point<D>> read_node_file(const std::string& path, std::int64_t expected) {
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument(path + ": cannot open node file");
+  std::vector<Point<D>> out;
+  std::string line;
+  for (int lineno = 1; std::getline(in, line); ++lineno) {
+    if (const auto h = line.find('#'); h != std::string::npos) line.resize(h);
+    std::istringstream ls(line);
+    std::vector<std::string> tok;
+    for (std::string t; ls >> t;) tok.push_back(t);
+    if (tok.empty()) continue;
+    const std::string where = path + ":" + std::to_string(lineno);
+    if (static_cast<int>(tok.size()) != D) throw std::invalid_argument(where + ": expected " + std::to_string(D) + " coordinates, got " + std::to_string(tok.size()));
+    Point<D> p;
+    for (int d = 0; d < D; ++d) {
+      p[d] = parse_real(tok[d], where);
+      if (!std::isfinite(p[d])) throw std::invalid_argument(where + ": coordinate is not finite");
+    }
+    out.push_back(p);
+  }
+  if (static_cast<std::int64_t>(out.size()) != expected)
+    throw std::invalid_argument(path + ": the grid has " + std::to_string(expected) + " nodes but the file gives " + std::to_string(out.size()));
+  return out;
+}
+
+}  // namespace pillow::app

@@ -1,0 +1,37 @@
+#pragma once
+/// @file input_grid.hpp
+/// A user-supplied structured grid must be positively oriented: every corner
+/// determinant of every original cell positive (SPEC §1 "Grid").
+
+#include <string>
+
+#include "../quality/corner_jacobian.hpp"
+#include "../structured_grid.hpp"
+#include "report.hpp"
+
+namespace pillow::check {
+
+template <int D>
+Report positively_oriented(const StructuredGrid<D>& grid) {
+  Report r;
+  r.claim = "input-grid-oriented";
+  for (std::int64_t id = 0; id < grid.cell_count(); ++id) {
+    const Index<D> c = grid.cell_index(id);
+    CornerPoints<D> x;
+    for (int k = 0; k < Cube<D>::corners; ++k) {
+      Index<D> n = c;
+      for (int d = 0; d < D; ++d) n[d] += Cube<D>::coordinate(k, d);
+      x[k] = grid.node(grid.node_id(n));
+    }
+    for (int k = 0; k < Cube<D>::corners; ++k)
+      if (!(corner_determinant<D>(x, k) > 0)) {
+        std::string idx;
+        for (int d = 0; d < D; ++d) idx += (d ? "," : "") + std::to_string(c[d]);
+        r.fail("cell (" + idx + ") is inverted or degenerate at its corner " + std::to_string(k));
+        break;
+      }
+  }
+  return r;
+}
+
+}  // namespace pillow::check

@@ -1,0 +1,36 @@
+find_package(doctest REQUIRED)
+include(doctest)
+
+add_executable(unit_tests
+  doctest_main.cpp
+  test_cube.cpp
+  test_slice_pair.cpp
+  test_conformity.cpp
+  test_figures_2d.cpp
+  test_table_3_1.cpp
+  test_domain_boundary.cpp
+  test_vtk_output.cpp)
+target_link_libraries(unit_tests PRIVATE pillow_front_ends doctest::doctest)
+doctest_discover_tests(unit_tests PROPERTIES LABELS unit)
+
+# The command line, end to end.
+set(PR $<TARGET_FILE:pillowref>)
+set(OUT ${CMAKE_CURRENT_BINARY_DIR}/cli)
+file(MAKE_DIRECTORY ${OUT})
+add_test(NAME cli.refine_box_3d COMMAND ${PR} refine --grid 12x12x12 --select box:4:6,4:6,4:6 -o ${OUT}/box.vtu --summary ${OUT}/box.json)
+add_test(NAME cli.refine_2d_legacy COMMAND ${PR} refine --grid 10x10 --select box:2:5,3:7 --alternative B -o ${OUT}/q.vtk)
+add_test(NAME cli.refine_corner_sphere COMMAND ${PR} refine --grid 8x8x8 --select sphere:0,0,0,2.5 -o ${OUT}/corner.vtu)
+add_test(NAME cli.refine_one_axis COMMAND ${PR} refine --grid 8x8x8 --select box:2:5,2:5,2:5 --axes 1 -o ${OUT}/axis1.vtu)
+add_test(NAME cli.table COMMAND ${PR} table)
+set_tests_properties(cli.table PROPERTIES PASS_REGULAR_EXPRESSION "chopped-even +D +448 +3584 +3096 +3072 +3072 +yes")
+add_test(NAME cli.demo COMMAND ${PR} demo -o ${OUT}/demo)
+add_test(NAME cli.error_out_of_range COMMAND ${PR} refine --grid 4x4x4 --select box:0:9,0:1,0:1 -o ${OUT}/never.vtu)
+set_tests_properties(cli.error_out_of_range PROPERTIES PASS_REGULAR_EXPRESSION "box:0:9,0:1,0:1: range 0:9 on axis 1 must satisfy")
+add_test(NAME cli.error_empty COMMAND ${PR} refine --grid 4x4 --select box:0:1,0:1 --unselect box:0:1,0:1 -o ${OUT}/never.vtu)
+set_tests_properties(cli.error_empty PROPERTIES PASS_REGULAR_EXPRESSION "selection is empty")
+add_test(NAME cli.error_bad_grid COMMAND ${PR} refine --grid 4x0x4 --select box:0:1,0:1,0:1)
+set_tests_properties(cli.error_bad_grid PROPERTIES PASS_REGULAR_EXPRESSION "every extent must be between 1")
+add_test(NAME cli.no_output_on_error COMMAND ${CMAKE_COMMAND} -E cat ${OUT}/never.vtu)
+set_tests_properties(cli.no_output_on_error PROPERTIES WILL_FAIL TRUE DEPENDS "cli.error_out_of_range;cli.error_empty")
+set_tests_properties(cli.refine_box_3d cli.refine_2d_legacy cli.refine_corner_sphere cli.refine_one_axis cli.table cli.demo
+  cli.error_out_of_range cli.error_empty cli.error_bad_grid cli.no_output_on_error PROPERTIES LABELS cli)
