@@ -1,1 +1,111 @@
+// SPEC §3 "The domain boundary": every Ω_URZ cell becomes exactly 2^D
+// elements wherever it lies (domain corners, the one-layer last pair of an
+// odd axis, an axis one cell thick), the mesh stays conformal and valid, and
+// the domain's volume is unchanged.
 #include <doctest/doctest.h>
+
+#include <random>
+
+#include "common/quality/measure.hpp"
+#include "common/summary.hpp"
+
+using namespace pillow;
+
+namespace {
+template <int D>
+Summary refine(const Index<D>& ext, const std::vector<std::pair<Index<D>, Index<D>>>& boxes, Alternative alt = Alternative::D) {
+  const StructuredGrid<D> grid(ext);
+  UniformRefinementZone<D> z(ext);
+  for (const auto& [lo, hi] : boxes) z.set_box(lo, hi, true);
+  RefinementOptions opt;
+  opt.alternative = alt;
+  return summarize(two_refine(grid, z, opt), z, alt);
+}
+
+template <int D>
+double total_measure(const Mesh<D>& m) {
+  double v = 0;
+  for (ElementId e = 0; e < m.element_count(); ++e) v += element_measure<D>(corner_points(m, e));
+  return v;
+}
+}  // namespace
+
+TEST_CASE("a 2x2x2 region in each corner of the grid gives 64 elements") {
+  for (int corner = 0; corner < 8; ++corner) {
+    Index<3> lo{}, hi{};
+    for (int d = 0; d < 3; ++d) {
+      lo[d] = (corner >> d & 1) ? 3 : 0;  // an odd grid: the high corner sits in the one-layer last pair
+      hi[d] = lo[d] + 2;
+    }
+    const Summary s = refine<3>({5, 5, 5}, {{lo, hi}});
+    CAPTURE(corner);
+    CHECK(s.urz_elements == 64);
+    CHECK(s.urz_cells_not_refined == 0);
+    CHECK(s.conformal);
+    CHECK(s.nonpositive_corners == 0);
+  }
+}
+
+TEST_CASE("the one-layer last pair of an odd axis and an axis one cell thick") {
+  const Summary a = refine<3>({5, 4, 4}, {{{4, 0, 0}, {5, 2, 2}}});  // last layer of an odd axis
+  CHECK(a.urz_elements == 4 * 8);
+  CHECK(a.conformal);
+  CHECK(a.nonpositive_corners == 0);
+  const Summary b = refine<3>({6, 1, 6}, {{{2, 0, 2}, {4, 1, 4}}});  // axis 2 is one cell thick
+  CHECK(b.urz_elements == 4 * 8);
+  CHECK(b.urz_cells_not_refined == 0);
+  CHECK(b.conformal);
+  CHECK(b.nonpositive_corners == 0);
+  const Summary c = refine<2>({1, 1}, {{{0, 0}, {1, 1}}});  // the whole domain is one quad
+  CHECK(c.urz_elements == 4);
+  CHECK(c.elements == 4);
+  CHECK(c.conformal);
+}
+
+TEST_CASE("random boundary-touching regions: every selected cell becomes 2^D elements, conformal, valid, volume kept") {
+  std::mt19937 rng(20261214);
+  for (int trial = 0; trial < 40; ++trial) {
+    const int dim = trial % 2 ? 3 : 2;
+    const auto alt = static_cast<Alternative>(trial / 2 % 4);
+    std::uniform_int_distribution<int> ext(1, dim == 2 ? 9 : 6);
+    if (dim == 2) {
+      const Index<2> e{ext(rng), ext(rng)};
+      Index<2> lo{}, hi{};
+      for (int d = 0; d < 2; ++d) {
+        lo[d] = std::uniform_int_distribution<int>(0, e[d] - 1)(rng);
+        hi[d] = trial % 3 ? e[d] : std::uniform_int_distribution<int>(lo[d] + 1, e[d])(rng);
+      }
+      const StructuredGrid<2> grid(e);
+      UniformRefinementZone<2> z(e);
+      z.set_box(lo, hi, true);
+      RefinementOptions opt;
+      opt.alternative = alt;
+      const auto r = two_refine(grid, z, opt);
+      const Summary s = summarize(r, z, alt);
+      CAPTURE(trial);
+      CHECK(s.urz_cells_not_refined == 0);
+      CHECK(s.conformal);
+      CHECK(s.nonpositive_corners == 0);
+      CHECK(total_measure(r.mesh) == doctest::Approx(double(e[0]) * e[1]));
+    } else {
+      const Index<3> e{ext(rng), ext(rng), ext(rng)};
+      Index<3> lo{}, hi{};
+      for (int d = 0; d < 3; ++d) {
+        lo[d] = std::uniform_int_distribution<int>(0, e[d] - 1)(rng);
+        hi[d] = trial % 3 ? e[d] : std::uniform_int_distribution<int>(lo[d] + 1, e[d])(rng);
+      }
+      const StructuredGrid<3> grid(e);
+      UniformRefinementZone<3> z(e);
+      z.set_box(lo, hi, true);
+      RefinementOptions opt;
+      opt.alternative = alt;
+      const auto r = two_refine(grid, z, opt);
+      const Summary s = summarize(r, z, alt);
+      CAPTURE(trial);
+      CHECK(s.urz_cells_not_refined == 0);
+      CHECK(s.conformal);
+      CHECK(s.nonpositive_corners == 0);
+      CHECK(total_measure(r.mesh) == doctest::Approx(double(e[0]) * e[1] * e[2]));
+    }
+  }
+}

@@ -1,1 +1,34 @@
 #include <doctest/doctest.h>
+
+#include "common/slice_pair.hpp"
+
+using namespace pillow;
+
+TEST_CASE("slice pairs from the origin; an odd last layer is a pair of one") {
+  const auto p = slice_pairs(0, 5, 0);
+  REQUIRE(p.size() == 3);
+  CHECK(p[0].first_layer == 0);
+  CHECK(p[0].layers == 2);
+  CHECK(p[1].first_layer == 2);
+  CHECK(p[2].first_layer == 4);
+  CHECK(p[2].layers == 1);
+}
+
+TEST_CASE("pair offset 1 leaves the first layer alone") {
+  const auto p = slice_pairs(1, 5, 1);
+  REQUIRE(p.size() == 3);
+  CHECK(p[0].layers == 1);
+  CHECK(p[1].first_layer == 1);
+  CHECK(p[1].layers == 2);
+  CHECK(p[2].first_layer == 3);
+  CHECK(p[2].layers == 2);
+  CHECK(slice_pair_of_layer(1, 5, 1, 4).first_layer == 3);
+}
+
+TEST_CASE("a one-layer axis is one pair of one") {
+  const auto p = slice_pairs(2, 1, 0);
+  REQUIRE(p.size() == 1);
+  CHECK(p[0].layers == 1);
+  CHECK(p[0].contains_layer(0));
+  CHECK_FALSE(p[0].contains_layer(1));
+}

@@ -1,1 +1,61 @@
+// SPEC §2's "these rules" column, reproduced exactly, with every Ω_URZ cell
+// replaced by 8 hexes, a conformal result and positive Jacobians. The
+// expected numbers are SPEC.md's (an independent prototype's), typed in
+// src3d/table_3_1.cpp's reference table.
 #include <doctest/doctest.h>
+
+#include "common/summary.hpp"
+#include "src3d/table_3_1.hpp"
+#include "src3d/table_3_1_shapes.hpp"
+
+using namespace pillow;
+
+TEST_CASE("Table 3-1: the SPEC §2 counts for A-D on the five shapes") {
+  const auto shapes = table_3_1_shapes();
+  const auto& ref = table_3_1_reference();
+  REQUIRE(shapes.size() == ref.size());
+  for (std::size_t k = 0; k < shapes.size(); ++k) {
+    const StructuredGrid<3> grid(shapes[k].grid);
+    const auto zone = shapes[k].zone();
+    CHECK(zone.size() == ref[k].selected);
+    for (int a = 0; a < 4; ++a) {
+      const auto alt = static_cast<Alternative>(a);
+      // SPEC §2: A on the tripod and the even chopped corner holds with the saddle repair off.
+      const bool repair = !(alt == Alternative::A && (ref[k].shape == "tripod" || ref[k].shape == "chopped-even"));
+      RefinementOptions opt;
+      opt.alternative = alt;
+      opt.saddle_repair = repair;
+      const Summary s = summarize(two_refine(grid, zone, opt), zone, alt);
+      CAPTURE(ref[k].shape);
+      const std::string alternative(1, to_char(alt));
+      CAPTURE(alternative);
+      CHECK(s.tz_increase == ref[k].spec_increase[a]);
+      CHECK(s.urz_elements == 8 * ref[k].selected);
+      CHECK(s.urz_cells_not_refined == 0);
+      CHECK(s.conformal);
+      if (repair) {
+        CHECK(s.nonpositive_corners == 0);
+        CHECK(s.min_scaled_jacobian > 0);
+      }
+    }
+  }
+}
+
+TEST_CASE("Table 3-1: with the saddle repair on, every alternative is valid on every shape") {
+  for (const auto& shape : table_3_1_shapes()) {
+    const StructuredGrid<3> grid(shape.grid);
+    const auto zone = shape.zone();
+    for (int a = 0; a < 4; ++a) {
+      RefinementOptions opt;
+      opt.alternative = static_cast<Alternative>(a);
+      const Summary s = summarize(two_refine(grid, zone, opt), zone, opt.alternative);
+      CAPTURE(shape.name);
+      const std::string alternative(1, to_char(opt.alternative));
+      CAPTURE(alternative);
+      CHECK(s.nonpositive_corners == 0);
+      CHECK(s.min_scaled_jacobian > 0);
+      CHECK(s.residual_saddles == 0);
+      CHECK(s.conformal);
+    }
+  }
+}

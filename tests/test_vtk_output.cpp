@@ -1,1 +1,66 @@
+// VTK output: the files hold what the mesh holds, corners go through the
+// named permutation (read back and un-permuted they give the internal
+// order), and the writers refuse unknown extensions without writing.
 #include <doctest/doctest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "common/io/vtk_writer.hpp"
+#include "common/two_refinement.hpp"
+
+using namespace pillow;
+
+namespace {
+RefinementResult<3> refined() {
+  static const StructuredGrid<3> grid({4, 4, 4});
+  UniformRefinementZone<3> z(grid.extents());
+  z.set_box({0, 0, 0}, {2, 2, 2}, true);
+  return two_refine(grid, z, RefinementOptions{});
+}
+}  // namespace
+
+TEST_CASE("legacy VTK: cells read back through the inverse permutation are the mesh's elements") {
+  const auto r = refined();
+  UniformRefinementZone<3> z(r.mesh.grid().extents());
+  z.set_box({0, 0, 0}, {2, 2, 2}, true);
+  const std::string text = io::to_legacy_vtk(r.mesh, io::cell_fields(r.mesh, z));
+  std::istringstream in(text);
+  std::string word;
+  while (in >> word && word != "CELLS") {}
+  long n = 0, size = 0;
+  in >> n >> size;
+  REQUIRE(n == r.mesh.element_count());
+  CHECK(size == n * 9);
+  const auto to_internal = internal_from_vtk<3>();
+  for (ElementId e = 0; e < n; ++e) {
+    int k = 0;
+    in >> k;
+    REQUIRE(k == 8);
+    std::array<NodeId, 8> vtk{};
+    for (auto& v : vtk) in >> v;
+    for (int c = 0; c < 8; ++c) CHECK(vtk[to_internal[c]] == r.mesh.element(e)[c]);
+  }
+  CHECK(text.find("SCALARS original_cell long 1") != std::string::npos);
+  CHECK(text.find("SCALARS scaled_jacobian double 1") != std::string::npos);
+}
+
+TEST_CASE("VTU: header counts and the four cell-data arrays") {
+  const auto r = refined();
+  UniformRefinementZone<3> z(r.mesh.grid().extents());
+  const std::string text = io::to_vtu(r.mesh, io::cell_fields(r.mesh, z));
+  CHECK(text.find("NumberOfPoints=\"" + std::to_string(r.mesh.node_count()) + "\"") != std::string::npos);
+  CHECK(text.find("NumberOfCells=\"" + std::to_string(r.mesh.element_count()) + "\"") != std::string::npos);
+  for (const char* name : {"original_cell", "in_urz", "created_pass", "scaled_jacobian"})
+    CHECK(text.find(std::string("Name=\"") + name + "\"") != std::string::npos);
+}
+
+TEST_CASE("an unknown extension is refused and nothing is written") {
+  const auto r = refined();
+  UniformRefinementZone<3> z(r.mesh.grid().extents());
+  const auto path = std::filesystem::temp_directory_path() / "pillowref-test-out.xyz";
+  std::filesystem::remove(path);
+  CHECK_THROWS_WITH(io::write_vtk(path.string(), r.mesh, io::cell_fields(r.mesh, z)), doctest::Contains("unknown output format"));
+  CHECK_FALSE(std::filesystem::exists(path));
+}
