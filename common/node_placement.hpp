@@ -26,7 +26,10 @@
 
 #include "element_marks.hpp"
 #include "mesh.hpp"
+#include "direction_cone.hpp"
+#include "facet_normals.hpp"
 #include "pillow_surface.hpp"
+#include "surface_cones.hpp"
 #include "quality/element_quality.hpp"
 
 namespace pillow {
@@ -37,31 +40,9 @@ struct PlacementOptions {
   int search_sweeps = 2;     ///< max–min sweeps (0: structured guess only)
 };
 
-namespace detail {
-/// Unit normal of facet f of e in parametric space, pointing into e.
-template <int D>
-Point<D> inward_facet_normal(const Mesh<D>& mesh, ElementId e, int f) {
-  const auto fn = mesh.facet_nodes(e, f);
-  Point<D> n;
-  if constexpr (D == 2) {
-    const Point<D> t = mesh.param(fn[1]) - mesh.param(fn[0]);
-    n << -t[1], t[0];
-  } else {
-    // Cross product of the facet's diagonals (corners 0-3 and 1-2 in bit order).
-    const Eigen::Vector3d d1 = mesh.param(fn[3]) - mesh.param(fn[0]);
-    const Eigen::Vector3d d2 = mesh.param(fn[2]) - mesh.param(fn[1]);
-    n = d1.cross(d2);
-  }
-  Point<D> inside = Point<D>::Zero(), on = Point<D>::Zero();
-  for (NodeId v : mesh.element(e)) inside += mesh.param(v);
-  for (NodeId v : fn) on += mesh.param(v);
-  inside /= Cube<D>::corners;
-  on /= Cube<D>::corners_per_facet;
-  if (n.dot(inside - on) < 0) n = -n;
-  const double len = n.norm();
-  return len > 0 ? Point<D>(n / len) : Point<D>(Point<D>::Zero());
-}
-}  // namespace detail
+/// A structured step closer than this cosine to a face plane of F is
+/// replaced by the cone's best direction.
+inline constexpr double kStepConeMargin = 0.45;
 
 /// Step 1: the structured step of every node of F (parametric, at rho = 1).
 ///
@@ -79,31 +60,23 @@ Point<D> inward_facet_normal(const Mesh<D>& mesh, ElementId e, int f) {
 template <int D>
 std::vector<Point<D>> structured_steps(const Mesh<D>& mesh, const std::vector<ElementId>& shrink_set, const std::vector<Facet>& surface,
                                        const std::vector<NodeId>& nodes) {
-  const auto& grid = mesh.grid();
   const std::size_t nn = nodes.size();
   auto slot = [&](NodeId n) -> int {
     const auto it = std::lower_bound(nodes.begin(), nodes.end(), n);
     return it != nodes.end() && *it == n ? static_cast<int>(it - nodes.begin()) : -1;
   };
-  // Per node and label g = 2a + side: summed normals; per node: faces' normals; covered planes.
+  const SurfaceCones<D> cones = surface_cones(mesh, surface);
+  // Per node and label g = 2a + side: the summed mean normals of its faces.
   std::vector<Point<D>> group_normal(nn * 2 * D, Point<D>::Zero());
-  std::vector<std::vector<Point<D>>> face_normals(nn);
-  std::vector<std::uint8_t> covers(nn * 2 * D, 0);
   for (const Facet& f : surface) {
-    const Point<D> n = detail::inward_facet_normal(mesh, f.element, f.facet);
-    const bool boundary = !mesh.across(f.element, f.facet).has_value();
-    const BoundaryPlane plane = boundary ? boundary_plane_of_facet(mesh, f.element, f.facet) : BoundaryPlane{};
-    for (NodeId v : mesh.facet_nodes(f.element, f.facet)) {
-      const int i = slot(v);
-      group_normal[i * 2 * D + f.facet] += n;
-      face_normals[i].push_back(n);
-      if (plane.axis >= 0) covers[i * 2 * D + 2 * plane.axis + plane.side] = 1;
-    }
+    const Point<D> n = inward_facet_normal(mesh, f.element, f.facet);
+    for (NodeId v : mesh.facet_nodes(f.element, f.facet)) group_normal[slot(v) * 2 * D + f.facet] += n;
   }
   for (auto& g : group_normal)
     if (g.norm() > 0) g.normalize();
 
   std::vector<double> delta(nn * 2 * D, std::numeric_limits<double>::infinity());
+  std::vector<double> shortest_edge(nn, std::numeric_limits<double>::infinity());  // of S's edges at the node
   for (ElementId e : shrink_set) {
     const auto& v = mesh.element(e);
     Point<D> centroid = Point<D>::Zero();
@@ -112,6 +85,8 @@ std::vector<Point<D>> structured_steps(const Mesh<D>& mesh, const std::vector<El
     for (int c = 0; c < Cube<D>::corners; ++c) {
       const int i = slot(v[c]);
       if (i < 0) continue;
+      for (int a = 0; a < D; ++a)
+        shortest_edge[i] = std::min(shortest_edge[i], (mesh.param(v[Cube<D>::neighbour(c, a)]) - mesh.param(v[c])).norm());
       for (int a = 0; a < D; ++a) {
         // The a-edge at c points to the side opposite c's a-coordinate; the
         // faces of F it enters are labelled (a, that coordinate).
@@ -134,32 +109,21 @@ std::vector<Point<D>> structured_steps(const Mesh<D>& mesh, const std::vector<El
       step += dg * group_normal[i * 2 * D + g];
       shortest = std::min(shortest, dg);
     }
-    const Point<D>& p = mesh.param(nodes[i]);
-    auto constrain = [&](Point<D>& v) {
-      for (int a = 0; a < D; ++a)
-        for (int side = 0; side < 2; ++side)
-          if (grid.on_boundary(p, a, side) && !covers[i * 2 * D + 2 * a + side]) v[a] = 0;
-    };
-    constrain(step);
-    // Bend the step into the cone of valid directions if it left it.
-    auto worst = [&](const Point<D>& u, Point<D>& normal) {
+    for (int a = 0; a < D; ++a)
+      if (!(cones.free_axes[i] >> a & 1)) step[a] = 0;
+    // Keep the step inside the cone of valid directions: if it comes closer
+    // than kStepConeMargin to a face plane of F (tilted faces of earlier
+    // pillows), take the cone's best direction instead.
+    const double len = step.norm();
+    auto margin = [&](const Point<D>& u) {
       double m = std::numeric_limits<double>::infinity();
-      for (const Point<D>& n : face_normals[i])
-        if (u.dot(n) < m) m = u.dot(n), normal = n;
+      for (const Point<D>& n : cones.normals[i]) m = std::min(m, u.dot(n));
       return m;
     };
-    const double len = step.norm();
-    constexpr double cone_margin = 0.25;  // cosine to the closest face plane that is asked for
-    Point<D> n;
-    if (len > 0 && worst(step / len, n) < cone_margin) {
-      Point<D> w = step / len;
-      for (int it = 0; it < 64 && worst(w, n) < cone_margin; ++it) {
-        w += 0.25 * n;  // toward the face whose plane the step is closest to crossing
-        constrain(w);
-        if (w.norm() == 0) break;
-        w.normalize();
-      }
-      if (w.norm() > 0 && worst(w, n) > worst(step / len, n)) step = std::min(len, shortest) * w;
+    if (len == 0 || margin(step / len) < kStepConeMargin) {
+      const ConeCentre<D> c = cone_centre<D>(cones.normals[i], cones.free_axes[i]);
+      const double size = len > 0 ? std::min(len, shortest) : shortest_edge[i];
+      if (len == 0 || c.margin > margin(step / len)) step = (std::isfinite(size) ? size : 0.0) * c.direction;
     }
     out[i] = step;
   }
@@ -182,9 +146,16 @@ double min_quality_around(const Mesh<D>& mesh, NodeId n) {
   for (ElementId e : mesh.elements_of_node(n)) q = std::min(q, element_scaled_jacobian(mesh, e));
   return q;
 }
+/// Valid with a margin: every scaled corner Jacobian at least
+/// kMinScaledCorner, so that no later pass inherits a corner that rounding
+/// alone keeps positive.
+inline constexpr double kMinScaledCorner = 1e-3;
 template <int D>
 bool all_corners_positive(const Mesh<D>& mesh, ElementId e) {
-  return nonpositive_corners<D>(corner_points(mesh, e)) == 0;
+  const CornerPoints<D> x = corner_points(mesh, e);
+  for (int c = 0; c < Cube<D>::corners; ++c)
+    if (!(scaled_corner_jacobian<D>(x, c) >= kMinScaledCorner)) return false;
+  return true;
 }
 }  // namespace detail
 

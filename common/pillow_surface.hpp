@@ -11,40 +11,14 @@
 #include <stdexcept>
 #include <vector>
 
+#include "direction_cone.hpp"
+#include "domain_boundary.hpp"
 #include "element_marks.hpp"
 #include "mesh.hpp"
 #include "slice_pair.hpp"
+#include "surface_cones.hpp"
 
 namespace pillow {
-
-/// Which domain-boundary plane a facet lies on: axis and side, or axis -1.
-struct BoundaryPlane {
-  int axis = -1;
-  int side = 0;
-};
-
-/// The boundary plane holding every node of facet f of e, if any.
-template <int D>
-BoundaryPlane boundary_plane_of_facet(const Mesh<D>& mesh, ElementId e, int f) {
-  const auto fn = mesh.facet_nodes(e, f);
-  for (int b = 0; b < D; ++b)
-    for (int s = 0; s < 2; ++s) {
-      bool all = true;
-      for (NodeId n : fn) all = all && mesh.grid().on_boundary(mesh.param(n), b, s);
-      if (all) return {b, s};
-    }
-  return {};
-}
-
-/// SPEC §3 domain-boundary rule: of the faces of S on the domain boundary,
-/// pass d pillows only those normal to d, and only for a full (two-layer)
-/// pair; in a one-layer pair none, except when axis d is a single layer
-/// thick, then its high face.
-inline bool pillow_boundary_face(const SlicePair& pair, int extent, BoundaryPlane plane) {
-  if (plane.axis != pair.axis) return false;
-  if (pair.layers == 2) return true;
-  return extent == 1 && plane.side == 1;
-}
 
 /// F: the faces of S whose other side is not in S, plus the domain-boundary
 /// faces that pillow_boundary_face() selects.
@@ -67,6 +41,11 @@ std::vector<Facet> pillow_surface(const Mesh<D>& mesh, const std::vector<Element
   std::sort(out.begin(), out.end());
   return out;
 }
+
+/// Smallest cosine between a duplicate's best direction and the nearest face
+/// plane of F that counts as a valid cone; below it the node is repaired as
+/// a saddle (proofs/jacobian.md).
+inline constexpr double kMinConeMargin = 0.05;
 
 /// Nodes where F violates the manifold or the saddle condition.
 struct SurfaceDefects {
@@ -190,6 +169,13 @@ SurfaceDefects surface_defects(const Mesh<D>& mesh, const std::vector<Facet>& fa
         }
       i = j;
     }
+    // Geometric saddles: on faces tilted by earlier pillows the labels can
+    // hide an empty (or nearly empty) cone of valid directions.
+    const SurfaceCones<D> cones = surface_cones(mesh, faces);
+    for (std::size_t i = 0; i < cones.nodes.size(); ++i)
+      if (cone_centre<D>(cones.normals[i], cones.free_axes[i]).margin < kMinConeMargin) out.saddle.push_back(cones.nodes[i]);
+    std::sort(out.saddle.begin(), out.saddle.end());
+    out.saddle.erase(std::unique(out.saddle.begin(), out.saddle.end()), out.saddle.end());
   }
   return out;
 }

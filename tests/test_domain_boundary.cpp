@@ -102,6 +102,10 @@ TEST_CASE("random boundary-touching regions: every selected cell becomes 2^D ele
       const auto r = two_refine(grid, z, opt);
       const Summary s = summarize(r, z, alt);
       CAPTURE(trial);
+      const std::string region = "grid " + std::to_string(e[0]) + "x" + std::to_string(e[1]) + "x" + std::to_string(e[2]) + " box " +
+                                 std::to_string(lo[0]) + ":" + std::to_string(hi[0]) + "," + std::to_string(lo[1]) + ":" + std::to_string(hi[1]) + "," +
+                                 std::to_string(lo[2]) + ":" + std::to_string(hi[2]) + " alternative " + to_char(alt);
+      CAPTURE(region);
       CHECK(s.urz_cells_not_refined == 0);
       CHECK(s.conformal);
       CHECK(s.nonpositive_corners == 0);

@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# Configure and build into build/ (or build-sanitize/ with --sanitize).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+./scripts/install-deps.sh
+dir=build
+args=(-DCMAKE_BUILD_TYPE=Release)
+if [ "${1:-}" = "--sanitize" ]; then
+  dir=build-sanitize
+  args=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DPILLOW_SANITIZE=ON)
+fi
+cmake -S . -B "$dir" -G Ninja "${args[@]}" > /dev/null
+cmake --build "$dir" -j "$(nproc)"
+echo "$dir"
