@@ -195,10 +195,11 @@ int place_duplicates(Mesh<D>& mesh, std::vector<Duplicate<D>>& dups, const std::
     }
     if (next.empty()) break;
     // Elements around moved duplicates must be re-checked too.
-    Marks recheck;
+    bad.clear();
     for (int i : touched.members())
-      for (ElementId e : mesh.elements_of_node(dups[i].copy)) recheck.insert(e);
-    bad = recheck.sorted();
+      for (ElementId e : mesh.elements_of_node(dups[i].copy)) bad.push_back(e);
+    std::sort(bad.begin(), bad.end());
+    bad.erase(std::unique(bad.begin(), bad.end()), bad.end());
   }
 
   // 3. local max–min search along each duplicate's step.

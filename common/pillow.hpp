@@ -83,10 +83,12 @@ PillowResult pillow(Mesh<D>& mesh, const ShrinkSet& s, int pass, const Placement
     out.new_elements.push_back(mesh.add_element(corners, info));
   }
 
-  Marks affected;
+  std::vector<ElementId> affected;  // sorted, unique; local to the pillow
   for (const auto& dp : dups)
-    for (ElementId e : mesh.elements_of_node(dp.copy)) affected.insert(e);
-  out.invalid_elements = place_duplicates(mesh, dups, affected.sorted(), placement);
+    for (ElementId e : mesh.elements_of_node(dp.copy)) affected.push_back(e);
+  std::sort(affected.begin(), affected.end());
+  affected.erase(std::unique(affected.begin(), affected.end()), affected.end());
+  out.invalid_elements = place_duplicates(mesh, dups, affected, placement);
   return out;
 }
 

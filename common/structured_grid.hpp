@@ -29,6 +29,10 @@ using Point = Eigen::Matrix<double, D, 1>;
 template <int D>
 using Index = std::array<int, D>;
 
+/// Largest grid accepted (nodes), so that a mistyped extent fails at once
+/// instead of exhausting memory; refinement adds nodes on top of this.
+inline constexpr std::int64_t kMaxNodes = std::int64_t{1} << 25;
+
 template <int D>
 class StructuredGrid {
  public:
@@ -39,7 +43,7 @@ class StructuredGrid {
     for (int d = 0; d < D; ++d) {
       if (extents[d] < 1) throw std::invalid_argument("grid extent along axis " + std::to_string(d + 1) + " must be at least 1");
       n *= extents[d] + 1;
-      if (n > (std::int64_t{1} << 31) - 1) throw std::invalid_argument("grid is too large (more than 2^31 nodes)");
+      if (n > kMaxNodes) throw std::invalid_argument("grid is too large: more than " + std::to_string(kMaxNodes) + " nodes");
     }
     nodes_.resize(static_cast<std::size_t>(n));
     for (std::int64_t k = 0; k < n; ++k) nodes_[k] = node_index_to_param(k);

@@ -30,7 +30,14 @@ add_test(NAME cli.error_empty COMMAND ${PR} refine --grid 4x4 --select box:0:1,0
 set_tests_properties(cli.error_empty PROPERTIES PASS_REGULAR_EXPRESSION "selection is empty")
 add_test(NAME cli.error_bad_grid COMMAND ${PR} refine --grid 4x0x4 --select box:0:1,0:1,0:1)
 set_tests_properties(cli.error_bad_grid PROPERTIES PASS_REGULAR_EXPRESSION "every extent must be between 1")
+add_test(NAME cli.error_huge_grid COMMAND ${PR} refine --grid 100000x100000x100000 --select box:0:1,0:1,0:1)
+set_tests_properties(cli.error_huge_grid PROPERTIES PASS_REGULAR_EXPRESSION "grid is too large")
+add_test(NAME cli.error_bad_cell_file COMMAND ${PR} refine --grid 4x4 --select-file ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_cells.txt)
+set_tests_properties(cli.error_bad_cell_file PROPERTIES PASS_REGULAR_EXPRESSION "bad_cells.txt:3: cell index 7 on axis 2 is outside 0..3")
+add_test(NAME cli.error_unknown_shape COMMAND ${PR} refine --shape sphere)
+set_tests_properties(cli.error_unknown_shape PROPERTIES PASS_REGULAR_EXPRESSION "no such 3D shape")
 add_test(NAME cli.no_output_on_error COMMAND ${CMAKE_COMMAND} -E cat ${OUT}/never.vtu)
 set_tests_properties(cli.no_output_on_error PROPERTIES WILL_FAIL TRUE DEPENDS "cli.error_out_of_range;cli.error_empty")
 set_tests_properties(cli.refine_box_3d cli.refine_2d_legacy cli.refine_corner_sphere cli.refine_one_axis cli.table cli.demo
-  cli.error_out_of_range cli.error_empty cli.error_bad_grid cli.no_output_on_error PROPERTIES LABELS cli)
+  cli.error_out_of_range cli.error_empty cli.error_bad_grid cli.error_huge_grid cli.error_bad_cell_file cli.error_unknown_shape
+  cli.no_output_on_error PROPERTIES LABELS cli)

@@ -113,3 +113,37 @@ TEST_CASE("random boundary-touching regions: every selected cell becomes 2^D ele
     }
   }
 }
+
+TEST_CASE("options: whole-cell shrink sets, one pass axis, pair offset 1 and pass order all keep the claims") {
+  const StructuredGrid<3> grid({8, 7, 6});
+  UniformRefinementZone<3> z(grid.extents());
+  z.set_box({2, 1, 0}, {5, 4, 3}, true);
+  struct Case {
+    const char* name;
+    RefinementOptions opt;
+    int per_cell;
+  };
+  std::vector<Case> cases;
+  RefinementOptions whole;
+  whole.selection = ShrinkSetSelection::WholeCell;
+  cases.push_back({"whole-cell", whole, 8});
+  RefinementOptions one;
+  one.axes = {1};
+  cases.push_back({"axis 2 only (1-to-2)", one, 2});
+  RefinementOptions offset;
+  offset.pair_offset = 1;
+  cases.push_back({"pair offset 1", offset, 8});
+  RefinementOptions order;
+  order.axes = {2, 0, 1};
+  cases.push_back({"order 3,1,2", order, 8});
+  for (const auto& c : cases) {
+    const auto r = two_refine(grid, z, c.opt);
+    const Summary s = summarize(r, z, c.opt.alternative);
+    CAPTURE(c.name);
+    CHECK(s.urz_elements == c.per_cell * z.size());
+    CHECK(s.urz_cells_not_refined == 0);
+    CHECK(s.conformal);
+    CHECK(s.nonpositive_corners == 0);
+    CHECK(total_measure(r.mesh) == doctest::Approx(8.0 * 7 * 6));
+  }
+}

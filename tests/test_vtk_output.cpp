@@ -64,3 +64,14 @@ TEST_CASE("an unknown extension is refused and nothing is written") {
   CHECK_THROWS_WITH(io::write_vtk(path.string(), r.mesh, io::cell_fields(r.mesh, z)), doctest::Contains("unknown output format"));
   CHECK_FALSE(std::filesystem::exists(path));
 }
+
+TEST_CASE("determinism (claim 7): the same input gives byte-identical output") {
+  const StructuredGrid<3> grid({7, 6, 5});
+  UniformRefinementZone<3> z(grid.extents());
+  z.set_box({1, 0, 1}, {5, 3, 5}, true);
+  z.set_box({2, 1, 2}, {3, 2, 3}, false);
+  RefinementOptions opt;
+  const auto a = two_refine(grid, z, opt);
+  const auto b = two_refine(grid, z, opt);
+  CHECK(io::to_vtu(a.mesh, io::cell_fields(a.mesh, z)) == io::to_vtu(b.mesh, io::cell_fields(b.mesh, z)));
+}
