@@ -62,55 +62,48 @@ TEST_CASE("the one-layer last pair of an odd axis and an axis one cell thick") {
   CHECK(c.conformal);
 }
 
+namespace {
+/// One random box region of a random grid of dimension D, touching the
+/// domain's high boundary on two trials out of three.
+template <int D>
+void check_random_box(std::mt19937& rng, int trial, Alternative alt) {
+  std::uniform_int_distribution<int> ext(1, D == 2 ? 9 : 6);
+  Index<D> e{}, lo{}, hi{};
+  for (int d = 0; d < D; ++d) e[d] = ext(rng);
+  for (int d = 0; d < D; ++d) {
+    lo[d] = std::uniform_int_distribution<int>(0, e[d] - 1)(rng);
+    hi[d] = trial % 3 ? e[d] : std::uniform_int_distribution<int>(lo[d] + 1, e[d])(rng);
+  }
+  const StructuredGrid<D> grid(e);
+  UniformRefinementZone<D> z(e);
+  z.set_box(lo, hi, true);
+  RefinementOptions opt;
+  opt.alternative = alt;
+  const auto r = two_refine(grid, z, opt);
+  const Summary s = summarize(r, z, alt);
+  std::string region = "grid";
+  double volume = 1;
+  for (int d = 0; d < D; ++d) {
+    region += (d ? "x" : " ") + std::to_string(e[d]);
+    volume *= e[d];
+  }
+  region += " box";
+  for (int d = 0; d < D; ++d) region += (d ? "," : " ") + std::to_string(lo[d]) + ":" + std::to_string(hi[d]);
+  region += std::string(" alternative ") + to_char(alt);
+  CAPTURE(region);
+  CHECK(s.urz_cells_not_refined == 0);
+  CHECK(s.conformal);
+  CHECK(s.nonpositive_corners == 0);
+  CHECK(total_measure(r.mesh) == doctest::Approx(volume));
+}
+}  // namespace
+
 TEST_CASE("random boundary-touching regions: every selected cell becomes 2^D elements, conformal, valid, volume kept") {
   std::mt19937 rng(20261214);
   for (int trial = 0; trial < 40; ++trial) {
-    const int dim = trial % 2 ? 3 : 2;
     const auto alt = static_cast<Alternative>(trial / 2 % 4);
-    std::uniform_int_distribution<int> ext(1, dim == 2 ? 9 : 6);
-    if (dim == 2) {
-      const Index<2> e{ext(rng), ext(rng)};
-      Index<2> lo{}, hi{};
-      for (int d = 0; d < 2; ++d) {
-        lo[d] = std::uniform_int_distribution<int>(0, e[d] - 1)(rng);
-        hi[d] = trial % 3 ? e[d] : std::uniform_int_distribution<int>(lo[d] + 1, e[d])(rng);
-      }
-      const StructuredGrid<2> grid(e);
-      UniformRefinementZone<2> z(e);
-      z.set_box(lo, hi, true);
-      RefinementOptions opt;
-      opt.alternative = alt;
-      const auto r = two_refine(grid, z, opt);
-      const Summary s = summarize(r, z, alt);
-      CAPTURE(trial);
-      CHECK(s.urz_cells_not_refined == 0);
-      CHECK(s.conformal);
-      CHECK(s.nonpositive_corners == 0);
-      CHECK(total_measure(r.mesh) == doctest::Approx(double(e[0]) * e[1]));
-    } else {
-      const Index<3> e{ext(rng), ext(rng), ext(rng)};
-      Index<3> lo{}, hi{};
-      for (int d = 0; d < 3; ++d) {
-        lo[d] = std::uniform_int_distribution<int>(0, e[d] - 1)(rng);
-        hi[d] = trial % 3 ? e[d] : std::uniform_int_distribution<int>(lo[d] + 1, e[d])(rng);
-      }
-      const StructuredGrid<3> grid(e);
-      UniformRefinementZone<3> z(e);
-      z.set_box(lo, hi, true);
-      RefinementOptions opt;
-      opt.alternative = alt;
-      const auto r = two_refine(grid, z, opt);
-      const Summary s = summarize(r, z, alt);
-      CAPTURE(trial);
-      const std::string region = "grid " + std::to_string(e[0]) + "x" + std::to_string(e[1]) + "x" + std::to_string(e[2]) + " box " +
-                                 std::to_string(lo[0]) + ":" + std::to_string(hi[0]) + "," + std::to_string(lo[1]) + ":" + std::to_string(hi[1]) + "," +
-                                 std::to_string(lo[2]) + ":" + std::to_string(hi[2]) + " alternative " + to_char(alt);
-      CAPTURE(region);
-      CHECK(s.urz_cells_not_refined == 0);
-      CHECK(s.conformal);
-      CHECK(s.nonpositive_corners == 0);
-      CHECK(total_measure(r.mesh) == doctest::Approx(double(e[0]) * e[1] * e[2]));
-    }
+    if (trial % 2) check_random_box<3>(rng, trial, alt);
+    else check_random_box<2>(rng, trial, alt);
   }
 }
 

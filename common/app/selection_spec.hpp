@@ -9,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "../structured_grid.hpp"
@@ -25,29 +26,22 @@ inline std::vector<std::string> split(const std::string& s, char sep) {
   return out;
 }
 
-inline long parse_integer(const std::string& s, const std::string& what) {
+/// Parse all of s as a number of type T (long or double), or throw naming `what`.
+template <class T>
+T parse_number(const std::string& s, const std::string& what) {
   std::size_t used = 0;
-  long v = 0;
+  T v{};
   try {
-    v = std::stol(s, &used);
+    if constexpr (std::is_integral_v<T>) v = std::stol(s, &used);
+    else v = std::stod(s, &used);
   } catch (const std::exception&) {
     used = 0;
   }
-  if (used == 0 || used != s.size()) throw std::invalid_argument(what + ": '" + s + "' is not an integer");
+  if (used == 0 || used != s.size()) throw std::invalid_argument(what + ": '" + s + "' is not " + (std::is_integral_v<T> ? "an integer" : "a number"));
   return v;
 }
-
-inline double parse_real(const std::string& s, const std::string& what) {
-  std::size_t used = 0;
-  double v = 0;
-  try {
-    v = std::stod(s, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != s.size()) throw std::invalid_argument(what + ": '" + s + "' is not a number");
-  return v;
-}
+inline long parse_integer(const std::string& s, const std::string& what) { return parse_number<long>(s, what); }
+inline double parse_real(const std::string& s, const std::string& what) { return parse_number<double>(s, what); }
 
 /// Parse "12x12x12" into extents; the number of factors is the dimension.
 inline std::vector<int> parse_grid_extents(const std::string& s) {
