@@ -36,8 +36,12 @@ add_test(NAME cli.error_bad_cell_file COMMAND ${PR} refine --grid 4x4 --select-f
 set_tests_properties(cli.error_bad_cell_file PROPERTIES PASS_REGULAR_EXPRESSION "bad_cells.txt:3: cell index 7 on axis 2 is outside 0..3")
 add_test(NAME cli.error_unknown_shape COMMAND ${PR} refine --shape sphere)
 set_tests_properties(cli.error_unknown_shape PROPERTIES PASS_REGULAR_EXPRESSION "no such 3D shape")
+add_test(NAME cli.refine_warped_grid COMMAND ${PR} refine --grid 6x5 --nodes ${CMAKE_CURRENT_SOURCE_DIR}/data/warped_nodes_6x5.txt --select box:0:3,1:4 -o ${OUT}/warped.vtu)
+set_tests_properties(cli.refine_warped_grid PROPERTIES PASS_REGULAR_EXPRESSION "conformal +true")
+add_test(NAME cli.error_inverted_grid COMMAND ${PR} refine --grid 2x2 --nodes ${CMAKE_CURRENT_SOURCE_DIR}/data/inverted_nodes_2x2.txt --select box:0:1,0:1)
+set_tests_properties(cli.error_inverted_grid PROPERTIES PASS_REGULAR_EXPRESSION "inverted_nodes_2x2.txt: cell \\(1,1\\) is inverted")
 add_test(NAME cli.no_output_on_error COMMAND ${CMAKE_COMMAND} -E cat ${OUT}/never.vtu)
 set_tests_properties(cli.no_output_on_error PROPERTIES WILL_FAIL TRUE DEPENDS "cli.error_out_of_range;cli.error_empty")
 set_tests_properties(cli.refine_box_3d cli.refine_2d_legacy cli.refine_corner_sphere cli.refine_one_axis cli.table cli.demo
   cli.error_out_of_range cli.error_empty cli.error_bad_grid cli.error_huge_grid cli.error_bad_cell_file cli.error_unknown_shape
-  cli.no_output_on_error PROPERTIES LABELS cli)
+  cli.refine_warped_grid cli.error_inverted_grid cli.no_output_on_error PROPERTIES LABELS cli)

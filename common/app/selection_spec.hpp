@@ -95,19 +95,26 @@ void apply_selection(const std::string& spec, bool on, const StructuredGrid<D>& 
   }
 }
 
-/// Select the cells listed in a file, one "i j [k]" a line ('#' starts a comment).
-template <int D>
-void apply_cell_file(const std::string& path, const StructuredGrid<D>& grid, UniformRefinementZone<D>& zone) {
+/// Call fn(tokens, "FILE:LINE") for every non-empty line of a text file
+/// ('#' starts a comment). `what` names the file's kind in the open error.
+template <class Fn>
+void for_each_data_line(const std::string& path, const std::string& what, Fn fn) {
   std::ifstream in(path);
-  if (!in) throw std::invalid_argument(path + ": cannot open cell file");
+  if (!in) throw std::invalid_argument(path + ": cannot open " + what);
   std::string line;
   for (int lineno = 1; std::getline(in, line); ++lineno) {
     if (const auto h = line.find('#'); h != std::string::npos) line.resize(h);
     std::istringstream ls(line);
     std::vector<std::string> tok;
     for (std::string t; ls >> t;) tok.push_back(t);
-    if (tok.empty()) continue;
-    const std::string where = path + ":" + std::to_string(lineno);
+    if (!tok.empty()) fn(tok, path + ":" + std::to_string(lineno));
+  }
+}
+
+/// Select the cells listed in a file, one "i j [k]" a line ('#' starts a comment).
+template <int D>
+void apply_cell_file(const std::string& path, const StructuredGrid<D>& grid, UniformRefinementZone<D>& zone) {
+  for_each_data_line(path, "cell file", [&](const std::vector<std::string>& tok, const std::string& where) {
     if (static_cast<int>(tok.size()) != D) throw std::invalid_argument(where + ": expected " + std::to_string(D) + " cell indices, got " + std::to_string(tok.size()));
     Index<D> c{};
     for (int d = 0; d < D; ++d) {
@@ -116,23 +123,14 @@ void apply_cell_file(const std::string& path, const StructuredGrid<D>& grid, Uni
       c[d] = static_cast<int>(v);
     }
     zone.set(c, true);
-  }
+  });
 }
 
 /// Read node coordinates, one "x y [z]" a line, lexicographic with axis 1 fastest.
 template <int D>
 std::vector<Point<D>> read_node_file(const std::string& path, std::int64_t expected) {
-  std::ifstream in(path);
-  if (!in) throw std::invalid_argument(path + ": cannot open node file");
   std::vector<Point<D>> out;
-  std::string line;
-  for (int lineno = 1; std::getline(in, line); ++lineno) {
-    if (const auto h = line.find('#'); h != std::string::npos) line.resize(h);
-    std::istringstream ls(line);
-    std::vector<std::string> tok;
-    for (std::string t; ls >> t;) tok.push_back(t);
-    if (tok.empty()) continue;
-    const std::string where = path + ":" + std::to_string(lineno);
+  for_each_data_line(path, "node file", [&](const std::vector<std::string>& tok, const std::string& where) {
     if (static_cast<int>(tok.size()) != D) throw std::invalid_argument(where + ": expected " + std::to_string(D) + " coordinates, got " + std::to_string(tok.size()));
     Point<D> p;
     for (int d = 0; d < D; ++d) {
@@ -140,7 +138,7 @@ std::vector<Point<D>> read_node_file(const std::string& path, std::int64_t expec
       if (!std::isfinite(p[d])) throw std::invalid_argument(where + ": coordinate is not finite");
     }
     out.push_back(p);
-  }
+  });
   if (static_cast<std::int64_t>(out.size()) != expected)
     throw std::invalid_argument(path + ": the grid has " + std::to_string(expected) + " nodes but the file gives " + std::to_string(out.size()));
   return out;
