@@ -4,33 +4,35 @@
 /// thesis left geometry to Cubit). Argument and limits: proofs/jacobian.md.
 ///
 /// Work is in parametric (index) space, where original cell c is [c, c+1]^D:
-///  1. Structured guess. A node n of F has, per axis a, at most one inward
-///     sign s_a among the faces of F around it (F is saddle-free). Its
-///     duplicate is n + rho * sum_a s_a * delta_a(n) * e_a, where delta_a(n) is
-///     the shortest a-extent of the shrink-set edges leaving n inward along a,
-///     and rho = 1/2, which halves every Ω_URZ element exactly. Components
-///     normal to a domain-boundary plane that F does not cover are zero, so
-///     such duplicates slide within the boundary.
-///  2. Validity. Every element around a duplicate is checked at all 2^D
-///     corners in physical space; where one is not positive, rho of its
-///     duplicates is halved, until all are (a small enough step inside the
-///     cone of valid directions is valid, SPEC §1 "Saddle condition").
+///  1. Structured step (structured_steps). The faces of F at node n are
+///     grouped by label (axis a, inward side); each group g adds
+///     delta_g * u_g (u_g its mean inward unit normal, delta_g the shortest
+///     extent along u_g of the shrink-set elements lying inward of n along a).
+///     The duplicate goes to n + rho * step, rho = 1/2: on an undistorted grid
+///     this halves every Ω_URZ element exactly. A step closer than
+///     kStepConeMargin to a face plane of F is replaced by the best direction
+///     of the cone of valid directions (direction_cone.hpp); components
+///     normal to a domain plane that F does not cover at n are zero.
+///  2. Validity (place_duplicates). Every element around a duplicate is
+///     checked at all 2^D corners in physical space; where a scaled corner
+///     Jacobian is below kMinScaledCorner, rho of its duplicates is halved
+///     (a small enough step inside the cone is valid, proofs/jacobian.md).
 ///  3. Local max–min search. Node by node, rho is rescaled when that raises
 ///     the minimum scaled Jacobian of the elements around the duplicate and
-///     keeps every corner positive.
+///     keeps them all valid.
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
 
-#include "element_marks.hpp"
-#include "mesh.hpp"
 #include "direction_cone.hpp"
+#include "element_marks.hpp"
 #include "facet_normals.hpp"
+#include "mesh.hpp"
 #include "pillow_surface.hpp"
-#include "surface_cones.hpp"
 #include "quality/element_quality.hpp"
+#include "surface_cones.hpp"
 
 namespace pillow {
 
@@ -51,21 +53,17 @@ inline constexpr double kStepConeMargin = 0.45;
 /// unit normal and delta_g the shortest extent along u_g, seen from n, of the
 /// elements of S lying inward of n along a (twice the centroid's offset: the
 /// edge length for a box). On an undistorted grid this is the structured
-/// sum_a s_a delta_a e_a. If the sum leaves the cone {v : v . N_f > 0 for every
-/// face f of F at n} (tilted faces made by earlier pillows), it is bent back
-/// into it. Components normal to a domain plane that no face of F at n lies
+/// sum_a s_a delta_a e_a. If the sum comes within kStepConeMargin of leaving
+/// the cone {v : v . N_f > 0 for every face f of F at n} (tilted faces made
+/// by earlier pillows), the cone's best direction replaces it. Components normal to a domain plane that no face of F at n lies
 /// on are zero: such duplicates slide within the boundary.
-/// @param nodes  the nodes of F, increasing.
-/// @return one step per node, same order.
+/// @param cones  surface_cones(mesh, surface): F's nodes, their corner normals and free axes.
+/// @return one step per node of cones.nodes, same order.
 template <int D>
 std::vector<Point<D>> structured_steps(const Mesh<D>& mesh, const std::vector<ElementId>& shrink_set, const std::vector<Facet>& surface,
-                                       const std::vector<NodeId>& nodes) {
-  const std::size_t nn = nodes.size();
-  auto slot = [&](NodeId n) -> int {
-    const auto it = std::lower_bound(nodes.begin(), nodes.end(), n);
-    return it != nodes.end() && *it == n ? static_cast<int>(it - nodes.begin()) : -1;
-  };
-  const SurfaceCones<D> cones = surface_cones(mesh, surface);
+                                       const SurfaceCones<D>& cones) {
+  const std::size_t nn = cones.nodes.size();
+  auto slot = [&](NodeId n) { return cones.slot(n); };
   // Per node and label g = 2a + side: the summed mean normals of its faces.
   std::vector<Point<D>> group_normal(nn * 2 * D, Point<D>::Zero());
   for (const Facet& f : surface) {
@@ -163,8 +161,8 @@ bool all_corners_positive(const Mesh<D>& mesh, ElementId e) {
 /// @param dups      the duplicates, with `step` and `rho` set (step 1 above).
 /// @param affected  every element holding a duplicate node.
 /// @post each duplicate sits at original + rho * step (parametric); returns
-///       the number of affected elements left with a non-positive corner
-///       (0 unless no valid step exists, which saddle-free F excludes).
+///       the number of affected elements left with a scaled corner Jacobian
+///       below kMinScaledCorner (0 unless the halvings run out).
 template <int D>
 int place_duplicates(Mesh<D>& mesh, std::vector<Duplicate<D>>& dups, const std::vector<ElementId>& affected,
                      const PlacementOptions& opt) {
@@ -177,7 +175,7 @@ int place_duplicates(Mesh<D>& mesh, std::vector<Duplicate<D>>& dups, const std::
 
   for (auto& dp : dups) put(dp);
 
-  // 2. validity: halve the steps around any element with a non-positive corner.
+  // 2. validity: halve the steps around any element below the corner margin.
   std::vector<ElementId> bad = affected;
   for (int round = 0; round < opt.max_halvings && !bad.empty(); ++round) {
     std::vector<ElementId> next;

@@ -7,15 +7,12 @@
 /// the shrink-set element it was carved from.
 
 #include <algorithm>
-#include <cmath>
-#include <limits>
 #include <vector>
 
-#include "element_marks.hpp"
 #include "mesh.hpp"
 #include "node_placement.hpp"
-#include "pillow_surface.hpp"
 #include "shrink_set.hpp"
+#include "surface_cones.hpp"
 
 namespace pillow {
 
@@ -35,14 +32,12 @@ template <int D>
 PillowResult pillow(Mesh<D>& mesh, const ShrinkSet& s, int pass, const PlacementOptions& placement) {
   PillowResult out;
 
-  // Nodes of F, and the structured step of each duplicate (node_placement.hpp).
-  std::vector<NodeId> nodes;
-  for (const Facet& f : s.surface)
-    for (NodeId n : mesh.facet_nodes(f.element, f.facet)) nodes.push_back(n);
-  std::sort(nodes.begin(), nodes.end());
-  nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
-  auto slot = [&](NodeId n) { return static_cast<int>(std::lower_bound(nodes.begin(), nodes.end(), n) - nodes.begin()); };
-  const std::vector<Point<D>> steps = structured_steps(mesh, s.elements, s.surface, nodes);
+  // Nodes of F with their cones (surface_cones.hpp), and the structured step
+  // of each duplicate (node_placement.hpp).
+  const SurfaceCones<D> cones = surface_cones(mesh, s.surface);
+  const std::vector<NodeId>& nodes = cones.nodes;
+  auto slot = [&](NodeId n) { return cones.slot(n); };
+  const std::vector<Point<D>> steps = structured_steps(mesh, s.elements, s.surface, cones);
   std::vector<Duplicate<D>> dups(nodes.size());
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     dups[i].original = nodes[i];
@@ -60,10 +55,8 @@ PillowResult pillow(Mesh<D>& mesh, const ShrinkSet& s, int pass, const Placement
 
   for (ElementId e : s.elements) {
     const auto v = mesh.element(e);
-    for (NodeId n : v) {
-      const auto it = std::lower_bound(nodes.begin(), nodes.end(), n);
-      if (it != nodes.end() && *it == n) mesh.replace_node(e, n, dups[it - nodes.begin()].copy);
-    }
+    for (NodeId n : v)
+      if (const int i = slot(n); i >= 0) mesh.replace_node(e, n, dups[i].copy);
     if (mesh.info(e).shrink_pass < 0) mesh.info(e).shrink_pass = static_cast<std::int8_t>(pass);
   }
 
