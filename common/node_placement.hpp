@@ -22,6 +22,7 @@
 ///     keeps them all valid.
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -138,11 +139,10 @@ struct Duplicate {
 };
 
 namespace detail {
-template <int D>
-double min_quality_around(const Mesh<D>& mesh, NodeId n) {
-  double q = std::numeric_limits<double>::infinity();
-  for (ElementId e : mesh.elements_of_node(n)) q = std::min(q, element_scaled_jacobian(mesh, e));
-  return q;
+/// min(a, b) where a value that is not a number counts as -inf, so that
+/// such a corner never counts as valid.
+inline double nan_low_min(double a, double b) {
+  return std::isnan(b) ? -std::numeric_limits<double>::infinity() : std::min(a, b);
 }
 /// Valid with a margin: every scaled corner Jacobian at least
 /// kMinScaledCorner, so that no later pass inherits a corner that rounding
@@ -200,21 +200,43 @@ int place_duplicates(Mesh<D>& mesh, std::vector<Duplicate<D>>& dups, const std::
     bad.erase(std::unique(bad.begin(), bad.end()), bad.end());
   }
 
-  // 3. local max–min search along each duplicate's step.
+  // 3. local max–min search along each duplicate's step: a trial is valid
+  //    when every corner around the duplicate keeps kMinScaledCorner. Only
+  //    the corners at the duplicate and at its edge neighbours move with it;
+  //    the others are a fixed floor, computed once per duplicate.
   static constexpr double factors[] = {0.5, 0.75, 1.25, 1.5};
+  std::vector<std::pair<ElementId, int>> moving;  // (element, local corner of the duplicate)
   for (int sweep = 0; sweep < opt.search_sweeps; ++sweep)
     for (auto& dp : dups) {
-      double best = detail::min_quality_around(mesh, dp.copy);
+      moving.clear();
+      double floor = std::numeric_limits<double>::infinity();
+      for (ElementId e : mesh.elements_of_node(dp.copy)) {
+        const auto& v = mesh.element(e);
+        const int k = static_cast<int>(std::find(v.begin(), v.end(), dp.copy) - v.begin());
+        moving.emplace_back(e, k);
+        const CornerPoints<D> x = corner_points(mesh, e);
+        for (int c = 0; c < Cube<D>::corners; ++c)
+          if (std::popcount(static_cast<unsigned>(c ^ k)) > 1)
+            floor = detail::nan_low_min(floor, scaled_corner_jacobian<D>(x, c));
+      }
+      auto quality = [&]() {
+        double q = floor;
+        for (const auto& [e, k] : moving) {
+          const CornerPoints<D> x = corner_points(mesh, e);
+          q = detail::nan_low_min(q, scaled_corner_jacobian<D>(x, k));
+          for (int d = 0; d < D; ++d) q = detail::nan_low_min(q, scaled_corner_jacobian<D>(x, Cube<D>::neighbour(k, d)));
+        }
+        return q;
+      };
+      double best = quality();
       const double rho0 = dp.rho;
       double best_rho = rho0;
       for (double f : factors) {
         const double r = std::min(rho0 * f, opt.rho * 1.5);
         dp.rho = r;
         put(dp);
-        bool valid = true;
-        for (ElementId e : mesh.elements_of_node(dp.copy)) valid = valid && detail::all_corners_positive(mesh, e);
-        const double q = detail::min_quality_around(mesh, dp.copy);
-        if (valid && q > best + 1e-12) {
+        const double q = quality();
+        if (q >= detail::kMinScaledCorner && q > best + 1e-12) {
           best = q;
           best_rho = r;
         }

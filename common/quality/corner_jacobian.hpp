@@ -8,6 +8,7 @@
 
 #include <Eigen/Dense>
 #include <array>
+#include <cmath>
 #include <limits>
 
 #include "../cube.hpp"
@@ -40,13 +41,11 @@ double corner_determinant(const CornerPoints<D>& x, int c) {
 /// edge at the corner has zero length.
 template <int D>
 double scaled_corner_jacobian(const CornerPoints<D>& x, int c) {
-  Eigen::Matrix<double, D, D> j = corner_jacobian<D>(x, c);
-  for (int d = 0; d < D; ++d) {
-    const double n = j.col(d).norm();
-    if (n == 0) return 0;
-    j.col(d) /= n;
-  }
-  return j.determinant();
+  const Eigen::Matrix<double, D, D> j = corner_jacobian<D>(x, c);
+  double lengths = 1;  // product of the edge lengths
+  for (int d = 0; d < D; ++d) lengths *= j.col(d).norm();
+  if (lengths == 0) return 0;
+  return j.determinant() / lengths;
 }
 
 /// The thesis's scaled Jacobian of an element (Fig. 1-1): minimum over corners.
