@@ -22,7 +22,6 @@
 ///     keeps them all valid.
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -58,11 +57,14 @@ inline constexpr double kStepConeMargin = 0.45;
 /// the cone {v : v . N_f > 0 for every face f of F at n} (tilted faces made
 /// by earlier pillows), the cone's best direction replaces it. Components normal to a domain plane that no face of F at n lies
 /// on are zero: such duplicates slide within the boundary.
-/// @param cones  surface_cones(mesh, surface): F's nodes, their corner normals and free axes.
+/// Where it can, the step keeps the duplicate on the grid planes shared by
+/// the cells of its shrink-set elements (`cell_fixed`, cell_fixed_axes()).
+/// @param cones       surface_cones(mesh, surface): F's nodes, their corner normals and free axes.
+/// @param cell_fixed  per node of cones.nodes: axes the step should not move along.
 /// @return one step per node of cones.nodes, same order.
 template <int D>
 std::vector<Point<D>> structured_steps(const Mesh<D>& mesh, const std::vector<ElementId>& shrink_set, const std::vector<Facet>& surface,
-                                       const SurfaceCones<D>& cones) {
+                                       const SurfaceCones<D>& cones, const std::vector<unsigned>& cell_fixed) {
   const std::size_t nn = cones.nodes.size();
   auto slot = [&](NodeId n) { return cones.slot(n); };
   // Per node and label g = 2a + side: the summed mean normals of its faces.
@@ -100,31 +102,67 @@ std::vector<Point<D>> structured_steps(const Mesh<D>& mesh, const std::vector<El
 
   std::vector<Point<D>> out(nn, Point<D>::Zero());
   for (std::size_t i = 0; i < nn; ++i) {
-    Point<D> step = Point<D>::Zero();
+    Point<D> sum = Point<D>::Zero();
     double shortest = std::numeric_limits<double>::infinity();
     for (int g = 0; g < 2 * D; ++g) {
       const double dg = delta[i * 2 * D + g];
       if (!std::isfinite(dg)) continue;
-      step += dg * group_normal[i * 2 * D + g];
+      sum += dg * group_normal[i * 2 * D + g];
       shortest = std::min(shortest, dg);
     }
-    for (int a = 0; a < D; ++a)
-      if (!(cones.free_axes[i] >> a & 1)) step[a] = 0;
-    // Keep the step inside the cone of valid directions: if it comes closer
-    // than kStepConeMargin to a face plane of F (tilted faces of earlier
-    // pillows), take the cone's best direction instead.
-    const double len = step.norm();
     auto margin = [&](const Point<D>& u) {
       double m = std::numeric_limits<double>::infinity();
       for (const Point<D>& n : cones.normals[i]) m = std::min(m, u.dot(n));
       return m;
     };
-    if (len == 0 || margin(step / len) < kStepConeMargin) {
-      const ConeCentre<D> c = cone_centre<D>(cones.normals[i], cones.free_axes[i]);
-      const double size = len > 0 ? std::min(len, shortest) : shortest_edge[i];
-      if (len == 0 || c.margin > margin(step / len)) step = (std::isfinite(size) ? size : 0.0) * c.direction;
+    // The step with the components along the axes outside `free` zeroed,
+    // kept inside the cone of valid directions: if it comes closer than
+    // kStepConeMargin to a face plane of F (tilted faces of earlier pillows),
+    // the cone's best direction replaces it. Returns the step and its margin.
+    auto within = [&](unsigned free) {
+      Point<D> step = sum;
+      for (int a = 0; a < D; ++a)
+        if (!(free >> a & 1)) step[a] = 0;
+      const double len = step.norm();
+      if (len == 0 || margin(step / len) < kStepConeMargin) {
+        const ConeCentre<D> c = cone_centre<D>(cones.normals[i], free);
+        const double size = len > 0 ? std::min(len, shortest) : shortest_edge[i];
+        if (len == 0 || c.margin > margin(step / len)) step = (std::isfinite(size) ? size : 0.0) * c.direction;
+      }
+      const double l = step.norm();
+      return std::make_pair(step, l > 0 ? margin(step / l) : -1.0);
+    };
+    // Prefer a step that keeps the duplicate on the grid planes its
+    // shrink-set elements' cells share (claim C6); give that up only where it
+    // leaves no valid direction (proofs/geometry.md).
+    const unsigned free = cones.free_axes[i];
+    const auto kept = within(free & ~cell_fixed[i]);
+    out[i] = kept.second >= kMinConeMargin ? kept.first : within(free).first;
+  }
+  return out;
+}
+
+/// Per node of F: bit a set when the elements of S at the node descend from
+/// original cells on both sides of the grid plane normal to a through it; a
+/// duplicate moving along a would leave one of those cells.
+/// @param shrink_set  S, increasing element ids.
+template <int D>
+std::vector<unsigned> cell_fixed_axes(const Mesh<D>& mesh, const std::vector<ElementId>& shrink_set, const SurfaceCones<D>& cones) {
+  std::vector<unsigned> out(cones.nodes.size(), 0);
+  for (std::size_t i = 0; i < cones.nodes.size(); ++i) {
+    Index<D> lo, hi;
+    lo.fill(std::numeric_limits<int>::min());
+    hi.fill(std::numeric_limits<int>::max());
+    for (ElementId e : mesh.elements_of_node(cones.nodes[i])) {
+      if (!std::binary_search(shrink_set.begin(), shrink_set.end(), e)) continue;
+      const Index<D> c = mesh.grid().cell_index(mesh.info(e).cell);
+      for (int a = 0; a < D; ++a) {
+        lo[a] = std::max(lo[a], c[a]);
+        hi[a] = std::min(hi[a], c[a] + 1);
+      }
     }
-    out[i] = step;
+    for (int a = 0; a < D; ++a)
+      if (lo[a] >= hi[a]) out[i] |= 1u << a;
   }
   return out;
 }
@@ -148,11 +186,31 @@ inline double nan_low_min(double a, double b) {
 /// kMinScaledCorner, so that no later pass inherits a corner that rounding
 /// alone keeps positive.
 inline constexpr double kMinScaledCorner = 1e-3;
+
+/// An element's corners as placement judges them: in physical space and, on
+/// a grid that is not the uniform one, in parametric space too (the smaller
+/// of the two scaled corner Jacobians counts). Keeping the parametric
+/// element valid keeps the parametric cones of later pillows and claim C6
+/// meaningful (proofs/jacobian.md).
+template <int D>
+struct PlacementCorners {
+  CornerPoints<D> x, u;
+  bool parametric_too = false;
+  PlacementCorners(const Mesh<D>& mesh, ElementId e) : x(corner_points(mesh, e)), parametric_too(!mesh.grid().uniform()) {
+    if (parametric_too)
+      for (int c = 0; c < Cube<D>::corners; ++c) u[c] = mesh.param(mesh.element(e)[c]);
+  }
+  double quality(int c) const {
+    const double q = scaled_corner_jacobian<D>(x, c);
+    return parametric_too ? nan_low_min(q, scaled_corner_jacobian<D>(u, c)) : q;
+  }
+};
+
 template <int D>
 bool all_corners_positive(const Mesh<D>& mesh, ElementId e) {
-  const CornerPoints<D> x = corner_points(mesh, e);
+  const PlacementCorners<D> x(mesh, e);
   for (int c = 0; c < Cube<D>::corners; ++c)
-    if (!(scaled_corner_jacobian<D>(x, c) >= kMinScaledCorner)) return false;
+    if (!(x.quality(c) >= kMinScaledCorner)) return false;
   return true;
 }
 }  // namespace detail
@@ -214,28 +272,35 @@ int place_duplicates(Mesh<D>& mesh, std::vector<Duplicate<D>>& dups, const std::
         const auto& v = mesh.element(e);
         const int k = static_cast<int>(std::find(v.begin(), v.end(), dp.copy) - v.begin());
         moving.emplace_back(e, k);
-        const CornerPoints<D> x = corner_points(mesh, e);
+        const detail::PlacementCorners<D> x(mesh, e);
         for (int c = 0; c < Cube<D>::corners; ++c)
-          if (std::popcount(static_cast<unsigned>(c ^ k)) > 1)
-            floor = detail::nan_low_min(floor, scaled_corner_jacobian<D>(x, c));
+          if (const unsigned diff = static_cast<unsigned>(c ^ k); (diff & (diff - 1)) != 0)  // neither k nor an edge neighbour of k
+            floor = detail::nan_low_min(floor, x.quality(c));
       }
-      auto quality = [&]() {
+      // Minimum over the moving corners and the floor. With `reject_below`
+      // and `reject_at_or_below` it returns -inf as soon as the minimum is
+      // known to fail either, since such a trial cannot be accepted.
+      const double inf = std::numeric_limits<double>::infinity();
+      auto quality = [&](double reject_below, double reject_at_or_below) {
         double q = floor;
         for (const auto& [e, k] : moving) {
-          const CornerPoints<D> x = corner_points(mesh, e);
-          q = detail::nan_low_min(q, scaled_corner_jacobian<D>(x, k));
-          for (int d = 0; d < D; ++d) q = detail::nan_low_min(q, scaled_corner_jacobian<D>(x, Cube<D>::neighbour(k, d)));
+          const detail::PlacementCorners<D> x(mesh, e);
+          q = detail::nan_low_min(q, x.quality(k));
+          for (int d = 0; d < D; ++d) q = detail::nan_low_min(q, x.quality(Cube<D>::neighbour(k, d)));
+          if (q < reject_below || q <= reject_at_or_below) return -inf;
         }
         return q;
       };
-      double best = quality();
+      double best = quality(-inf, -inf);
+      // When the floor binds, no position of this duplicate can raise the minimum.
+      if (!(floor > best + 1e-12)) continue;
       const double rho0 = dp.rho;
       double best_rho = rho0;
       for (double f : factors) {
         const double r = std::min(rho0 * f, opt.rho * 1.5);
         dp.rho = r;
         put(dp);
-        const double q = quality();
+        const double q = quality(detail::kMinScaledCorner, best + 1e-12);
         if (q >= detail::kMinScaledCorner && q > best + 1e-12) {
           best = q;
           best_rho = r;

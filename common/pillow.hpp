@@ -37,7 +37,7 @@ PillowResult pillow(Mesh<D>& mesh, const ShrinkSet& s, int pass, const Placement
   const SurfaceCones<D> cones = surface_cones(mesh, s.surface);
   const std::vector<NodeId>& nodes = cones.nodes;
   auto slot = [&](NodeId n) { return cones.slot(n); };
-  const std::vector<Point<D>> steps = structured_steps(mesh, s.elements, s.surface, cones);
+  const std::vector<Point<D>> steps = structured_steps(mesh, s.elements, s.surface, cones, cell_fixed_axes(mesh, s.elements, cones));
   std::vector<Duplicate<D>> dups(nodes.size());
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     dups[i].original = nodes[i];

@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "alternative.hpp"
@@ -59,8 +60,9 @@ struct ShrinkSet {
 ///                         (Ω_URZ cells, and for rule C cells with shrink-set history).
 /// @param pass             0-based pass index; rule C counts history of earlier passes only.
 /// @param marks            scratch membership, empty on entry, returned holding S.
-/// @post every element of S lies in the pair's layers; F is a manifold (and
-///       saddle-free if opt.saddle_repair).
+/// @post every element of S lies in the pair's layers; F is a manifold and,
+///       if opt.saddle_repair, saddle-free unless residual_saddles counts the
+///       saddles no growth of S within the pair could remove.
 template <int D>
 ShrinkSet select_shrink_set(const Mesh<D>& mesh, const UniformRefinementZone<D>& urz, const SlicePair& pair,
                             const std::vector<std::int64_t>& candidate_cells, int pass, RefinementRule rule,
@@ -155,7 +157,17 @@ ShrinkSet select_shrink_set(const Mesh<D>& mesh, const UniformRefinementZone<D>&
     const std::size_t before = marks.size();
     grow(defects.manifold, Repair::Kind::Manifold);
     grow(defects.saddle, Repair::Kind::Saddle);
-    if (marks.size() == before) throw std::logic_error("shrink-set repair made no progress");
+    if (marks.size() == before) {
+      // Every element of the pair at the defective nodes is in S already. A
+      // non-manifold F cannot be left (proofs/conformality.md shows S = the
+      // whole pair is defect-free, so this means a broken invariant); a
+      // saddle is left and counted, and placement does what it can.
+      if (!defects.manifold.empty())
+        throw std::logic_error("shrink set of pass X" + std::to_string(pass + 1) + ", layer " + std::to_string(pair.first_layer) +
+                               ": the manifold repair cannot grow S any further (node " + std::to_string(defects.manifold.front()) + ")");
+      out.residual_saddles = static_cast<int>(defects.saddle.size());
+      break;
+    }
   }
   if (!opt.saddle_repair) {
     const SurfaceDefects s = surface_defects(mesh, out.surface, true);

@@ -39,6 +39,7 @@ struct Summary {
   std::int64_t nonpositive_corners = 0;
   bool conformal = false;
   std::string conformal_first_violation;
+  std::vector<check::Report> claims;  ///< every claim of the register, when checked (check/claims.hpp)
 };
 
 /// Summarise a refinement.
@@ -118,6 +119,15 @@ inline nlohmann::ordered_json to_json(const Summary& s) {
   j["nonpositive_corners"] = s.nonpositive_corners;
   j["conformal"] = s.conformal;
   if (!s.conformal) j["conformal_first_violation"] = s.conformal_first_violation;
+  if (!s.claims.empty()) {
+    nlohmann::ordered_json c = nlohmann::ordered_json::array();
+    for (const auto& r : s.claims) {
+      nlohmann::ordered_json k{{"claim", r.claim}, {"holds", r.ok}, {"violations", r.violations}};
+      if (!r.ok) k["first_violation"] = r.first;
+      c.push_back(k);
+    }
+    j["claims"] = c;
+  }
   return j;
 }
 
@@ -154,6 +164,8 @@ inline std::string to_table(const Summary& s) {
     }
   row("scaled_jacobian_hist", hist);
   row("conformal", s.conformal ? "true" : "false (" + s.conformal_first_violation + ")");
+  for (const auto& r : s.claims)
+    row(r.claim, r.ok ? "holds" : "FAILS, " + std::to_string(r.violations) + " violation(s); first: " + r.first);
   return o.str();
 }
 

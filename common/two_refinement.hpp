@@ -47,9 +47,15 @@ struct PassRecord {
   int new_elements = 0;
 };
 
-/// Observer called after each pillow (used by the 2D step-by-step pictures).
+/// Callbacks into the sweep, for the 2D step-by-step pictures and for the
+/// pairing-rule check (check/pairing_rule.hpp). Either may be empty.
 template <int D>
-using PairObserver = std::function<void(const Mesh<D>&, const ShrinkSet&, const PairRecord&)>;
+struct RefinementObserver {
+  /// After S and F are selected, before the pillow: the mesh S was selected in.
+  std::function<void(const Mesh<D>&, const ShrinkSet&, int pass, RefinementRule)> selected;
+  /// After the pillow.
+  std::function<void(const Mesh<D>&, const ShrinkSet&, const PairRecord&)> pillowed;
+};
 
 template <int D>
 struct RefinementResult {
@@ -82,7 +88,7 @@ std::vector<int> pass_axes(const RefinementOptions& opt) {
 ///       (claim 4), the mesh is conformal (claim 2).
 template <int D>
 RefinementResult<D> two_refine(const StructuredGrid<D>& grid, const UniformRefinementZone<D>& urz, const RefinementOptions& opt,
-                               const PairObserver<D>& observer = {}) {
+                               const RefinementObserver<D>& observer = {}) {
   if (urz.extents() != grid.extents()) throw std::invalid_argument("selection and grid extents differ");
   const std::vector<int> axes = pass_axes<D>(opt);
   RefinementResult<D> out{Mesh<D>(grid), {}, {}, {}, {}, 0};
@@ -131,6 +137,7 @@ RefinementResult<D> two_refine(const StructuredGrid<D>& grid, const UniformRefin
           new_history.push_back(c);
         }
       }
+      if (observer.selected) observer.selected(mesh, s, pass, rule);
       const PillowResult pr = pillow(mesh, s, pass, opt.placement);
       out.invalid_after_placement += pr.invalid_elements;
       PairRecord rec{pass, pairs[k], static_cast<int>(s.elements.size()), static_cast<int>(s.surface.size()), s.residual_saddles};
@@ -138,7 +145,7 @@ RefinementResult<D> two_refine(const StructuredGrid<D>& grid, const UniformRefin
       out.repairs.insert(out.repairs.end(), s.repairs.begin(), s.repairs.end());
       ++prec.pairs_processed;
       prec.new_elements += rec.surface_faces;
-      if (observer) observer(mesh, s, rec);
+      if (observer.pillowed) observer.pillowed(mesh, s, rec);
     }
     history_cells.insert(history_cells.end(), new_history.begin(), new_history.end());
     out.passes.push_back(prec);

@@ -10,8 +10,43 @@ add_executable(unit_tests
   test_table_3_1.cpp
   test_domain_boundary.cpp
   test_vtk_output.cpp)
+target_include_directories(unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(unit_tests PRIVATE pillow_front_ends doctest::doctest)
 doctest_discover_tests(unit_tests PROPERTIES LABELS unit)
+
+# Property tests (rapidcheck through tests/support/rapidcheck_doctest.hpp).
+# ctest pins the seed; run ./property_tests directly with RC_PARAMS to run
+# longer, larger or with another seed, or to replay a failure (README).
+find_package(rapidcheck REQUIRED)
+set(PILLOW_RC_PARAMS "seed=20261214 max_success=200" CACHE STRING "RC_PARAMS for the property tests under ctest")
+add_executable(property_tests doctest_main.cpp property_claims.cpp)
+target_include_directories(property_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(property_tests PRIVATE pillow_kernel doctest::doctest rapidcheck)
+doctest_discover_tests(property_tests PROPERTIES LABELS property ENVIRONMENT "RC_PARAMS=${PILLOW_RC_PARAMS}")
+
+# Exhaustive small-scope checks: every region of a 4x4 quad grid (all four
+# Alternatives) and of a 3x3x2 and a 2x2x4 hex grid (Alternatives B and D),
+# every claim on each. The 3x3x2 grids are split into shards for ctest -j.
+add_executable(exhaustive_regions exhaustive_regions.cpp)
+target_include_directories(exhaustive_regions PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(exhaustive_regions PRIVATE pillow_kernel CLI11::CLI11)
+set(PILLOW_PROOF_TESTS "")
+foreach(alt A B C D)
+  add_test(NAME proof.4x4.${alt} COMMAND exhaustive_regions --grid 4x4 --alternative ${alt})
+  list(APPEND PILLOW_PROOF_TESTS proof.4x4.${alt})
+endforeach()
+foreach(alt B D)
+  foreach(shard RANGE 3)
+    add_test(NAME proof.3x3x2.${alt}.shard${shard} COMMAND exhaustive_regions --grid 3x3x2 --alternative ${alt} --shard ${shard}/4)
+    list(APPEND PILLOW_PROOF_TESTS proof.3x3x2.${alt}.shard${shard})
+  endforeach()
+  add_test(NAME proof.2x2x4.${alt} COMMAND exhaustive_regions --grid 2x2x4 --alternative ${alt})
+  list(APPEND PILLOW_PROOF_TESTS proof.2x2x4.${alt})
+endforeach()
+set_tests_properties(${PILLOW_PROOF_TESTS} PROPERTIES LABELS proof PASS_REGULAR_EXPRESSION "claims C1-C6 hold on every one")
+# A 1/256 slice of one 3D grid, so the sanitizer job runs the exhaustive checker too.
+add_test(NAME exhaustive.smoke COMMAND exhaustive_regions --grid 3x3x2 --alternative D --shard 5/256)
+set_tests_properties(exhaustive.smoke PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "1024 regions, claims C1-C6 hold on every one")
 
 # The command line, end to end.
 set(PR $<TARGET_FILE:pillowref>)

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "../check/claims.hpp"
 #include "../check/input_grid.hpp"
 #include "../io/atomic_file.hpp"
 #include "../io/vtk_writer.hpp"
@@ -92,19 +93,20 @@ RefinementOptions refinement_options(const RefineRequest& q) {
 }
 
 /// Run `refine` for dimension D. Writes nothing unless everything succeeded.
-/// @return process exit status: 0 when the output is conformal with every
-///         corner positive and every Ω_URZ cell refined, 3 otherwise.
+/// @return process exit status: 0 when every claim of the register holds
+///         (check/claims.hpp), 3 otherwise.
 template <int D>
 int run_refine(const RefineRequest& q, std::ostream& out) {
   auto [grid, zone] = build_problem<D>(q);
   const RefinementOptions opt = refinement_options<D>(q);
-  const RefinementResult<D> r = two_refine(grid, zone, opt);
-  const Summary s = summarize(r, zone, opt.alternative);
+  const check::CheckedRefinement<D> checked = check::refine_and_check(grid, zone, opt);
+  const RefinementResult<D>& r = checked.result;
+  Summary s = summarize(r, zone, opt.alternative);
+  s.claims = checked.reports;
   if (!q.output.empty()) io::write_vtk(q.output, r.mesh, io::cell_fields(r.mesh, zone));
   if (!q.summary.empty()) io::write_file_atomically(q.summary, to_json(s).dump(2) + "\n");
   if (!q.quiet) out << to_table(s);
-  const bool good = s.conformal && s.nonpositive_corners == 0 && s.urz_cells_not_refined == 0;
-  return good ? 0 : 3;
+  return checked.ok() ? 0 : 3;
 }
 
 }  // namespace pillow::app

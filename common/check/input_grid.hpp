@@ -25,9 +25,7 @@ Report positively_oriented(const StructuredGrid<D>& grid) {
     }
     for (int k = 0; k < Cube<D>::corners; ++k)
       if (!(corner_determinant<D>(x, k) > 0)) {
-        std::string idx;
-        for (int d = 0; d < D; ++d) idx += (d ? "," : "") + std::to_string(c[d]);
-        r.fail("cell (" + idx + ") is inverted or degenerate at its corner " + std::to_string(k));
+        r.fail(cell_name(grid, id) + " is inverted or degenerate at its corner " + std::to_string(k));
         break;
       }
   }

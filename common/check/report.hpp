@@ -4,7 +4,10 @@
 /// holds, how many violations were found, and the first one in words naming
 /// the element, face or cell.
 
+#include <cstdint>
 #include <string>
+
+#include "../structured_grid.hpp"
 
 namespace pillow::check {
 
@@ -20,5 +23,17 @@ struct Report {
     ++violations;
   }
 };
+
+/// "cell (i,j,k)", 0-based indices, as every report names an original cell.
+template <int D>
+std::string cell_name(const StructuredGrid<D>& grid, std::int64_t cell) {
+  const Index<D> c = grid.cell_index(cell);
+  std::string s = "cell (";
+  for (int d = 0; d < D; ++d) {
+    if (d) s += ',';
+    s += std::to_string(c[d]);
+  }
+  return s + ")";
+}
 
 }  // namespace pillow::check

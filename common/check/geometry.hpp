@@ -1,0 +1,114 @@
+#pragma once
+/// @file geometry.hpp
+/// Claim C6 (SPEC §4 "geometry preserved"): the refinement covers exactly
+/// the original domain and moves nothing off it.
+///
+/// Checked in the grid's parametric (index) space, where cell c is the box
+/// [c, c+1]^D and every mesh point has exact coordinates (mesh.hpp): the
+/// element measures add up to the domain's, prod N_d, and every node of a
+/// facet without a neighbour lies on the domain plane of that facet; every
+/// element descending from an Ω_URZ cell has its centroid in that cell (what
+/// lets a checker count a selected cell's elements by centroid). With
+/// conformality (C2) and positive Jacobians (C5) the first makes the mesh a
+/// tiling of the domain (no gap, no overlap).
+///
+/// SPEC's stronger "every original cell is exactly tiled by its
+/// descendants" cannot hold wherever a duplicate must leave the cells of the
+/// shrink-set elements around it (proofs/geometry.md, INTERPRETATIONS.md
+/// I12); cell_locality() measures how far it fails.
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <string>
+
+#include "../mesh.hpp"
+#include "../quality/measure.hpp"
+#include "../uniform_refinement_zone.hpp"
+#include "report.hpp"
+
+namespace pillow::check {
+
+/// Tolerance on parametric coordinates and measures (index-space units).
+inline constexpr double kParametricTolerance = 1e-9;
+
+/// @return the first boundary node off the boundary, the first Ω_URZ
+///         element whose centroid is outside its cell, or a total measure
+///         that differs from the domain's.
+template <int D>
+Report geometry_preserved(const Mesh<D>& mesh, const UniformRefinementZone<D>& urz) {
+  Report r;
+  r.claim = "C6-geometry-preserved";
+  const auto& grid = mesh.grid();
+  double total = 0, domain = 1;
+  for (int d = 0; d < D; ++d) domain *= grid.extent(d);
+  CornerPoints<D> u;
+  for (ElementId e = 0; e < mesh.element_count(); ++e) {
+    Point<D> centroid = Point<D>::Zero();
+    for (int k = 0; k < Cube<D>::corners; ++k) {
+      u[k] = mesh.param(mesh.element(e)[k]);
+      centroid += u[k] / Cube<D>::corners;
+    }
+    total += element_measure<D>(u);
+    if (urz.contains(mesh.info(e).cell)) {
+      const Index<D> ci = grid.cell_index(mesh.info(e).cell);
+      for (int d = 0; d < D; ++d)
+        if (!(centroid[d] >= ci[d] && centroid[d] <= ci[d] + 1)) {
+          r.fail("the centroid of element " + std::to_string(e) + " lies outside " + cell_name(grid, mesh.info(e).cell) + ", the Ω_URZ cell it descends from");
+          break;
+        }
+    }
+    for (int f = 0; f < Cube<D>::facets; ++f) {
+      if (mesh.across(e, f)) continue;
+      const int a = Cube<D>::facet_axis(f), side = Cube<D>::facet_side(f);
+      const double want = side ? grid.extent(a) : 0.0;
+      for (NodeId n : mesh.facet_nodes(e, f))
+        if (!(std::abs(mesh.param(n)[a] - want) <= kParametricTolerance)) {
+          r.fail("node " + std::to_string(n) + " of boundary facet " + std::to_string(f) + " of element " + std::to_string(e) + " is off the domain boundary");
+          break;
+        }
+    }
+  }
+  if (!(std::abs(total - domain) <= kParametricTolerance * domain))
+    r.fail("the elements' parametric measure is " + std::to_string(total) + ", the domain's " + std::to_string(domain) + ": a gap or an overlap");
+  return r;
+}
+
+/// How far the descendants of the original cells are from tiling them
+/// exactly (not a claim: proofs/geometry.md).
+struct CellLocality {
+  double tiling_defect = 0;             ///< max over cells of |sum of its elements' parametric measures - 1|
+  std::int64_t untiled_cells = 0;       ///< cells whose defect exceeds kParametricTolerance
+  std::int64_t centroids_outside = 0;   ///< elements whose parametric centroid lies outside their own cell
+  std::int64_t urz_centroids_outside = 0;  ///< of those, elements of Ω_URZ cells
+};
+
+template <int D>
+CellLocality cell_locality(const Mesh<D>& mesh, const UniformRefinementZone<D>& urz) {
+  CellLocality out;
+  const auto& grid = mesh.grid();
+  CornerPoints<D> u;
+  for (std::int64_t c = 0; c < grid.cell_count(); ++c) {
+    const Index<D> ci = grid.cell_index(c);
+    double m = 0;
+    for (ElementId e : mesh.elements_of_cell(c)) {
+      Point<D> centroid = Point<D>::Zero();
+      for (int k = 0; k < Cube<D>::corners; ++k) {
+        u[k] = mesh.param(mesh.element(e)[k]);
+        centroid += u[k] / Cube<D>::corners;
+      }
+      m += element_measure<D>(u);
+      for (int d = 0; d < D; ++d)
+        if (!(centroid[d] >= ci[d] && centroid[d] <= ci[d] + 1)) {
+          ++out.centroids_outside;
+          out.urz_centroids_outside += urz.contains(c);
+          break;
+        }
+    }
+    out.tiling_defect = std::max(out.tiling_defect, std::abs(m - 1));
+    out.untiled_cells += std::abs(m - 1) > kParametricTolerance;
+  }
+  return out;
+}
+
+}  // namespace pillow::check

@@ -1,0 +1,100 @@
+// Property tests of every claim of the register (proofs/README.md, SPEC §4)
+// over random structured regions, for every Alternative in 2D and 3D.
+// Run longer or larger, or replay a failure: README, "Property tests".
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <numeric>
+
+#include "common/check/claims.hpp"
+#include "support/rapidcheck_doctest.hpp"
+#include "support/region_generators.hpp"
+
+using namespace pillow;
+using pillow_test::RegionCase;
+
+namespace {
+
+template <int D>
+void classify(const RegionCase<D>& region) {
+  const auto t = pillow_test::traits(region);
+  RC_CLASSIFY(t.concave, "concave");
+  RC_CLASSIFY(t.touches_boundary, "touches boundary");
+  RC_CLASSIFY(t.odd_offset, "odd offset");
+  RC_CLASSIFY(t.odd_axis, "odd axis length");
+  RC_TAG(pillow_test::to_string(region.warp));
+}
+
+/// Fail the property with the first violated claim.
+template <int D>
+void assert_claims(const check::CheckedRefinement<D>& checked, bool positive_jacobians_claimed = true) {
+  for (const check::Report& r : checked.reports) {
+    if (!positive_jacobians_claimed && r.claim == "C5-positive-jacobians") continue;
+    if (!r.ok) RC_FAIL(r.claim + ": " + r.first + " (" + std::to_string(r.violations) + " violations)");
+  }
+}
+
+/// C1–C6 with the default options and a drawn slice-pair offset.
+template <int D>
+void every_claim_holds(const RegionCase<D>& region, Alternative alt) {
+  classify(region);
+  RefinementOptions opt;
+  opt.alternative = alt;
+  opt.pair_offset = *rc::gen::inRange(0, 2).as("slice-pair offset");
+  const auto grid = region.grid();
+  assert_claims(check::refine_and_check(grid, region.zone(), opt));
+}
+
+}  // namespace
+
+RC_DOCTEST_PROP("property: 2D Alternative A, claims C1-C6", (const RegionCase<2>& r)) { every_claim_holds(r, Alternative::A); }
+RC_DOCTEST_PROP("property: 2D Alternative B, claims C1-C6", (const RegionCase<2>& r)) { every_claim_holds(r, Alternative::B); }
+RC_DOCTEST_PROP("property: 2D Alternative C, claims C1-C6", (const RegionCase<2>& r)) { every_claim_holds(r, Alternative::C); }
+RC_DOCTEST_PROP("property: 2D Alternative D, claims C1-C6", (const RegionCase<2>& r)) { every_claim_holds(r, Alternative::D); }
+RC_DOCTEST_PROP("property: 3D Alternative A, claims C1-C6", (const RegionCase<3>& r)) { every_claim_holds(r, Alternative::A); }
+RC_DOCTEST_PROP("property: 3D Alternative B, claims C1-C6", (const RegionCase<3>& r)) { every_claim_holds(r, Alternative::B); }
+RC_DOCTEST_PROP("property: 3D Alternative C, claims C1-C6", (const RegionCase<3>& r)) { every_claim_holds(r, Alternative::C); }
+RC_DOCTEST_PROP("property: 3D Alternative D, claims C1-C6", (const RegionCase<3>& r)) { every_claim_holds(r, Alternative::D); }
+
+namespace {
+/// The other options: pass axes (any subset, any order), whole-cell shrink
+/// sets, and saddle repair off (then C5 is not claimed and C3 asks only for
+/// a manifold F, SPEC §3).
+template <int D>
+void options_keep_claims(const RegionCase<D>& region) {
+  classify(region);
+  RefinementOptions opt;
+  opt.alternative = *rc::gen::element(Alternative::A, Alternative::B, Alternative::C, Alternative::D).as("alternative");
+  std::vector<int> axes(D);
+  std::iota(axes.begin(), axes.end(), 0);
+  const auto order = *rc::gen::container<std::vector<int>>(D, rc::gen::inRange(0, 1000)).as("pass-order keys");
+  std::sort(axes.begin(), axes.end(), [&](int a, int b) { return order[a] < order[b] || (order[a] == order[b] && a < b); });
+  axes.resize(static_cast<std::size_t>(*rc::gen::inRange(1, D + 1).as("number of passes")));
+  opt.axes = axes;
+  opt.selection = *rc::gen::element(ShrinkSetSelection::Element, ShrinkSetSelection::WholeCell).as("shrink-set selection");
+  opt.saddle_repair = *rc::gen::arbitrary<bool>().as("saddle repair");
+  opt.pair_offset = *rc::gen::inRange(0, 2).as("slice-pair offset");
+  RC_TAG(opt.saddle_repair ? "saddle repair on" : "saddle repair off");
+  const auto grid = region.grid();
+  assert_claims(check::refine_and_check(grid, region.zone(), opt), opt.saddle_repair);
+}
+
+/// C7: the same input refined twice gives the same mesh, bit for bit.
+template <int D>
+void deterministic(const RegionCase<D>& region) {
+  classify(region);
+  RefinementOptions opt;
+  opt.alternative = *rc::gen::element(Alternative::A, Alternative::B, Alternative::C, Alternative::D).as("alternative");
+  const auto grid = region.grid();
+  const auto zone = region.zone();
+  const auto a = two_refine(grid, zone, opt);
+  const auto b = two_refine(grid, zone, opt);
+  const check::Report r = check::same_mesh(a.mesh, b.mesh);
+  if (!r.ok) RC_FAIL(r.claim + ": " + r.first);
+}
+}  // namespace
+
+RC_DOCTEST_PROP("property: 2D options (axes, whole-cell, saddle repair), claims C1-C6", (const RegionCase<2>& r)) { options_keep_claims(r); }
+RC_DOCTEST_PROP("property: 3D options (axes, whole-cell, saddle repair), claims C1-C6", (const RegionCase<3>& r)) { options_keep_claims(r); }
+RC_DOCTEST_PROP("property: 2D claim C7, deterministic", (const RegionCase<2>& r)) { deterministic(r); }
+RC_DOCTEST_PROP("property: 3D claim C7, deterministic", (const RegionCase<3>& r)) { deterministic(r); }

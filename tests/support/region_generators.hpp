@@ -1,0 +1,117 @@
+#pragma once
+/// @file region_generators.hpp
+/// rapidcheck generators of valid test inputs, built directly (never
+/// filtered): grid extents from 1 up to 24 per axis in 2D and 16 in 3D
+/// (growing with rapidcheck's size), regions made as unions and differences
+/// of boxes (holes, concave shapes, regions touching the domain boundary, odd
+/// offsets) or as random masks, and uniform, graded or smoothly warped node
+/// coordinates. Every draw is labelled; a failing case prints as a picture
+/// (region_case.hpp).
+
+#include <rapidcheck.h>
+
+#include <algorithm>
+
+#include "common/alternative.hpp"
+#include "common/shrink_set.hpp"
+#include "region_case.hpp"
+
+namespace pillow {
+/// How drawn options print in a counterexample (found by ADL).
+inline void showValue(Alternative a, std::ostream& os) { os << "Alternative " << to_char(a); }
+inline void showValue(ShrinkSetSelection s, std::ostream& os) { os << (s == ShrinkSetSelection::Element ? "element-level" : "whole-cell"); }
+}  // namespace pillow
+
+namespace pillow_test {
+
+/// Largest extent per axis at rapidcheck size 100 (the default max_size);
+/// the bound scales linearly with the size.
+template <int D>
+constexpr int kMaxExtent = D == 2 ? 24 : 16;
+
+/// A half-open box lo <= c < hi inside `extents`.
+template <int D>
+rc::Gen<std::pair<Index<D>, Index<D>>> box_in(const Index<D>& extents, const char* label) {
+  return rc::gen::exec([extents] {
+    Index<D> lo{}, hi{};
+    for (int d = 0; d < D; ++d) {
+      lo[d] = *rc::gen::inRange(0, extents[d]).as("box low corner");
+      hi[d] = *rc::gen::inRange(lo[d] + 1, extents[d] + 1).as("box high corner");
+    }
+    return std::make_pair(lo, hi);
+  }).as(label);
+}
+
+template <int D>
+rc::Gen<RegionCase<D>> region_case() {
+  return rc::gen::withSize([](int size) {
+    const int max_extent = std::max(1, 1 + size * (kMaxExtent<D> - 1) / 100);  // grows past kMaxExtent when max_size > 100
+    // The draws inside use their whole ranges (rapidcheck's inRange would
+    // otherwise shrink them with the size a second time).
+    return rc::gen::resize(100, rc::gen::exec([max_extent] {
+      RegionCase<D> r;
+      for (int d = 0; d < D; ++d) r.extents[d] = *rc::gen::inRange(1, max_extent + 1).as("grid extent");
+      r.selected.assign(static_cast<std::size_t>(r.cell_count()), 0);
+      auto paint = [&r](const std::pair<Index<D>, Index<D>>& b, char on) {
+        Index<D> c = b.first;
+        while (true) {
+          r.selected[static_cast<std::size_t>(r.cell_id(c))] = on;
+          int d = 0;
+          for (; d < D; ++d) {
+            if (++c[d] < b.second[d]) break;
+            c[d] = b.first[d];
+          }
+          if (d == D) break;
+        }
+      };
+      const int kind = *rc::gen::inRange(0, 3).as("region kind (0 boxes, 1 boxes minus boxes, 2 random mask)");
+      std::pair<Index<D>, Index<D>> first = *box_in<D>(r.extents, "first box");
+      if (kind == 2) {
+        // A random mask inside one box: scattered cells, holes, saddles.
+        const int density = *rc::gen::inRange(10, 91).as("mask density (percent)");
+        Index<D> c = first.first;
+        while (true) {
+          const bool on = *rc::gen::weightedOneOf<bool>({{static_cast<std::size_t>(density), rc::gen::just(true)},
+                                                          {static_cast<std::size_t>(100 - density), rc::gen::just(false)}})
+                               .as("mask cell");
+          r.selected[static_cast<std::size_t>(r.cell_id(c))] = on;
+          int d = 0;
+          for (; d < D; ++d) {
+            if (++c[d] < first.second[d]) break;
+            c[d] = first.first[d];
+          }
+          if (d == D) break;
+        }
+      } else {
+        paint(first, 1);
+        const int more = *rc::gen::inRange(0, 3).as("further boxes");
+        for (int k = 0; k < more; ++k) paint(*box_in<D>(r.extents, "further box"), 1);
+        if (kind == 1) {
+          const int holes = *rc::gen::inRange(1, 3).as("boxes taken away");
+          for (int k = 0; k < holes; ++k) paint(*box_in<D>(r.extents, "box taken away"), 0);
+        }
+      }
+      // Never empty: keep the first box's low cell.
+      if (std::find(r.selected.begin(), r.selected.end(), 1) == r.selected.end()) r.selected[static_cast<std::size_t>(r.cell_id(first.first))] = 1;
+
+      r.warp = *rc::gen::element(Warp::Uniform, Warp::Graded, Warp::Smooth).as("node coordinates");
+      if (r.warp == Warp::Graded) {
+        r.spacing.resize(D);
+        for (int d = 0; d < D; ++d)
+          for (int l = 0; l < r.extents[d]; ++l) r.spacing[d].push_back(*rc::gen::inRange(50, 201).as("layer spacing (percent)") / 100.0);
+      } else if (r.warp == Warp::Smooth) {
+        r.amplitude = *rc::gen::inRange(5, 41).as("warp amplitude (percent of a cell)") / 100.0;
+      }
+      return r;
+    }));
+  });
+}
+
+}  // namespace pillow_test
+
+namespace rc {
+template <int D>
+struct Arbitrary<pillow_test::RegionCase<D>> {
+  static Gen<pillow_test::RegionCase<D>> arbitrary() { return pillow_test::region_case<D>(); }
+};
+}  // namespace rc
