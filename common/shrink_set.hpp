@@ -52,7 +52,10 @@ struct ShrinkSet {
   std::vector<ElementId> elements;  ///< increasing ids
   std::vector<Facet> surface;       ///< F, increasing
   std::vector<Repair> repairs;
-  int residual_saddles = 0;         ///< saddle nodes left (only with saddle repair off)
+  std::vector<ElementId> closure;   ///< S before any repair (after the congruence closure), increasing
+  /// Saddle nodes left in F: all of them with saddle repair off; with it on,
+  /// those the repair could not remove by growing S within the pair.
+  int residual_saddles = 0;
 };
 
 /// Select the shrink set of a processed pair.
@@ -139,6 +142,7 @@ ShrinkSet select_shrink_set(const Mesh<D>& mesh, const UniformRefinementZone<D>&
     }
   };
   if (opt.congruence) close_congruent();
+  out.closure = marks.sorted();
 
   // Manifold and saddle repair.
   while (true) {
@@ -160,13 +164,25 @@ ShrinkSet select_shrink_set(const Mesh<D>& mesh, const UniformRefinementZone<D>&
     if (marks.size() == before) {
       // Every element of the pair at the defective nodes is in S already. A
       // non-manifold F cannot be left (proofs/conformality.md shows S = the
-      // whole pair is defect-free, so this means a broken invariant); a
-      // saddle is left and counted, and placement does what it can.
+      // whole pair is defect-free, so this means a broken invariant). At a
+      // saddle (faces tilted by duplicates that had to leave a grid plane),
+      // widen S by the next ring of the pair's elements; if that adds
+      // nothing either, the saddle is left, counted, and placement does what
+      // it can.
       if (!defects.manifold.empty())
         throw std::logic_error("shrink set of pass X" + std::to_string(pass + 1) + ", layer " + std::to_string(pair.first_layer) +
                                ": the manifold repair cannot grow S any further (node " + std::to_string(defects.manifold.front()) + ")");
-      out.residual_saddles = static_cast<int>(defects.saddle.size());
-      break;
+      std::vector<NodeId> ring;
+      for (NodeId n : defects.saddle)
+        for (ElementId o : mesh.elements_of_node(n))
+          if (in_pair(o)) ring.insert(ring.end(), mesh.element(o).begin(), mesh.element(o).end());
+      std::sort(ring.begin(), ring.end());
+      ring.erase(std::unique(ring.begin(), ring.end()), ring.end());
+      grow(ring, Repair::Kind::Saddle);
+      if (marks.size() == before) {
+        out.residual_saddles = static_cast<int>(defects.saddle.size());
+        break;
+      }
     }
   }
   if (!opt.saddle_repair) {

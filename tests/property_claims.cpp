@@ -42,7 +42,11 @@ void every_claim_holds(const RegionCase<D>& region, Alternative alt) {
   opt.alternative = alt;
   opt.pair_offset = *rc::gen::inRange(0, 2).as("slice-pair offset");
   const auto grid = region.grid();
-  assert_claims(check::refine_and_check(grid, region.zone(), opt));
+  const auto checked = check::refine_and_check(grid, region.zone(), opt);
+  int residual = 0;
+  for (const PairRecord& p : checked.result.pairs) residual += p.residual_saddles;
+  RC_CLASSIFY(residual > 0, "a saddle the repair could not remove");
+  assert_claims(checked);
 }
 
 }  // namespace

@@ -6,7 +6,7 @@
 /// Checked in the grid's parametric (index) space, where cell c is the box
 /// [c, c+1]^D and every mesh point has exact coordinates (mesh.hpp): the
 /// element measures add up to the domain's, prod N_d, and every node of a
-/// facet without a neighbour lies on the domain plane of that facet; every
+/// facet without a neighbour lies on one domain boundary plane; every
 /// element descending from an Ω_URZ cell has its centroid in that cell (what
 /// lets a checker count a selected cell's elements by centroid). With
 /// conformality (C2) and positive Jacobians (C5) the first makes the mesh a
@@ -32,7 +32,7 @@ namespace pillow::check {
 /// Tolerance on parametric coordinates and measures (index-space units).
 inline constexpr double kParametricTolerance = 1e-9;
 
-/// @return the first boundary node off the boundary, the first Ω_URZ
+/// @return the first boundary facet off the boundary, the first Ω_URZ
 ///         element whose centroid is outside its cell, or a total measure
 ///         that differs from the domain's.
 template <int D>
@@ -60,13 +60,19 @@ Report geometry_preserved(const Mesh<D>& mesh, const UniformRefinementZone<D>& u
     }
     for (int f = 0; f < Cube<D>::facets; ++f) {
       if (mesh.across(e, f)) continue;
-      const int a = Cube<D>::facet_axis(f), side = Cube<D>::facet_side(f);
-      const double want = side ? grid.extent(a) : 0.0;
-      for (NodeId n : mesh.facet_nodes(e, f))
-        if (!(std::abs(mesh.param(n)[a] - want) <= kParametricTolerance)) {
-          r.fail("node " + std::to_string(n) + " of boundary facet " + std::to_string(f) + " of element " + std::to_string(e) + " is off the domain boundary");
-          break;
+      // Some domain plane must hold every node of the facet. (Not necessarily
+      // the plane of the facet's own axis: a sheared pillow element can turn
+      // a facet onto another plane.)
+      bool on_a_plane = false;
+      for (int a = 0; a < D && !on_a_plane; ++a)
+        for (int side = 0; side < 2 && !on_a_plane; ++side) {
+          const double want = side ? grid.extent(a) : 0.0;
+          bool all = true;
+          for (NodeId n : mesh.facet_nodes(e, f)) all = all && std::abs(mesh.param(n)[a] - want) <= kParametricTolerance;
+          on_a_plane = all;
         }
+      if (!on_a_plane)
+        r.fail("facet " + std::to_string(f) + " of element " + std::to_string(e) + " has no neighbour but does not lie on a domain boundary plane");
     }
   }
   if (!(std::abs(total - domain) <= kParametricTolerance * domain))

@@ -4,7 +4,8 @@
 /// SPEC §1, §4): every shrink set lies in one aligned slice pair of its
 /// pass, holds R and every element of the pair sharing a node with R, is
 /// closed by congruence for Alternatives B, C and D, and is pillowed along
-/// a surface F that is a manifold and (with saddle repair) saddle-free.
+/// a surface F that is a manifold and (with saddle repair) saddle-free, up
+/// to the saddles the repair reports it could not remove within the pair.
 ///
 /// Called on each shrink set before its pillow (RefinementObserver::selected).
 /// F is recomputed here from S's membership, independently of the F the
@@ -71,11 +72,16 @@ void pairing_rule(const Mesh<D>& mesh, const UniformRefinementZone<D>& urz, cons
         if (in_pair(o) && !in_s(o)) return r.fail(where + name(o) + " shares node " + std::to_string(n) + " with R but is not in the shrink set");
   }
 
+  // Congruence holds for the closure, before any repair: SPEC §2's counts
+  // need the repair not to re-close it (INTERPRETATIONS I2).
+  auto in_closure = [&](ElementId e) { return std::binary_search(s.closure.begin(), s.closure.end(), e); };
+  if (!std::includes(s.elements.begin(), s.elements.end(), s.closure.begin(), s.closure.end()))
+    return r.fail(where + "the congruence closure is not contained in the shrink set");
   if (ctx.congruence)
-    for (ElementId e : s.elements)
+    for (ElementId e : s.closure)
       for (int side = 0; side < 2; ++side) {
         const auto nb = mesh.across(e, Cube<D>::facet(d, side));
-        if (nb && in_pair(nb->element) && (mesh.info(nb->element).sheet_mask >> d & 1) && !in_s(nb->element))
+        if (nb && in_pair(nb->element) && (mesh.info(nb->element).sheet_mask >> d & 1) && !in_closure(nb->element))
           return r.fail(where + "not congruent: " + name(nb->element) + " lies across the axis-" + std::to_string(d + 1) + " face of " + name(e) + " but is not in the shrink set");
       }
 
@@ -85,7 +91,18 @@ void pairing_rule(const Mesh<D>& mesh, const UniformRefinementZone<D>& urz, cons
   if (f != s.surface) return r.fail(where + "the pillow surface F (" + std::to_string(s.surface.size()) + " faces) is not the boundary of the shrink set (" + std::to_string(f.size()) + " faces)");
   const SurfaceDefects defects = surface_defects(mesh, f, ctx.saddle_free);
   if (!defects.manifold.empty()) return r.fail(where + "F is not a manifold at node " + std::to_string(defects.manifold.front()));
-  if (!defects.saddle.empty()) return r.fail(where + "F has a saddle at node " + std::to_string(defects.saddle.front()));
+  if (!ctx.saddle_free) return;
+  // A saddle may remain only where the repair was exhausted: every element of
+  // the pair within two rings of the node is in S, and it was reported.
+  if (static_cast<int>(defects.saddle.size()) > s.residual_saddles)
+    return r.fail(where + "F has a saddle at node " + std::to_string(defects.saddle.front()) + " that the repair neither removed nor reported");
+  for (NodeId n : defects.saddle)
+    for (ElementId o : mesh.elements_of_node(n))
+      if (in_pair(o))
+        for (NodeId m : mesh.element(o))
+          for (ElementId q : mesh.elements_of_node(m))
+            if (in_pair(q) && !in_s(q))
+              return r.fail(where + "F has a saddle at node " + std::to_string(n) + " although " + name(q) + ", two rings away, could still have been added");
 }
 
 }  // namespace pillow::check

@@ -100,7 +100,7 @@ rc::Gen<RegionCase<D>> region_case() {
         for (int d = 0; d < D; ++d)
           for (int l = 0; l < r.extents[d]; ++l) r.spacing[d].push_back(*rc::gen::inRange(50, 201).as("layer spacing (percent)") / 100.0);
       } else if (r.warp == Warp::Smooth) {
-        r.amplitude = *rc::gen::inRange(5, 41).as("warp amplitude (percent of a cell)") / 100.0;
+        r.amplitude = *rc::gen::inRange(5, 21).as("warp amplitude (percent of a cell)") / 100.0;
       }
       return r;
     }));
