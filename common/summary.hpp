@@ -151,6 +151,7 @@ inline std::string to_table(const Summary& s) {
   row("new_elements_per_pass", "[" + p + "]");
   row("manifold_repairs", std::to_string(s.manifold_repairs));
   row("saddle_repairs", std::to_string(s.saddle_repairs));
+  row("residual_saddles", std::to_string(s.residual_saddles));
   std::ostringstream q;
   q << std::fixed << std::setprecision(4) << s.min_scaled_jacobian << " (mean " << s.mean_scaled_jacobian << ")";
   row("min_scaled_jacobian", q.str());

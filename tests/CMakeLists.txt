@@ -9,7 +9,8 @@ add_executable(unit_tests
   test_figures_2d.cpp
   test_table_3_1.cpp
   test_domain_boundary.cpp
-  test_vtk_output.cpp)
+  test_vtk_output.cpp
+  test_checks.cpp)
 target_include_directories(unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(unit_tests PRIVATE pillow_front_ends doctest::doctest)
 doctest_discover_tests(unit_tests PROPERTIES LABELS unit)
