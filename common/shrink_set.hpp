@@ -53,6 +53,7 @@ struct ShrinkSet {
   std::vector<Facet> surface;       ///< F, increasing
   std::vector<Repair> repairs;
   std::vector<ElementId> closure;   ///< S before any repair (after the congruence closure), increasing
+  std::vector<NodeId> repair_nodes; ///< every node the repair grew S around (check/pairing_rule.hpp)
   /// Saddle nodes left in F: all of them with saddle repair off; with it on,
   /// those the repair could not remove by growing S within the pair.
   int residual_saddles = 0;
@@ -153,6 +154,7 @@ ShrinkSet select_shrink_set(const Mesh<D>& mesh, const UniformRefinementZone<D>&
     auto grow = [&](const std::vector<NodeId>& nodes, Repair::Kind kind) {
       if (nodes.empty()) return;
       Repair rep{kind, pass, pair.first_layer, static_cast<int>(nodes.size()), 0};
+      out.repair_nodes.insert(out.repair_nodes.end(), nodes.begin(), nodes.end());
       for (NodeId n : nodes)
         for (ElementId o : mesh.elements_of_node(n))
           if (in_pair(o) && marks.insert(o)) ++rep.elements_added;

@@ -76,8 +76,14 @@ add_test(NAME cli.refine_warped_grid COMMAND ${PR} refine --grid 6x5 --nodes ${C
 set_tests_properties(cli.refine_warped_grid PROPERTIES PASS_REGULAR_EXPRESSION "conformal +true")
 add_test(NAME cli.error_inverted_grid COMMAND ${PR} refine --grid 2x2 --nodes ${CMAKE_CURRENT_SOURCE_DIR}/data/inverted_nodes_2x2.txt --select box:0:1,0:1)
 set_tests_properties(cli.error_inverted_grid PROPERTIES PASS_REGULAR_EXPRESSION "inverted_nodes_2x2.txt: cell \\(1,1\\) is inverted")
+# Claim C7 end to end: two runs write byte-identical files.
+add_test(NAME cli.deterministic_run1 COMMAND ${PR} refine --shape tripod --alternative B -o ${OUT}/det1.vtu --summary ${OUT}/det1.json)
+add_test(NAME cli.deterministic_run2 COMMAND ${PR} refine --shape tripod --alternative B -o ${OUT}/det2.vtu --summary ${OUT}/det2.json)
+add_test(NAME cli.deterministic_compare COMMAND ${CMAKE_COMMAND} -E compare_files ${OUT}/det1.vtu ${OUT}/det2.vtu)
+set_tests_properties(cli.deterministic_compare PROPERTIES DEPENDS "cli.deterministic_run1;cli.deterministic_run2")
 add_test(NAME cli.no_output_on_error COMMAND ${CMAKE_COMMAND} -E cat ${OUT}/never.vtu)
 set_tests_properties(cli.no_output_on_error PROPERTIES WILL_FAIL TRUE DEPENDS "cli.error_out_of_range;cli.error_empty")
 set_tests_properties(cli.refine_box_3d cli.refine_2d_legacy cli.refine_corner_sphere cli.refine_one_axis cli.table cli.demo
   cli.error_out_of_range cli.error_empty cli.error_bad_grid cli.error_huge_grid cli.error_bad_cell_file cli.error_unknown_shape
-  cli.refine_warped_grid cli.error_inverted_grid cli.no_output_on_error PROPERTIES LABELS cli)
+  cli.refine_warped_grid cli.error_inverted_grid cli.no_output_on_error
+  cli.deterministic_run1 cli.deterministic_run2 cli.deterministic_compare PROPERTIES LABELS cli)

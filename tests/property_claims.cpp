@@ -51,14 +51,14 @@ void every_claim_holds(const RegionCase<D>& region, Alternative alt) {
 
 }  // namespace
 
-RC_DOCTEST_PROP("property: 2D Alternative A, claims C1-C6", (const RegionCase<2>& r)) { every_claim_holds(r, Alternative::A); }
-RC_DOCTEST_PROP("property: 2D Alternative B, claims C1-C6", (const RegionCase<2>& r)) { every_claim_holds(r, Alternative::B); }
-RC_DOCTEST_PROP("property: 2D Alternative C, claims C1-C6", (const RegionCase<2>& r)) { every_claim_holds(r, Alternative::C); }
-RC_DOCTEST_PROP("property: 2D Alternative D, claims C1-C6", (const RegionCase<2>& r)) { every_claim_holds(r, Alternative::D); }
-RC_DOCTEST_PROP("property: 3D Alternative A, claims C1-C6", (const RegionCase<3>& r)) { every_claim_holds(r, Alternative::A); }
-RC_DOCTEST_PROP("property: 3D Alternative B, claims C1-C6", (const RegionCase<3>& r)) { every_claim_holds(r, Alternative::B); }
-RC_DOCTEST_PROP("property: 3D Alternative C, claims C1-C6", (const RegionCase<3>& r)) { every_claim_holds(r, Alternative::C); }
-RC_DOCTEST_PROP("property: 3D Alternative D, claims C1-C6", (const RegionCase<3>& r)) { every_claim_holds(r, Alternative::D); }
+RC_DOCTEST_PROP("property: 2D Alternative A: claims C1-C6", (const RegionCase<2>& r)) { every_claim_holds(r, Alternative::A); }
+RC_DOCTEST_PROP("property: 2D Alternative B: claims C1-C6", (const RegionCase<2>& r)) { every_claim_holds(r, Alternative::B); }
+RC_DOCTEST_PROP("property: 2D Alternative C: claims C1-C6", (const RegionCase<2>& r)) { every_claim_holds(r, Alternative::C); }
+RC_DOCTEST_PROP("property: 2D Alternative D: claims C1-C6", (const RegionCase<2>& r)) { every_claim_holds(r, Alternative::D); }
+RC_DOCTEST_PROP("property: 3D Alternative A: claims C1-C6", (const RegionCase<3>& r)) { every_claim_holds(r, Alternative::A); }
+RC_DOCTEST_PROP("property: 3D Alternative B: claims C1-C6", (const RegionCase<3>& r)) { every_claim_holds(r, Alternative::B); }
+RC_DOCTEST_PROP("property: 3D Alternative C: claims C1-C6", (const RegionCase<3>& r)) { every_claim_holds(r, Alternative::C); }
+RC_DOCTEST_PROP("property: 3D Alternative D: claims C1-C6", (const RegionCase<3>& r)) { every_claim_holds(r, Alternative::D); }
 
 namespace {
 /// The other options: pass axes (any subset, any order), whole-cell shrink
@@ -98,7 +98,7 @@ void deterministic(const RegionCase<D>& region) {
 }
 }  // namespace
 
-RC_DOCTEST_PROP("property: 2D options (axes, whole-cell, saddle repair), claims C1-C6", (const RegionCase<2>& r)) { options_keep_claims(r); }
-RC_DOCTEST_PROP("property: 3D options (axes, whole-cell, saddle repair), claims C1-C6", (const RegionCase<3>& r)) { options_keep_claims(r); }
-RC_DOCTEST_PROP("property: 2D claim C7, deterministic", (const RegionCase<2>& r)) { deterministic(r); }
-RC_DOCTEST_PROP("property: 3D claim C7, deterministic", (const RegionCase<3>& r)) { deterministic(r); }
+RC_DOCTEST_PROP("property: 2D options (axes; whole-cell; saddle repair): claims C1-C6", (const RegionCase<2>& r)) { options_keep_claims(r); }
+RC_DOCTEST_PROP("property: 3D options (axes; whole-cell; saddle repair): claims C1-C6", (const RegionCase<3>& r)) { options_keep_claims(r); }
+RC_DOCTEST_PROP("property: 2D claim C7 (deterministic)", (const RegionCase<2>& r)) { deterministic(r); }
+RC_DOCTEST_PROP("property: 3D claim C7 (deterministic)", (const RegionCase<3>& r)) { deterministic(r); }

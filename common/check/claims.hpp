@@ -7,12 +7,12 @@
 /// same_mesh(). The tests, the exhaustive proofs and `pillowref refine` all
 /// use these functions.
 
-#include <cstring>
 #include <string>
 #include <vector>
 
 #include "../two_refinement.hpp"
 #include "conformity.hpp"
+#include "determinism.hpp"
 #include "element_counts.hpp"
 #include "geometry.hpp"
 #include "jacobian.hpp"
@@ -39,60 +39,51 @@ struct CheckedRefinement {
   }
 };
 
-/// Claims C1, C2, C4, C5, C6 of a finished refinement; C3 comes from the
-/// sweep (refine_and_check) and is passed in.
+/// Claims C1, C2, C4, C5, C6 of a finished refinement.
+/// @param pairing  C3, gathered on every shrink set during the sweep.
+/// @param pillows  each pillow's element-count change against its |F|,
+///                 gathered during the sweep (part of C4).
+/// @return the six reports in register order.
 template <int D>
-std::vector<Report> check_result(const RefinementResult<D>& r, const UniformRefinementZone<D>& urz, Report pairing) {
+std::vector<Report> check_result(const RefinementResult<D>& r, const UniformRefinementZone<D>& urz, Report pairing, const Report& pillows) {
   std::vector<Report> out;
   out.push_back(all_cubes(r.mesh));
   out.push_back(conformal(r.mesh));
   pairing.claim = "C3-pairing-rule";
   out.push_back(std::move(pairing));
-  out.push_back(element_counts(r, urz));
+  Report counts = element_counts(r, urz);
+  if (!pillows.ok) counts.fail(pillows.first);
+  out.push_back(std::move(counts));
   out.push_back(positive_jacobians(r.mesh));
   out.push_back(geometry_preserved(r.mesh, urz));
   return out;
 }
 
-/// Two-refine and check every claim.
-/// @param observer  called as well, after the pairing-rule check.
+/// Two-refine and check every claim (thesis §2.2–2.3 through two_refine()).
+/// @param observer  called as well, after this function's own callbacks.
+/// @post reports holds C1–C6 in register order; C7 needs two runs (same_mesh()).
 template <int D>
 CheckedRefinement<D> refine_and_check(const StructuredGrid<D>& grid, const UniformRefinementZone<D>& urz, const RefinementOptions& opt,
                                       const RefinementObserver<D>& observer = {}) {
-  Report pairing;
-  RefinementObserver<D> obs = observer;
+  Report pairing, pillows;
+  std::int64_t before = 0;
+  RefinementObserver<D> obs;
   obs.selected = [&](const Mesh<D>& mesh, const ShrinkSet& s, int pass, RefinementRule rule) {
-    const PairingContext ctx{pass, rule, opt.pair_offset, uses_congruence(opt.alternative), opt.saddle_repair};
+    const PairingContext ctx{pass, rule, opt.pair_offset, uses_congruence(opt.alternative), opt.saddle_repair,
+                             opt.selection == ShrinkSetSelection::Element};
     pairing_rule(mesh, urz, s, ctx, pairing);
+    before = mesh.element_count();
     if (observer.selected) observer.selected(mesh, s, pass, rule);
   };
+  obs.pillowed = [&](const Mesh<D>& mesh, const ShrinkSet& s, const PairRecord& rec) {
+    if (mesh.element_count() - before != static_cast<std::int64_t>(s.surface.size()))
+      pillows.fail("the pillow of pass X" + std::to_string(rec.pass + 1) + ", layer " + std::to_string(rec.pair.first_layer) + " added " +
+                   std::to_string(mesh.element_count() - before) + " elements for |F| = " + std::to_string(s.surface.size()));
+    if (observer.pillowed) observer.pillowed(mesh, s, rec);
+  };
   CheckedRefinement<D> out{two_refine(grid, urz, opt, obs), {}};
-  out.reports = check_result(out.result, urz, std::move(pairing));
+  out.reports = check_result(out.result, urz, std::move(pairing), pillows);
   return out;
-}
-
-/// Claim C7: two meshes are identical, bit for bit (same elements in the
-/// same order, same node coordinates, same element records).
-template <int D>
-Report same_mesh(const Mesh<D>& a, const Mesh<D>& b) {
-  Report r;
-  r.claim = "C7-deterministic";
-  if (a.element_count() != b.element_count() || a.node_count() != b.node_count()) {
-    r.fail("the runs made " + std::to_string(a.element_count()) + " and " + std::to_string(b.element_count()) + " elements, " + std::to_string(a.node_count()) + " and " +
-           std::to_string(b.node_count()) + " nodes");
-    return r;
-  }
-  for (ElementId e = 0; e < a.element_count(); ++e)
-    if (a.element(e) != b.element(e) || a.info(e).cell != b.info(e).cell || a.info(e).created_pass != b.info(e).created_pass) {
-      r.fail("element " + std::to_string(e) + " differs between the runs");
-      break;
-    }
-  for (NodeId n = 0; n < a.node_count(); ++n)
-    if (std::memcmp(a.param(n).data(), b.param(n).data(), sizeof(double) * D) != 0) {
-      r.fail("node " + std::to_string(n) + " is placed differently by the runs");
-      break;
-    }
-  return r;
 }
 
 }  // namespace pillow::check

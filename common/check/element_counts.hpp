@@ -4,7 +4,8 @@
 /// SPEC §4): after k passes every Ω_URZ cell holds exactly 2^k elements
 /// (8 for the three passes of a hex grid), cells that were never in a shrink
 /// set hold their one original element, and each pillow adds exactly |F|
-/// elements. Argument: proofs/counting.md.
+/// elements (checked per pillow by refine_and_check(), in total here).
+/// Argument: proofs/counting.md.
 
 #include <cstdint>
 #include <string>
@@ -38,9 +39,6 @@ Report element_counts(const RefinementResult<D>& r, const UniformRefinementZone<
   if (m.element_count() != grid.cell_count() + added)
     rep.fail("the mesh has " + std::to_string(m.element_count()) + " elements, but the " + std::to_string(grid.cell_count()) + " cells plus |F| of every pillow make " +
              std::to_string(grid.cell_count() + added));
-  std::int64_t per_pass = 0;
-  for (const PassRecord& p : r.passes) per_pass += p.new_elements;
-  if (per_pass != added) rep.fail("the passes report " + std::to_string(per_pass) + " new elements, the pillows " + std::to_string(added));
   return rep;
 }
 

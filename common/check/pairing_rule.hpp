@@ -2,21 +2,28 @@
 /// @file pairing_rule.hpp
 /// Claim C3, the pairing rule (thesis §1.3.1, §2.2.1, §2.3.1–2.3.3, §3.1;
 /// SPEC §1, §4): every shrink set lies in one aligned slice pair of its
-/// pass, holds R and every element of the pair sharing a node with R, is
-/// closed by congruence for Alternatives B, C and D, and is pillowed along
-/// a surface F that is a manifold and (with saddle repair) saddle-free, up
-/// to the saddles the repair reports it could not remove within the pair.
+/// pass, holds R and every element of the pair sharing a node with R, its
+/// closure is congruent (Alternatives B, C and D), and it is pillowed along a
+/// surface F that is a manifold and (with saddle repair) saddle-free, up to
+/// the saddles the repair reports it could not remove within the pair.
 ///
 /// Called on each shrink set before its pillow (RefinementObserver::selected).
-/// F is recomputed here from S's membership, independently of the F the
-/// selection returned, and compared with it.
+/// Independent of the selection code: F is rebuilt from S's membership by
+/// matching facet node sets and applying SPEC §3's boundary rule directly;
+/// the manifold condition is re-tested from ridge counts and node links; the
+/// congruence closure is recomputed from R and compared. Only the saddle
+/// test reuses the kernel's definition (surface_defects: the SPEC label rule
+/// plus the geometric cone rule of INTERPRETATIONS I3), checked on the
+/// independently rebuilt F.
 
 #include <algorithm>
+#include <map>
+#include <numeric>
+#include <set>
 #include <string>
 #include <vector>
 
 #include "../alternative.hpp"
-#include "../element_marks.hpp"
 #include "../mesh.hpp"
 #include "../pillow_surface.hpp"
 #include "../shrink_set.hpp"
@@ -33,7 +40,37 @@ struct PairingContext {
   int pair_offset = 0;
   bool congruence = true;      ///< Alternatives B, C, D
   bool saddle_free = true;     ///< saddle repair on
+  bool element_level = true;   ///< ShrinkSetSelection::Element (the closure is then recomputed exactly)
 };
+
+namespace detail {
+/// Sorted node set of facet f of e.
+template <int D>
+std::array<NodeId, Cube<D>::corners_per_facet> facet_key(const Mesh<D>& mesh, ElementId e, int f) {
+  auto k = mesh.facet_nodes(e, f);
+  std::sort(k.begin(), k.end());
+  return k;
+}
+/// The other element holding facet f of e, found from node sets alone (not Mesh::across), or -1.
+template <int D>
+ElementId other_side(const Mesh<D>& mesh, ElementId e, int f) {
+  const auto key = facet_key(mesh, e, f);
+  for (ElementId o : mesh.elements_of_node(key[0])) {
+    if (o == e) continue;
+    const auto& v = mesh.element(o);
+    if (std::all_of(key.begin(), key.end(), [&](NodeId n) { return std::find(v.begin(), v.end(), n) != v.end(); })) return o;
+  }
+  return -1;
+}
+/// True when every node lies on one domain plane; its axis and side.
+template <int D, typename Nodes>
+bool on_one_domain_plane(const Mesh<D>& mesh, const Nodes& nodes, int& axis, int& side) {
+  for (axis = 0; axis < D; ++axis)
+    for (side = 0; side < 2; ++side)
+      if (std::all_of(nodes.begin(), nodes.end(), [&](NodeId n) { return mesh.param(n)[axis] == (side ? mesh.grid().extent(axis) : 0); })) return true;
+  return false;
+}
+}  // namespace detail
 
 /// Add the pairing-rule violations of shrink set s (selected in `mesh`,
 /// before its pillow) to `r`.
@@ -61,39 +98,123 @@ void pairing_rule(const Mesh<D>& mesh, const UniformRefinementZone<D>& urz, cons
     if (!in_pair(e)) return r.fail(where + name(e) + " is in the shrink set but outside the pair");
 
   // R and its node neighbourhood within the pair.
-  for (ElementId e = 0; e < mesh.element_count(); ++e) {
-    if (!in_pair(e)) continue;
+  auto in_r = [&](ElementId e) {
     const ElementInfo& i = mesh.info(e);
-    const bool in_r = urz.contains(i.cell) || (ctx.rule == RefinementRule::C && i.shrink_pass >= 0 && i.shrink_pass < ctx.pass);
-    if (!in_r) continue;
+    return urz.contains(i.cell) || (ctx.rule == RefinementRule::C && i.shrink_pass >= 0 && i.shrink_pass < ctx.pass);
+  };
+  for (ElementId e = 0; e < mesh.element_count(); ++e) {
+    if (!in_pair(e) || !in_r(e)) continue;
     if (!in_s(e)) return r.fail(where + name(e) + " is in R but not in the shrink set");
     for (NodeId n : mesh.element(e))
       for (ElementId o : mesh.elements_of_node(n))
         if (in_pair(o) && !in_s(o)) return r.fail(where + name(o) + " shares node " + std::to_string(n) + " with R but is not in the shrink set");
   }
 
-  // Congruence holds for the closure, before any repair: SPEC §2's counts
-  // need the repair not to re-close it (INTERPRETATIONS I2).
+  // The congruence closure, recomputed: R and its node neighbourhood within
+  // the pair, closed across faces normal to d through dual-sheet elements.
   auto in_closure = [&](ElementId e) { return std::binary_search(s.closure.begin(), s.closure.end(), e); };
   if (!std::includes(s.elements.begin(), s.elements.end(), s.closure.begin(), s.closure.end()))
     return r.fail(where + "the congruence closure is not contained in the shrink set");
-  if (ctx.congruence)
+  if (ctx.element_level) {
+    std::set<ElementId> closure;
+    for (ElementId e = 0; e < mesh.element_count(); ++e)
+      if (in_pair(e) && in_r(e)) {
+        closure.insert(e);
+        for (NodeId n : mesh.element(e))
+          for (ElementId o : mesh.elements_of_node(n))
+            if (in_pair(o)) closure.insert(o);
+      }
+    std::vector<ElementId> work(closure.begin(), closure.end());
+    while (ctx.congruence && !work.empty()) {
+      const ElementId e = work.back();
+      work.pop_back();
+      for (int side = 0; side < 2; ++side) {
+        const ElementId o = detail::other_side(mesh, e, Cube<D>::facet(d, side));
+        if (o >= 0 && in_pair(o) && (mesh.info(o).sheet_mask >> d & 1) && closure.insert(o).second) work.push_back(o);
+      }
+    }
+    if (!std::equal(closure.begin(), closure.end(), s.closure.begin(), s.closure.end())) {
+      for (ElementId o : closure)
+        if (!in_closure(o)) return r.fail(where + "not congruent: " + name(o) + " belongs to the congruence closure of R but not to the shrink set's");
+      return r.fail(where + "the shrink set's closure holds elements that neither R, their node neighbours nor congruence put there");
+    }
+  } else if (ctx.congruence) {
     for (ElementId e : s.closure)
       for (int side = 0; side < 2; ++side) {
-        const auto nb = mesh.across(e, Cube<D>::facet(d, side));
-        if (nb && in_pair(nb->element) && (mesh.info(nb->element).sheet_mask >> d & 1) && !in_closure(nb->element))
-          return r.fail(where + "not congruent: " + name(nb->element) + " lies across the axis-" + std::to_string(d + 1) + " face of " + name(e) + " but is not in the shrink set");
+        const ElementId o = detail::other_side(mesh, e, Cube<D>::facet(d, side));
+        if (o >= 0 && in_pair(o) && (mesh.info(o).sheet_mask >> d & 1) && !in_closure(o))
+          return r.fail(where + "not congruent: " + name(o) + " lies across the axis-" + std::to_string(d + 1) + " face of " + name(e) + " but is not in the shrink set");
       }
+  }
+  // Repairs add only elements of the pair at the nodes they repaired.
+  for (ElementId e : s.elements) {
+    if (in_closure(e)) continue;
+    const auto& v = mesh.element(e);
+    if (std::none_of(s.repair_nodes.begin(), s.repair_nodes.end(), [&](NodeId n) { return std::find(v.begin(), v.end(), n) != v.end(); }))
+      return r.fail(where + name(e) + " is in the shrink set, but neither in the closure nor at a repaired node");
+  }
 
-  Marks marks;
-  for (ElementId e : s.elements) marks.insert(e);
-  const std::vector<Facet> f = pillow_surface(mesh, s.elements, marks, p);
-  if (f != s.surface) return r.fail(where + "the pillow surface F (" + std::to_string(s.surface.size()) + " faces) is not the boundary of the shrink set (" + std::to_string(f.size()) + " faces)");
-  const SurfaceDefects defects = surface_defects(mesh, f, ctx.saddle_free);
-  if (!defects.manifold.empty()) return r.fail(where + "F is not a manifold at node " + std::to_string(defects.manifold.front()));
+  // F rebuilt from membership: facets whose other side is not in S, and the
+  // domain-boundary facets SPEC §3 selects (normal to d; a full pair, or an
+  // axis one layer thick and its high face).
+  std::vector<Facet> f;
+  for (ElementId e : s.elements)
+    for (int k = 0; k < Cube<D>::facets; ++k) {
+      const ElementId o = detail::other_side(mesh, e, k);
+      if (o >= 0) {
+        if (!in_s(o)) f.push_back({e, k});
+        continue;
+      }
+      int axis = -1, side = 0;
+      if (!detail::on_one_domain_plane(mesh, mesh.facet_nodes(e, k), axis, side))
+        return r.fail(where + "facet " + std::to_string(k) + " of " + name(e) + " has no neighbour and is not on the domain boundary");
+      if (axis == d && (p.layers == 2 || (extent == 1 && side == 1))) f.push_back({e, k});
+    }
+  std::sort(f.begin(), f.end());
+  if (f != s.surface)
+    return r.fail(where + "the pillowed surface (" + std::to_string(s.surface.size()) + " faces) is not F rebuilt from the shrink set (" + std::to_string(f.size()) + " faces)");
+
+  // Manifold: every ridge of F in exactly two faces of F, or in one on the
+  // domain boundary; the faces of F at each node connected through ridges.
+  std::map<std::vector<NodeId>, std::vector<int>> ridges;
+  for (int i = 0; i < static_cast<int>(f.size()); ++i) {
+    const auto fn = mesh.facet_nodes(f[i].element, f[i].facet);
+    for (int g = 0; g < Cube<D - 1>::facets; ++g) {
+      std::vector<NodeId> ridge;
+      for (int j = 0; j < Cube<D - 1>::corners_per_facet; ++j) ridge.push_back(fn[Cube<D - 1>::facet_corner(g, j)]);
+      std::sort(ridge.begin(), ridge.end());
+      ridges[ridge].push_back(i);
+    }
+  }
+  for (const auto& [ridge, faces] : ridges) {
+    int axis = -1, side = 0;
+    const bool boundary = detail::on_one_domain_plane(mesh, ridge, axis, side);
+    if (!(faces.size() == 2 || (faces.size() == 1 && boundary)))
+      return r.fail(where + "F is not a manifold: a ridge at node " + std::to_string(ridge.front()) + " lies in " + std::to_string(faces.size()) + " faces of F");
+  }
+  // Per node, the faces of F at it joined through the ridges at it must form
+  // one fan (union-find over face indices).
+  std::map<NodeId, std::map<int, int>> root;
+  for (int i = 0; i < static_cast<int>(f.size()); ++i)
+    for (NodeId n : mesh.facet_nodes(f[i].element, f[i].facet)) root[n][i] = i;
+  auto find = [](std::map<int, int>& up, int i) {
+    while (up[i] != i) i = up[i] = up[up[i]];
+    return i;
+  };
+  for (const auto& [ridge, faces] : ridges)
+    for (NodeId n : ridge)
+      for (std::size_t k = 1; k < faces.size(); ++k) root[n][find(root[n], faces[k])] = find(root[n], faces[0]);
+  for (auto& [n, up] : root) {
+    const int first = find(up, up.begin()->first);
+    for (auto& [i, parent] : up)
+      if (find(up, i) != first) return r.fail(where + "F is not a manifold: its faces at node " + std::to_string(n) + " form more than one fan");
+  }
+
   if (!ctx.saddle_free) return;
-  // A saddle may remain only where the repair was exhausted: every element of
-  // the pair within two rings of the node is in S, and it was reported.
+  // Saddles (the kernel's definition, on the rebuilt F) may remain only where
+  // the repair was exhausted: every element of the pair within two rings of
+  // the node is in S, and the repair reported it.
+  const SurfaceDefects defects = surface_defects(mesh, f, true);
   if (static_cast<int>(defects.saddle.size()) > s.residual_saddles)
     return r.fail(where + "F has a saddle at node " + std::to_string(defects.saddle.front()) + " that the repair neither removed nor reported");
   for (NodeId n : defects.saddle)

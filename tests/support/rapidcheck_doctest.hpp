@@ -5,10 +5,10 @@
 /// none for doctest; this one follows the same protocol (rapidcheck's
 /// rc::detail::checkTestable with a TestMetadata).
 ///
-/// The test case's name is the property's id, so the line rapidcheck prints
-/// after a failure,
-///     RC_PARAMS="reproduce=..." ./property_tests -tc="<name>"
-/// replays exactly the shrunk counterexample. The seed, number of cases and
+/// The test case's name is the property's id, so running the test binary
+/// with the RC_PARAMS="reproduce=..." line rapidcheck prints after a failure
+/// (optionally with -tc="<name>"; names contain no commas, which doctest's
+/// -tc would split on) replays exactly the shrunk counterexample. The seed, number of cases and
 /// maximum size come from RC_PARAMS as usual (README, "Property tests").
 
 #include <doctest/doctest.h>

@@ -29,7 +29,22 @@ namespace pillow_test {
 template <int D>
 constexpr int kMaxExtent = D == 2 ? 24 : 16;
 
-/// A half-open box lo <= c < hi inside `extents`.
+/// Call f on every cell of the half-open box b.first <= c < b.second, axis 0 fastest.
+template <int D, typename F>
+void for_each_cell(const std::pair<Index<D>, Index<D>>& b, F&& f) {
+  Index<D> c = b.first;
+  while (true) {
+    f(c);
+    int d = 0;
+    for (; d < D; ++d) {
+      if (++c[d] < b.second[d]) break;
+      c[d] = b.first[d];
+    }
+    if (d == D) return;
+  }
+}
+
+/// A half-open box lo <= c < hi inside `extents`, each corner drawn uniformly.
 template <int D>
 rc::Gen<std::pair<Index<D>, Index<D>>> box_in(const Index<D>& extents, const char* label) {
   return rc::gen::exec([extents] {
@@ -53,35 +68,19 @@ rc::Gen<RegionCase<D>> region_case() {
       for (int d = 0; d < D; ++d) r.extents[d] = *rc::gen::inRange(1, max_extent + 1).as("grid extent");
       r.selected.assign(static_cast<std::size_t>(r.cell_count()), 0);
       auto paint = [&r](const std::pair<Index<D>, Index<D>>& b, char on) {
-        Index<D> c = b.first;
-        while (true) {
-          r.selected[static_cast<std::size_t>(r.cell_id(c))] = on;
-          int d = 0;
-          for (; d < D; ++d) {
-            if (++c[d] < b.second[d]) break;
-            c[d] = b.first[d];
-          }
-          if (d == D) break;
-        }
+        for_each_cell<D>(b, [&](const Index<D>& c) { r.selected[static_cast<std::size_t>(r.cell_id(c))] = on; });
       };
       const int kind = *rc::gen::inRange(0, 3).as("region kind (0 boxes, 1 boxes minus boxes, 2 random mask)");
       std::pair<Index<D>, Index<D>> first = *box_in<D>(r.extents, "first box");
       if (kind == 2) {
         // A random mask inside one box: scattered cells, holes, saddles.
         const int density = *rc::gen::inRange(10, 91).as("mask density (percent)");
-        Index<D> c = first.first;
-        while (true) {
-          const bool on = *rc::gen::weightedOneOf<bool>({{static_cast<std::size_t>(density), rc::gen::just(true)},
-                                                          {static_cast<std::size_t>(100 - density), rc::gen::just(false)}})
-                               .as("mask cell");
+        for_each_cell<D>(first, [&](const Index<D>& c) {
+          // The draw shrinks toward 0, which leaves the cell unselected, so a
+          // shrunk counterexample keeps only the cells that matter.
+          const bool on = 99 - *rc::gen::inRange(0, 100).as("mask cell draw (selected when 99 - draw < density)") < density;
           r.selected[static_cast<std::size_t>(r.cell_id(c))] = on;
-          int d = 0;
-          for (; d < D; ++d) {
-            if (++c[d] < first.second[d]) break;
-            c[d] = first.first[d];
-          }
-          if (d == D) break;
-        }
+        });
       } else {
         paint(first, 1);
         const int more = *rc::gen::inRange(0, 3).as("further boxes");
