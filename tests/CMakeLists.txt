@@ -44,10 +44,14 @@ foreach(alt B D)
   add_test(NAME proof.2x2x4.${alt} COMMAND exhaustive_regions --grid 2x2x4 --alternative ${alt})
   list(APPEND PILLOW_PROOF_TESTS proof.2x2x4.${alt})
 endforeach()
-set_tests_properties(${PILLOW_PROOF_TESTS} PROPERTIES LABELS proof PASS_REGULAR_EXPRESSION "claims C1-C6 hold on every one")
+# PASS_REGULAR_EXPRESSION replaces the exit status, so sanitizer reports are failures by name.
+set(PILLOW_SANITIZER_REPORTS "FAILED:|ERROR: AddressSanitizer|ERROR: LeakSanitizer|runtime error:")
+set_tests_properties(${PILLOW_PROOF_TESTS} PROPERTIES LABELS proof PASS_REGULAR_EXPRESSION "claims C1-C6 hold on every one"
+  FAIL_REGULAR_EXPRESSION "${PILLOW_SANITIZER_REPORTS}")
 # A 1/256 slice of one 3D grid, so the sanitizer job runs the exhaustive checker too.
 add_test(NAME exhaustive.smoke COMMAND exhaustive_regions --grid 3x3x2 --alternative D --shard 5/256)
-set_tests_properties(exhaustive.smoke PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "1024 regions, claims C1-C6 hold on every one")
+set_tests_properties(exhaustive.smoke PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "1024 regions, claims C1-C6 hold on every one"
+  FAIL_REGULAR_EXPRESSION "${PILLOW_SANITIZER_REPORTS}")
 
 # The command line, end to end.
 set(PR $<TARGET_FILE:pillowref>)
@@ -58,7 +62,7 @@ add_test(NAME cli.refine_2d_legacy COMMAND ${PR} refine --grid 10x10 --select bo
 add_test(NAME cli.refine_corner_sphere COMMAND ${PR} refine --grid 8x8x8 --select sphere:0,0,0,2.5 -o ${OUT}/corner.vtu)
 add_test(NAME cli.refine_one_axis COMMAND ${PR} refine --grid 8x8x8 --select box:2:5,2:5,2:5 --axes 1 -o ${OUT}/axis1.vtu)
 add_test(NAME cli.table COMMAND ${PR} table)
-set_tests_properties(cli.table PROPERTIES PASS_REGULAR_EXPRESSION "chopped-even +D +448 +3584 +3096 +3072 +3072 +yes")
+set_tests_properties(cli.table PROPERTIES PASS_REGULAR_EXPRESSION "chopped-even +D +448 +3584 +3096 +3072 +3072 +yes" FAIL_REGULAR_EXPRESSION "false")
 add_test(NAME cli.demo COMMAND ${PR} demo -o ${OUT}/demo)
 add_test(NAME cli.error_out_of_range COMMAND ${PR} refine --grid 4x4x4 --select box:0:9,0:1,0:1 -o ${OUT}/never.vtu)
 set_tests_properties(cli.error_out_of_range PROPERTIES PASS_REGULAR_EXPRESSION "box:0:9,0:1,0:1: range 0:9 on axis 1 must satisfy")
@@ -73,17 +77,22 @@ set_tests_properties(cli.error_bad_cell_file PROPERTIES PASS_REGULAR_EXPRESSION 
 add_test(NAME cli.error_unknown_shape COMMAND ${PR} refine --shape sphere)
 set_tests_properties(cli.error_unknown_shape PROPERTIES PASS_REGULAR_EXPRESSION "no such 3D shape")
 add_test(NAME cli.refine_warped_grid COMMAND ${PR} refine --grid 6x5 --nodes ${CMAKE_CURRENT_SOURCE_DIR}/data/warped_nodes_6x5.txt --select box:0:3,1:4 -o ${OUT}/warped.vtu)
-set_tests_properties(cli.refine_warped_grid PROPERTIES PASS_REGULAR_EXPRESSION "conformal +true")
+set_tests_properties(cli.refine_warped_grid PROPERTIES PASS_REGULAR_EXPRESSION "conformal +true" FAIL_REGULAR_EXPRESSION "FAILS")
 add_test(NAME cli.error_inverted_grid COMMAND ${PR} refine --grid 2x2 --nodes ${CMAKE_CURRENT_SOURCE_DIR}/data/inverted_nodes_2x2.txt --select box:0:1,0:1)
 set_tests_properties(cli.error_inverted_grid PROPERTIES PASS_REGULAR_EXPRESSION "inverted_nodes_2x2.txt: cell \\(1,1\\) is inverted")
 # Claim C7 end to end: two runs write byte-identical files.
 add_test(NAME cli.deterministic_run1 COMMAND ${PR} refine --shape tripod --alternative B -o ${OUT}/det1.vtu --summary ${OUT}/det1.json)
 add_test(NAME cli.deterministic_run2 COMMAND ${PR} refine --shape tripod --alternative B -o ${OUT}/det2.vtu --summary ${OUT}/det2.json)
 add_test(NAME cli.deterministic_compare COMMAND ${CMAKE_COMMAND} -E compare_files ${OUT}/det1.vtu ${OUT}/det2.vtu)
-set_tests_properties(cli.deterministic_compare PROPERTIES DEPENDS "cli.deterministic_run1;cli.deterministic_run2")
+add_test(NAME cli.deterministic_compare_summary COMMAND ${CMAKE_COMMAND} -E compare_files ${OUT}/det1.json ${OUT}/det2.json)
+add_test(NAME cli.deterministic_clean COMMAND ${CMAKE_COMMAND} -E rm -f ${OUT}/det1.vtu ${OUT}/det2.vtu ${OUT}/det1.json ${OUT}/det2.json)
+set_tests_properties(cli.deterministic_clean PROPERTIES FIXTURES_SETUP deterministic_clean)
+set_tests_properties(cli.deterministic_run1 cli.deterministic_run2 PROPERTIES FIXTURES_SETUP deterministic_runs FIXTURES_REQUIRED deterministic_clean)
+set_tests_properties(cli.deterministic_compare cli.deterministic_compare_summary PROPERTIES FIXTURES_REQUIRED deterministic_runs)
 add_test(NAME cli.no_output_on_error COMMAND ${CMAKE_COMMAND} -E cat ${OUT}/never.vtu)
 set_tests_properties(cli.no_output_on_error PROPERTIES WILL_FAIL TRUE DEPENDS "cli.error_out_of_range;cli.error_empty")
 set_tests_properties(cli.refine_box_3d cli.refine_2d_legacy cli.refine_corner_sphere cli.refine_one_axis cli.table cli.demo
   cli.error_out_of_range cli.error_empty cli.error_bad_grid cli.error_huge_grid cli.error_bad_cell_file cli.error_unknown_shape
   cli.refine_warped_grid cli.error_inverted_grid cli.no_output_on_error
-  cli.deterministic_run1 cli.deterministic_run2 cli.deterministic_compare PROPERTIES LABELS cli)
+  cli.deterministic_run1 cli.deterministic_run2 cli.deterministic_compare cli.deterministic_compare_summary cli.deterministic_clean
+  PROPERTIES LABELS cli)

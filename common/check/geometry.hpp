@@ -76,7 +76,7 @@ Report geometry_preserved(const Mesh<D>& mesh, const UniformRefinementZone<D>& u
     }
   }
   if (!(std::abs(total - domain) <= kParametricTolerance * domain))
-    r.fail("the elements' parametric measure is " + std::to_string(total) + ", the domain's " + std::to_string(domain) + ": a gap or an overlap");
+    r.fail("the elements' parametric measure is " + std::to_string(total) + ", the domain's " + std::to_string(domain) + ": the boundary moved");
   return r;
 }
 
