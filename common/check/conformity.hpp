@@ -16,7 +16,10 @@
 
 namespace pillow::check {
 
-/// Claim 1: every element has 2^D distinct nodes.
+/// Claim C1 (thesis §2.1: pillowing keeps the mesh all-hex): every element
+/// has 2^D distinct nodes.
+/// @param mesh  any mesh of D-cubes.
+/// @return the first element that repeats a node.
 template <int D>
 Report all_cubes(const Mesh<D>& mesh) {
   Report r;
@@ -55,8 +58,12 @@ bool opposite_cycles(const std::array<NodeId, N>& a, const std::array<NodeId, N>
 }
 }  // namespace detail
 
-/// Claim 2 on a mesh made from a structured grid (domain boundary known from
-/// the grid's parametric planes).
+/// Claim C2 (thesis §1.2) on a mesh made from a structured grid (domain
+/// boundary known from the grid's parametric planes).
+/// @param mesh  elements in the Cube<D> bit order.
+/// @return the first facet, in sorted node-key order, that is shared by more
+///         than two elements, has no neighbour off the domain boundary, or is
+///         traversed the same way by its two elements.
 template <int D>
 Report conformal(const Mesh<D>& mesh) {
   Report r;

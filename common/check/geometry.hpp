@@ -89,6 +89,9 @@ struct CellLocality {
   std::int64_t urz_centroids_outside = 0;  ///< of those, elements of Ω_URZ cells
 };
 
+/// @param mesh  a refinement of mesh.grid().
+/// @param urz   its Ω_URZ.
+/// @return the statistics of CellLocality (parametric space).
 template <int D>
 CellLocality cell_locality(const Mesh<D>& mesh, const UniformRefinementZone<D>& urz) {
   CellLocality out;

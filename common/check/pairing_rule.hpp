@@ -17,9 +17,8 @@
 /// independently rebuilt F.
 
 #include <algorithm>
-#include <map>
+#include <array>
 #include <numeric>
-#include <set>
 #include <string>
 #include <vector>
 
@@ -72,8 +71,12 @@ bool on_one_domain_plane(const Mesh<D>& mesh, const Nodes& nodes, int& axis, int
 }
 }  // namespace detail
 
-/// Add the pairing-rule violations of shrink set s (selected in `mesh`,
-/// before its pillow) to `r`.
+/// Add the pairing-rule violations of shrink set s to `r` (it stops at the
+/// first one found for this shrink set).
+/// @param mesh  the mesh S was selected in, before its pillow.
+/// @param urz   Ω_URZ (R is derived from it and, for rule C, from shrink history).
+/// @param s     the shrink set with its closure, repair nodes, F and residual saddles.
+/// @param ctx   pass, rule, pair offset and options the selection ran with.
 template <int D>
 void pairing_rule(const Mesh<D>& mesh, const UniformRefinementZone<D>& urz, const ShrinkSet& s, const PairingContext& ctx, Report& r) {
   r.claim = "C3-pairing-rule";
@@ -116,24 +119,35 @@ void pairing_rule(const Mesh<D>& mesh, const UniformRefinementZone<D>& urz, cons
   if (!std::includes(s.elements.begin(), s.elements.end(), s.closure.begin(), s.closure.end()))
     return r.fail(where + "the congruence closure is not contained in the shrink set");
   if (ctx.element_level) {
-    std::set<ElementId> closure;
+    std::vector<char> member(static_cast<std::size_t>(mesh.element_count()), 0);
+    std::vector<ElementId> work;
+    auto add = [&](ElementId o) {
+      if (!member[static_cast<std::size_t>(o)]) {
+        member[static_cast<std::size_t>(o)] = 1;
+        work.push_back(o);
+      }
+    };
     for (ElementId e = 0; e < mesh.element_count(); ++e)
       if (in_pair(e) && in_r(e)) {
-        closure.insert(e);
+        add(e);
         for (NodeId n : mesh.element(e))
           for (ElementId o : mesh.elements_of_node(n))
-            if (in_pair(o)) closure.insert(o);
+            if (in_pair(o)) add(o);
       }
-    std::vector<ElementId> work(closure.begin(), closure.end());
+    std::vector<ElementId> closure = work;
     while (ctx.congruence && !work.empty()) {
       const ElementId e = work.back();
       work.pop_back();
       for (int side = 0; side < 2; ++side) {
         const ElementId o = detail::other_side(mesh, e, Cube<D>::facet(d, side));
-        if (o >= 0 && in_pair(o) && (mesh.info(o).sheet_mask >> d & 1) && closure.insert(o).second) work.push_back(o);
+        if (o >= 0 && in_pair(o) && (mesh.info(o).sheet_mask >> d & 1) && !member[static_cast<std::size_t>(o)]) {
+          add(o);
+          closure.push_back(o);
+        }
       }
     }
-    if (!std::equal(closure.begin(), closure.end(), s.closure.begin(), s.closure.end())) {
+    std::sort(closure.begin(), closure.end());
+    if (closure != s.closure) {
       for (ElementId o : closure)
         if (!in_closure(o)) return r.fail(where + "not congruent: " + name(o) + " belongs to the congruence closure of R but not to the shrink set's");
       return r.fail(where + "the shrink set's closure holds elements that neither R, their node neighbours nor congruence put there");
@@ -176,38 +190,45 @@ void pairing_rule(const Mesh<D>& mesh, const UniformRefinementZone<D>& urz, cons
 
   // Manifold: every ridge of F in exactly two faces of F, or in one on the
   // domain boundary; the faces of F at each node connected through ridges.
-  std::map<std::vector<NodeId>, std::vector<int>> ridges;
+  using Ridge = std::array<NodeId, Cube<D - 1>::corners_per_facet>;
+  std::vector<std::pair<Ridge, int>> ridges;  // (sorted ridge, face index into f)
+  std::vector<std::pair<NodeId, int>> at_node;  // (node, face index)
   for (int i = 0; i < static_cast<int>(f.size()); ++i) {
     const auto fn = mesh.facet_nodes(f[i].element, f[i].facet);
+    for (NodeId n : fn) at_node.push_back({n, i});
     for (int g = 0; g < Cube<D - 1>::facets; ++g) {
-      std::vector<NodeId> ridge;
-      for (int j = 0; j < Cube<D - 1>::corners_per_facet; ++j) ridge.push_back(fn[Cube<D - 1>::facet_corner(g, j)]);
+      Ridge ridge{};
+      for (int j = 0; j < Cube<D - 1>::corners_per_facet; ++j) ridge[j] = fn[Cube<D - 1>::facet_corner(g, j)];
       std::sort(ridge.begin(), ridge.end());
-      ridges[ridge].push_back(i);
+      ridges.push_back({ridge, i});
     }
   }
-  for (const auto& [ridge, faces] : ridges) {
-    int axis = -1, side = 0;
-    const bool boundary = detail::on_one_domain_plane(mesh, ridge, axis, side);
-    if (!(faces.size() == 2 || (faces.size() == 1 && boundary)))
-      return r.fail(where + "F is not a manifold: a ridge at node " + std::to_string(ridge.front()) + " lies in " + std::to_string(faces.size()) + " faces of F");
-  }
-  // Per node, the faces of F at it joined through the ridges at it must form
-  // one fan (union-find over face indices).
-  std::map<NodeId, std::map<int, int>> root;
-  for (int i = 0; i < static_cast<int>(f.size()); ++i)
-    for (NodeId n : mesh.facet_nodes(f[i].element, f[i].facet)) root[n][i] = i;
-  auto find = [](std::map<int, int>& up, int i) {
+  std::sort(ridges.begin(), ridges.end());
+  std::sort(at_node.begin(), at_node.end());
+  std::vector<int> up(at_node.size());  // union-find over (node, face) pairs
+  std::iota(up.begin(), up.end(), 0);
+  auto find = [&](int i) {
     while (up[i] != i) i = up[i] = up[up[i]];
     return i;
   };
-  for (const auto& [ridge, faces] : ridges)
-    for (NodeId n : ridge)
-      for (std::size_t k = 1; k < faces.size(); ++k) root[n][find(root[n], faces[k])] = find(root[n], faces[0]);
-  for (auto& [n, up] : root) {
-    const int first = find(up, up.begin()->first);
-    for (auto& [i, parent] : up)
-      if (find(up, i) != first) return r.fail(where + "F is not a manifold: its faces at node " + std::to_string(n) + " form more than one fan");
+  auto slot = [&](NodeId n, int face) { return static_cast<int>(std::lower_bound(at_node.begin(), at_node.end(), std::make_pair(n, face)) - at_node.begin()); };
+  for (std::size_t i = 0; i < ridges.size();) {
+    std::size_t j = i;
+    while (j < ridges.size() && ridges[j].first == ridges[i].first) ++j;
+    int axis = -1, side = 0;
+    if (!(j - i == 2 || (j - i == 1 && detail::on_one_domain_plane(mesh, ridges[i].first, axis, side))))
+      return r.fail(where + "F is not a manifold: a ridge at node " + std::to_string(ridges[i].first.front()) + " lies in " + std::to_string(j - i) + " faces of F");
+    if (j - i == 2)
+      for (NodeId n : ridges[i].first) up[find(slot(n, ridges[i].second))] = find(slot(n, ridges[i + 1].second));
+    i = j;
+  }
+  for (std::size_t i = 0; i < at_node.size();) {
+    std::size_t j = i;
+    while (j < at_node.size() && at_node[j].first == at_node[i].first) ++j;
+    for (std::size_t k = i + 1; k < j; ++k)
+      if (find(static_cast<int>(k)) != find(static_cast<int>(i)))
+        return r.fail(where + "F is not a manifold: its faces at node " + std::to_string(at_node[i].first) + " form more than one fan");
+    i = j;
   }
 
   if (!ctx.saddle_free) return;

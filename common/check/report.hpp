@@ -11,6 +11,8 @@
 
 namespace pillow::check {
 
+/// One claim's verdict on one mesh. `first` names the first violation found;
+/// `violations` counts those found (a check may stop at its first).
 struct Report {
   std::string claim;      ///< claim id, e.g. "C2-conformal"
   bool ok = true;
