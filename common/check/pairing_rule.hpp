@@ -99,14 +99,19 @@ void pairing_rule(const Mesh<D>& mesh, const UniformRefinementZone<D>& urz, cons
 
   for (ElementId e : s.elements)
     if (!in_pair(e)) return r.fail(where + name(e) + " is in the shrink set but outside the pair");
+  // The pair's elements, gathered through its cells (not a scan of the whole mesh).
+  std::vector<ElementId> pair_elements;
+  for (std::int64_t c = 0; c < mesh.grid().cell_count(); ++c)
+    if (p.contains_layer(mesh.grid().cell_index(c)[d]))
+      pair_elements.insert(pair_elements.end(), mesh.elements_of_cell(c).begin(), mesh.elements_of_cell(c).end());
 
   // R and its node neighbourhood within the pair.
   auto in_r = [&](ElementId e) {
     const ElementInfo& i = mesh.info(e);
     return urz.contains(i.cell) || (ctx.rule == RefinementRule::C && i.shrink_pass >= 0 && i.shrink_pass < ctx.pass);
   };
-  for (ElementId e = 0; e < mesh.element_count(); ++e) {
-    if (!in_pair(e) || !in_r(e)) continue;
+  for (ElementId e : pair_elements) {
+    if (!in_r(e)) continue;
     if (!in_s(e)) return r.fail(where + name(e) + " is in R but not in the shrink set");
     for (NodeId n : mesh.element(e))
       for (ElementId o : mesh.elements_of_node(n))
@@ -127,8 +132,8 @@ void pairing_rule(const Mesh<D>& mesh, const UniformRefinementZone<D>& urz, cons
         work.push_back(o);
       }
     };
-    for (ElementId e = 0; e < mesh.element_count(); ++e)
-      if (in_pair(e) && in_r(e)) {
+    for (ElementId e : pair_elements)
+      if (in_r(e)) {
         add(e);
         for (NodeId n : mesh.element(e))
           for (ElementId o : mesh.elements_of_node(n))
