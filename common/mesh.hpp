@@ -136,7 +136,8 @@ class Mesh {
     return static_cast<NodeId>(param_.size() - 1);
   }
 
-  ElementId add_element(const Corners& v, const ElementInfo& info) {
+  /// @param v, info  taken by value: they may refer into this mesh's own storage.
+  ElementId add_element(Corners v, ElementInfo info) {
     const ElementId e = static_cast<ElementId>(elements_.size());
     elements_.push_back(v);
     info_.push_back(info);
