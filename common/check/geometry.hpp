@@ -25,6 +25,7 @@
 #include "../mesh.hpp"
 #include "../quality/measure.hpp"
 #include "../uniform_refinement_zone.hpp"
+#include "parametric.hpp"
 #include "report.hpp"
 
 namespace pillow::check {
@@ -42,36 +43,18 @@ Report geometry_preserved(const Mesh<D>& mesh, const UniformRefinementZone<D>& u
   const auto& grid = mesh.grid();
   double total = 0, domain = 1;
   for (int d = 0; d < D; ++d) domain *= grid.extent(d);
-  CornerPoints<D> u;
   for (ElementId e = 0; e < mesh.element_count(); ++e) {
-    Point<D> centroid = Point<D>::Zero();
-    for (int k = 0; k < Cube<D>::corners; ++k) {
-      u[k] = mesh.param(mesh.element(e)[k]);
-      centroid += u[k] / Cube<D>::corners;
-    }
+    const CornerPoints<D> u = parametric_corners(mesh, e);
     total += element_measure<D>(u);
-    if (urz.contains(mesh.info(e).cell)) {
-      const Index<D> ci = grid.cell_index(mesh.info(e).cell);
-      for (int d = 0; d < D; ++d)
-        if (!(centroid[d] >= ci[d] && centroid[d] <= ci[d] + 1)) {
-          r.fail("the centroid of element " + std::to_string(e) + " lies outside " + cell_name(grid, mesh.info(e).cell) + ", the Ω_URZ cell it descends from");
-          break;
-        }
-    }
+    if (urz.contains(mesh.info(e).cell) && !centroid_in_cell<D>(u, grid.cell_index(mesh.info(e).cell)))
+      r.fail("the centroid of element " + std::to_string(e) + " lies outside " + cell_name(grid, mesh.info(e).cell) + ", the Ω_URZ cell it descends from");
     for (int f = 0; f < Cube<D>::facets; ++f) {
       if (mesh.across(e, f)) continue;
       // Some domain plane must hold every node of the facet. (Not necessarily
       // the plane of the facet's own axis: a sheared pillow element can turn
       // a facet onto another plane.)
-      bool on_a_plane = false;
-      for (int a = 0; a < D && !on_a_plane; ++a)
-        for (int side = 0; side < 2 && !on_a_plane; ++side) {
-          const double want = side ? grid.extent(a) : 0.0;
-          bool all = true;
-          for (NodeId n : mesh.facet_nodes(e, f)) all = all && std::abs(mesh.param(n)[a] - want) <= kParametricTolerance;
-          on_a_plane = all;
-        }
-      if (!on_a_plane)
+      int axis = -1, side = 0;
+      if (!on_one_domain_plane(mesh, mesh.facet_nodes(e, f), kParametricTolerance, axis, side))
         r.fail("facet " + std::to_string(f) + " of element " + std::to_string(e) + " has no neighbour but does not lie on a domain boundary plane");
     }
   }
@@ -96,23 +79,16 @@ template <int D>
 CellLocality cell_locality(const Mesh<D>& mesh, const UniformRefinementZone<D>& urz) {
   CellLocality out;
   const auto& grid = mesh.grid();
-  CornerPoints<D> u;
   for (std::int64_t c = 0; c < grid.cell_count(); ++c) {
     const Index<D> ci = grid.cell_index(c);
     double m = 0;
     for (ElementId e : mesh.elements_of_cell(c)) {
-      Point<D> centroid = Point<D>::Zero();
-      for (int k = 0; k < Cube<D>::corners; ++k) {
-        u[k] = mesh.param(mesh.element(e)[k]);
-        centroid += u[k] / Cube<D>::corners;
-      }
+      const CornerPoints<D> u = parametric_corners(mesh, e);
       m += element_measure<D>(u);
-      for (int d = 0; d < D; ++d)
-        if (!(centroid[d] >= ci[d] && centroid[d] <= ci[d] + 1)) {
-          ++out.centroids_outside;
-          out.urz_centroids_outside += urz.contains(c);
-          break;
-        }
+      if (!centroid_in_cell<D>(u, ci)) {
+        ++out.centroids_outside;
+        out.urz_centroids_outside += urz.contains(c);
+      }
     }
     out.tiling_defect = std::max(out.tiling_defect, std::abs(m - 1));
     out.untiled_cells += std::abs(m - 1) > kParametricTolerance;

@@ -28,6 +28,7 @@
 #include "../shrink_set.hpp"
 #include "../slice_pair.hpp"
 #include "../uniform_refinement_zone.hpp"
+#include "parametric.hpp"
 #include "report.hpp"
 
 namespace pillow::check {
@@ -60,14 +61,6 @@ ElementId other_side(const Mesh<D>& mesh, ElementId e, int f) {
     if (std::all_of(key.begin(), key.end(), [&](NodeId n) { return std::find(v.begin(), v.end(), n) != v.end(); })) return o;
   }
   return -1;
-}
-/// True when every node lies on one domain plane; its axis and side.
-template <int D, typename Nodes>
-bool on_one_domain_plane(const Mesh<D>& mesh, const Nodes& nodes, int& axis, int& side) {
-  for (axis = 0; axis < D; ++axis)
-    for (side = 0; side < 2; ++side)
-      if (std::all_of(nodes.begin(), nodes.end(), [&](NodeId n) { return mesh.param(n)[axis] == (side ? mesh.grid().extent(axis) : 0); })) return true;
-  return false;
 }
 }  // namespace detail
 
@@ -185,7 +178,7 @@ void pairing_rule(const Mesh<D>& mesh, const UniformRefinementZone<D>& urz, cons
         continue;
       }
       int axis = -1, side = 0;
-      if (!detail::on_one_domain_plane(mesh, mesh.facet_nodes(e, k), axis, side))
+      if (!on_one_domain_plane(mesh, mesh.facet_nodes(e, k), 0.0, axis, side))
         return r.fail(where + "facet " + std::to_string(k) + " of " + name(e) + " has no neighbour and is not on the domain boundary");
       if (axis == d && (p.layers == 2 || (extent == 1 && side == 1))) f.push_back({e, k});
     }
@@ -221,7 +214,7 @@ void pairing_rule(const Mesh<D>& mesh, const UniformRefinementZone<D>& urz, cons
     std::size_t j = i;
     while (j < ridges.size() && ridges[j].first == ridges[i].first) ++j;
     int axis = -1, side = 0;
-    if (!(j - i == 2 || (j - i == 1 && detail::on_one_domain_plane(mesh, ridges[i].first, axis, side))))
+    if (!(j - i == 2 || (j - i == 1 && on_one_domain_plane(mesh, ridges[i].first, 0.0, axis, side))))
       return r.fail(where + "F is not a manifold: a ridge at node " + std::to_string(ridges[i].first.front()) + " lies in " + std::to_string(j - i) + " faces of F");
     if (j - i == 2)
       for (NodeId n : ridges[i].first) up[find(slot(n, ridges[i].second))] = find(slot(n, ridges[i + 1].second));

@@ -1,0 +1,44 @@
+#pragma once
+/// @file parametric.hpp
+/// Small predicates the checks share, in the grid's parametric (index)
+/// space, where original cell c is the box [c, c+1]^D (mesh.hpp).
+
+#include <algorithm>
+#include <cmath>
+
+#include "../mesh.hpp"
+#include "../quality/corner_jacobian.hpp"
+
+namespace pillow::check {
+
+/// Parametric corner points of element e, in the Cube<D> bit order.
+template <int D>
+CornerPoints<D> parametric_corners(const Mesh<D>& mesh, ElementId e) {
+  CornerPoints<D> u;
+  for (int k = 0; k < Cube<D>::corners; ++k) u[k] = mesh.param(mesh.element(e)[k]);
+  return u;
+}
+
+/// True when the mean of the corners u lies in the closed box of `cell`.
+template <int D>
+bool centroid_in_cell(const CornerPoints<D>& u, const Index<D>& cell) {
+  Point<D> centroid = Point<D>::Zero();
+  for (const Point<D>& p : u) centroid += p / Cube<D>::corners;
+  for (int d = 0; d < D; ++d)
+    if (!(centroid[d] >= cell[d] && centroid[d] <= cell[d] + 1)) return false;
+  return true;
+}
+
+/// True when every node lies on one domain boundary plane (within
+/// `tolerance` in index units); that plane's axis and side.
+template <int D, typename Nodes>
+bool on_one_domain_plane(const Mesh<D>& mesh, const Nodes& nodes, double tolerance, int& axis, int& side) {
+  for (axis = 0; axis < D; ++axis)
+    for (side = 0; side < 2; ++side) {
+      const double want = side ? mesh.grid().extent(axis) : 0.0;
+      if (std::all_of(nodes.begin(), nodes.end(), [&](NodeId n) { return std::abs(mesh.param(n)[axis] - want) <= tolerance; })) return true;
+    }
+  return false;
+}
+
+}  // namespace pillow::check
