@@ -91,6 +91,10 @@ class Mesh {
     x_[n] = grid_->map(p);
   }
 
+  /// Move node n in physical space only (smoothing, smooth/smooth.hpp): its
+  /// parameter keeps the position placement gave it.
+  void move_physical(NodeId n, const Point<D>& x) { x_[n] = x; }
+
   const std::vector<ElementId>& elements_of_node(NodeId n) const { return node_elements_[n]; }
   const std::vector<ElementId>& elements_of_cell(std::int64_t cell) const { return cell_elements_[static_cast<std::size_t>(cell)]; }
 

@@ -17,9 +17,11 @@
 ///     checked at all 2^D corners in physical space; where a scaled corner
 ///     Jacobian is below kMinScaledCorner, rho of its duplicates is halved
 ///     (a small enough step inside the cone is valid, proofs/jacobian.md).
-///  3. Local max–min search. Node by node, rho is rescaled when that raises
-///     the minimum scaled Jacobian of the elements around the duplicate and
-///     keeps them all valid.
+///  3. Local quality search. Duplicate by duplicate, a few damped Newton
+///     steps (smooth/local_minimizer.hpp) on a smooth stand-in for the
+///     minimum scaled Jacobian of the corners it moves; every accepted move
+///     keeps them all valid. Only this pillow's duplicates move: original
+///     nodes and earlier pillows' nodes stay where they are.
 
 #include <algorithm>
 #include <cmath>
@@ -32,6 +34,7 @@
 #include "mesh.hpp"
 #include "pillow_surface.hpp"
 #include "quality/element_quality.hpp"
+#include "smooth/local_minimizer.hpp"
 #include "surface_cones.hpp"
 
 namespace pillow {
@@ -39,8 +42,19 @@ namespace pillow {
 struct PlacementOptions {
   double rho = 0.5;          ///< structured step as a fraction of delta_a(n)
   int max_halvings = 60;     ///< validity loop bound
-  int search_sweeps = 2;     ///< max–min sweeps (0: structured guess only)
+  int search_sweeps = 3;     ///< quality-search sweeps over the duplicates (0: structured guess only)
+  LocalMinimizerOptions search;  ///< per duplicate and sweep
 };
+
+/// The placement objective's term (1/q)^8 for one corner of quality q
+/// (step 3 below): the exponent 8 makes the sum stand in for the minimum.
+inline double inverse_power(double q) {
+  const double r = 1 / q, r2 = r * r, r4 = r2 * r2;
+  return r4 * r4;
+}
+/// A duplicate whose moving corners all have at least this quality is left
+/// where the structured step put it.
+inline constexpr double kSearchEnough = 0.9;
 
 /// A structured step closer than this cosine to a face plane of F is
 /// replaced by the cone's best direction.
@@ -174,6 +188,7 @@ struct Duplicate {
   NodeId copy = -1;
   Point<D> step = Point<D>::Zero();  ///< parametric displacement at rho = 1
   double rho = 0.5;
+  unsigned free_axes = (1u << D) - 1;  ///< axes it may move along (surface_cones.hpp)
 };
 
 namespace detail {
@@ -258,56 +273,49 @@ int place_duplicates(Mesh<D>& mesh, std::vector<Duplicate<D>>& dups, const std::
     bad.erase(std::unique(bad.begin(), bad.end()), bad.end());
   }
 
-  // 3. local max–min search along each duplicate's step: a trial is valid
-  //    when every corner around the duplicate keeps kMinScaledCorner. Only
-  //    the corners at the duplicate and at its edge neighbours move with it;
-  //    the others are a fixed floor, computed once per duplicate.
-  static constexpr double factors[] = {0.5, 0.75, 1.25, 1.5};
+  // 3. local quality search: each duplicate in turn minimises the sum of
+  //    (1/q)^8 over the corners that move with it (its own
+  //    and its edge neighbours', q the scaled corner Jacobian as
+  //    PlacementCorners judges it), with +inf below kMinScaledCorner, so the
+  //    search never leaves a valid placement. The high exponent makes the sum
+  //    a smooth stand-in for the minimum that still improves every corner,
+  //    which leaves later pillows better elements to cut (proofs/jacobian.md).
   std::vector<std::pair<ElementId, int>> moving;  // (element, local corner of the duplicate)
+  const double inf = std::numeric_limits<double>::infinity();
   for (int sweep = 0; sweep < opt.search_sweeps; ++sweep)
     for (auto& dp : dups) {
       moving.clear();
-      double floor = std::numeric_limits<double>::infinity();
+      double scale = inf;
       for (ElementId e : mesh.elements_of_node(dp.copy)) {
         const auto& v = mesh.element(e);
         const int k = static_cast<int>(std::find(v.begin(), v.end(), dp.copy) - v.begin());
         moving.emplace_back(e, k);
-        const detail::PlacementCorners<D> x(mesh, e);
-        for (int c = 0; c < Cube<D>::corners; ++c)
-          if (const unsigned diff = static_cast<unsigned>(c ^ k); (diff & (diff - 1)) != 0)  // neither k nor an edge neighbour of k
-            floor = detail::nan_low_min(floor, x.quality(c));
+        for (int d = 0; d < D; ++d) scale = std::min(scale, (mesh.param(v[Cube<D>::neighbour(k, d)]) - mesh.param(dp.copy)).norm());
       }
-      // Minimum over the moving corners and the floor. With `reject_below`
-      // and `reject_at_or_below` it returns -inf as soon as the minimum is
-      // known to fail either, since such a trial cannot be accepted.
-      const double inf = std::numeric_limits<double>::infinity();
-      auto quality = [&](double reject_below, double reject_at_or_below) {
-        double q = floor;
+      auto objective = [&](const Point<D>& p) {
+        mesh.place(dp.copy, p);
+        double sum = 0;
         for (const auto& [e, k] : moving) {
           const detail::PlacementCorners<D> x(mesh, e);
-          q = detail::nan_low_min(q, x.quality(k));
-          for (int d = 0; d < D; ++d) q = detail::nan_low_min(q, x.quality(Cube<D>::neighbour(k, d)));
-          if (q < reject_below || q <= reject_at_or_below) return -inf;
+          for (int d = -1; d < D; ++d) {
+            const double q = x.quality(d < 0 ? k : Cube<D>::neighbour(k, d));
+            if (!(q >= detail::kMinScaledCorner)) return inf;
+            sum += inverse_power(q);
+          }
         }
-        return q;
+        return sum;
       };
-      double best = quality(-inf, -inf);
-      // When the floor binds, no position of this duplicate can raise the minimum.
-      if (!(floor > best + 1e-12)) continue;
-      const double rho0 = dp.rho;
-      double best_rho = rho0;
-      for (double f : factors) {
-        const double r = std::min(rho0 * f, opt.rho * 1.5);
-        dp.rho = r;
-        put(dp);
-        const double q = quality(detail::kMinScaledCorner, best + 1e-12);
-        if (q >= detail::kMinScaledCorner && q > best + 1e-12) {
-          best = q;
-          best_rho = r;
-        }
+      const Point<D> start = mesh.param(dp.copy);
+      const double f0 = objective(start);
+      // Corners all at least kSearchEnough (the objective at most that
+      // bound's share): nothing worth the search.
+      const double enough = static_cast<double>(moving.size() * (D + 1)) * inverse_power(kSearchEnough);
+      if (!std::isfinite(f0) || f0 <= enough) {
+        mesh.place(dp.copy, start);
+        continue;
       }
-      dp.rho = best_rho;
-      put(dp);
+      const LocalMinimum<D> best = minimize_locally<D>(start, f0, dp.free_axes, scale, objective, opt.search);
+      mesh.place(dp.copy, best.p);
     }
 
   int invalid = 0;

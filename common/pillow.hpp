@@ -37,12 +37,18 @@ PillowResult pillow(Mesh<D>& mesh, const ShrinkSet& s, int pass, const Placement
   const SurfaceCones<D> cones = surface_cones(mesh, s.surface);
   const std::vector<NodeId>& nodes = cones.nodes;
   auto slot = [&](NodeId n) { return cones.slot(n); };
-  const std::vector<Point<D>> steps = structured_steps(mesh, s.elements, s.surface, cones, cell_fixed_axes(mesh, s.elements, cones));
+  const std::vector<unsigned> cell_fixed = cell_fixed_axes(mesh, s.elements, cones);
+  const std::vector<Point<D>> steps = structured_steps(mesh, s.elements, s.surface, cones, cell_fixed);
   std::vector<Duplicate<D>> dups(nodes.size());
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     dups[i].original = nodes[i];
     dups[i].step = steps[i];
     dups[i].rho = placement.rho;
+    // The quality search keeps the grid planes the structured step kept.
+    unsigned kept = 0;
+    for (int a = 0; a < D; ++a)
+      if ((cell_fixed[i] >> a & 1) && steps[i][a] == 0) kept |= 1u << a;
+    dups[i].free_axes = cones.free_axes[i] & ~kept;
   }
 
   // Record F's original facet nodes before S takes the duplicates.

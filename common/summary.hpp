@@ -8,12 +8,15 @@
 #include <cstdint>
 #include <iomanip>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "check/conformity.hpp"
 #include "quality/element_quality.hpp"
+#include "quality/quality_report.hpp"
+#include "smooth/smooth.hpp"
 #include "two_refinement.hpp"
 
 namespace pillow {
@@ -40,6 +43,8 @@ struct Summary {
   bool conformal = false;
   std::string conformal_first_violation;
   std::vector<check::Report> claims;  ///< every claim of the register, when checked (check/claims.hpp)
+  std::optional<SmoothReport> smoothing;  ///< when a smoother ran (the other figures are before it)
+  std::optional<QualityReport> quality;   ///< --metrics: every metric, on the final mesh
 };
 
 /// Summarise a refinement.
@@ -119,6 +124,13 @@ inline nlohmann::ordered_json to_json(const Summary& s) {
   j["nonpositive_corners"] = s.nonpositive_corners;
   j["conformal"] = s.conformal;
   if (!s.conformal) j["conformal_first_violation"] = s.conformal_first_violation;
+  if (s.smoothing) {
+    const SmoothReport& m = *s.smoothing;
+    j["smoothing"] = {{"method", std::string(to_string(m.method))}, {"scope", m.scope == SmoothScope::All ? "all" : "created"}, {"sweeps", m.sweeps},
+                      {"movable_nodes", m.movable_nodes}, {"moved_nodes", m.moved_nodes}, {"untangle_left", m.untangle_left},
+                      {"min_scaled_jacobian_before", m.min_scaled_jacobian_before}, {"min_scaled_jacobian_after", m.min_scaled_jacobian_after}};
+  }
+  if (s.quality) j["metrics"] = to_json(*s.quality);
   if (!s.claims.empty()) {
     nlohmann::ordered_json c = nlohmann::ordered_json::array();
     for (const auto& r : s.claims) {
@@ -165,8 +177,16 @@ inline std::string to_table(const Summary& s) {
     }
   row("scaled_jacobian_hist", hist);
   row("conformal", s.conformal ? "true" : "false (" + s.conformal_first_violation + ")");
+  if (s.smoothing) {
+    std::ostringstream t;
+    t << to_string(s.smoothing->method) << " (" << (s.smoothing->scope == SmoothScope::All ? "all" : "created") << " nodes, " << s.smoothing->sweeps
+      << " sweeps, " << s.smoothing->moved_nodes << " of " << s.smoothing->movable_nodes << " movable nodes moved): min scaled Jacobian " << std::fixed
+      << std::setprecision(4) << s.smoothing->min_scaled_jacobian_before << " -> " << s.smoothing->min_scaled_jacobian_after;
+    row("smoothing", t.str());
+  }
   for (const auto& r : s.claims)
     row(r.claim, r.ok ? "holds" : "FAILS, " + std::to_string(r.violations) + " violation(s); first: " + r.first);
+  if (s.quality) o << "metrics (final mesh; definitions: common/quality/metrics.hpp)\n" << to_table(*s.quality);
   return o.str();
 }
 

@@ -6,6 +6,9 @@
 #include <iomanip>
 #include <sstream>
 
+#include "../common/check/jacobian.hpp"
+#include "../common/check/smoothing.hpp"
+#include "../common/smooth/smooth.hpp"
 #include "../common/summary.hpp"
 #include "../common/two_refinement.hpp"
 #include "table_3_1_shapes.hpp"
@@ -34,8 +37,20 @@ std::vector<Table31Row> compute_table_3_1() {
       opt.saddle_repair = saddle_repair;
       const RefinementResult<3> r = two_refine(grid, zone, opt);
       const Summary s = summarize(r, zone, alt);
-      rows.push_back({shape.name, to_char(alt), saddle_repair, static_cast<int>(s.urz_cells), s.urz_elements, s.tz_increase,
-                      s.manifold_repairs, s.saddle_repairs, s.min_scaled_jacobian, s.nonpositive_corners, s.conformal});
+      Table31Row row{shape.name, to_char(alt), saddle_repair, static_cast<int>(s.urz_cells), s.urz_elements, s.tz_increase,
+                     s.manifold_repairs, s.saddle_repairs, s.min_scaled_jacobian, 0, 0, true, s.nonpositive_corners, s.conformal};
+      // Each smoother with its default scope (app/refine_command.hpp).
+      for (SmoothMethod m : {SmoothMethod::Laplace, SmoothMethod::Optimize}) {
+        Mesh<3> mesh = r.mesh;
+        SmoothOptions so;
+        so.method = m;
+        so.scope = m == SmoothMethod::Laplace ? SmoothScope::Created : SmoothScope::All;
+        const std::vector<Point<3>> before = mesh.points();
+        const SmoothReport rep = smooth(mesh, so);
+        (m == SmoothMethod::Laplace ? row.after_laplace : row.after_optimize) = rep.min_scaled_jacobian_after;
+        row.smoothing_kept_domain = row.smoothing_kept_domain && check::smoothing_preserved(before, mesh).ok && check::positive_jacobians(mesh).ok;
+      }
+      rows.push_back(row);
     };
     for (Alternative alt : {Alternative::A, Alternative::B, Alternative::C, Alternative::D}) run(alt, true);
     run(Alternative::A, false);
@@ -65,12 +80,50 @@ std::string format_table_3_1(const std::vector<Table31Row>& rows) {
       << r.tz_increase << std::setw(7) << (ref->spec_increase[k] == r.tz_increase ? "yes" : "no") << std::setw(9) << rep.str() << std::setw(12)
       << tsj.str() << std::setw(10) << osj.str() << std::setw(11) << (r.conformal ? "true" : "false") << "\n";
   }
+  o << "\nMinimum scaled Jacobian (thesis Fig. 1-1) before and after smoothing; thesis = Cubit, mean-ratio smoother;\n"
+       "ours: before = placement alone, laplace = --smooth laplace (created nodes), optimize = --smooth optimize (the default, all nodes).\n\n";
+  o << std::left << std::setw(14) << "shape" << std::setw(24) << "alternative" << std::right << std::setw(15) << "thesis before" << std::setw(14)
+    << "thesis after" << std::setw(13) << "ours before" << std::setw(10) << "laplace" << std::setw(10) << "optimize" << std::setw(8) << "valid"
+    << "  target (issue 4)\n";
+  auto fixed4 = [](double v) {
+    std::ostringstream t;
+    t << std::fixed << std::setprecision(4) << v;
+    return t.str();
+  };
+  for (const Table31Row& r : rows) {
+    const Table31Reference* ref = nullptr;
+    for (const auto& x : table_3_1_reference())
+      if (x.shape == r.shape) ref = &x;
+    const int k = r.alternative - 'A';
+    const std::string alt = std::string(1, r.alternative) + (r.saddle_repair ? "" : ", saddle repair off");
+    o << std::left << std::setw(14) << r.shape << std::setw(24) << alt << std::right << std::setw(15) << fixed4(ref->thesis_min_sj_before[k]) << std::setw(14)
+      << fixed4(ref->thesis_min_sj_after[k]) << std::setw(13) << fixed4(r.min_scaled_jacobian) << std::setw(10) << fixed4(r.after_laplace) << std::setw(10)
+      << fixed4(r.after_optimize) << std::setw(8) << (r.smoothing_kept_domain ? "yes" : "NO") << "  " << table_3_1_target(r) << "\n";
+    if (r.alternative == 'A' && !r.saddle_repair)
+      o << std::left << std::setw(14) << r.shape << std::setw(24) << "Cubit 3-refinement" << std::right << std::setw(15) << fixed4(ref->three_refinement_before)
+        << std::setw(14) << fixed4(ref->three_refinement_after) << "\n";
+  }
   o << "\nrepairs = manifold + saddle repairs. SPEC section 2: its numbers hold with the saddle repair on, except\n"
        "Alternative A on the tripod and the even chopped corner, which hold with it off (rows \"A, saddle repair off\").\n"
-       "Cubit's 3-refinement, min scaled Jacobian before -> after smoothing:";
-  for (const auto& x : table_3_1_reference()) o << " " << x.shape << " " << x.three_refinement_before << " -> " << x.three_refinement_after << ";";
-  o << "\n";
+       "valid = claim S1 (boundary kept, measure unchanged, minimum not lowered) and C5 hold after both smoothers.\n";
   return o.str();
+}
+
+std::string table_3_1_target(const Table31Row& r) {
+  if (!r.saddle_repair || (r.alternative != 'B' && r.alternative != 'D')) return "";
+  const Table31Reference* ref = nullptr;
+  for (const auto& x : table_3_1_reference())
+    if (x.shape == r.shape) ref = &x;
+  const int k = r.alternative - 'A';
+  std::string missed;
+  auto miss = [&](const std::string& what) { missed += (missed.empty() ? "MISSED: " : "; ") + what; };
+  if (!(r.min_scaled_jacobian > ref->thesis_min_sj_before[k])) miss("before <= thesis before");
+  if (r.alternative == 'D') {
+    if (!(r.after_optimize > ref->thesis_min_sj_after[k])) miss("after <= thesis after");
+    if (!(r.after_optimize > ref->three_refinement_after)) miss("after <= 3-refinement after");
+    if ((r.shape == "cube" || r.shape == "stair") && !(r.after_optimize >= 0.5)) miss("after < 0.5");
+  }
+  return missed.empty() ? "met" : missed;
 }
 
 }  // namespace pillow

@@ -34,7 +34,10 @@ struct Table31Row {
   long urz_elements = 0;
   long tz_increase = 0;
   int manifold_repairs = 0, saddle_repairs = 0;
-  double min_scaled_jacobian = 0;
+  double min_scaled_jacobian = 0;  ///< before smoothing (placement alone)
+  double after_laplace = 0;        ///< after `--smooth laplace` (its default scope)
+  double after_optimize = 0;       ///< after `--smooth optimize` (the default smoother)
+  bool smoothing_kept_domain = false;  ///< claim S1 and C5 after both smoothers
   long nonpositive_corners = 0;
   bool conformal = false;
 };
@@ -42,7 +45,15 @@ struct Table31Row {
 /// Run A–D (saddle repair on; and A with it off, as SPEC §2 notes) on the five shapes.
 std::vector<Table31Row> compute_table_3_1();
 
-/// The rows beside the reference, as text.
+/// The rows beside the reference, as text: the counts, then the minimum
+/// scaled Jacobians before and after smoothing beside the thesis's and
+/// Cubit's 3-refinement, with issue 4's targets checked.
 std::string format_table_3_1(const std::vector<Table31Row>& rows);
+
+/// Issue 4's targets for one row: before smoothing above the thesis's value
+/// (B and D); after the default smoothing above the thesis's value and
+/// Cubit's 3-refinement value (D), and at least 0.5 on the cube and stair.
+/// @return "" when the row has no target, else "met" or what it missed.
+std::string table_3_1_target(const Table31Row& row);
 
 }  // namespace pillow

@@ -69,6 +69,17 @@ int main(int argc, char** argv) {
   refine_cmd->add_flag("--whole-cell", q.whole_cell, "gather shrink sets from whole original cells (SPEC §2 option)");
   std::string saddle = "on";
   refine_cmd->add_option("--saddle-repair", saddle, "on or off")->check(CLI::IsMember({"on", "off"}))->capture_default_str();
+  refine_cmd->add_option("--smooth", q.smooth, "none, laplace or optimize (after refinement; README \"Smoothing\")")
+      ->check(CLI::IsMember({"none", "laplace", "optimize"}))
+      ->capture_default_str();
+  refine_cmd->add_option("--smooth-scope", q.smooth_scope, "created (refinement's nodes) or all; default: created for laplace, all for optimize")
+      ->check(CLI::IsMember({"created", "all"}));
+  refine_cmd->add_option("--smooth-objective", q.smooth_objective, "optimize: min-sj (maximise the minimum scaled Jacobian) or mean-ratio")
+      ->check(CLI::IsMember({"min-sj", "mean-ratio"}))
+      ->capture_default_str();
+  refine_cmd->add_option("--smooth-iterations", q.smooth_iterations, "sweeps over the movable nodes at most")->capture_default_str();
+  refine_cmd->add_option("--smooth-tolerance", q.smooth_tolerance, "laplace: stop when no node moved more than this times the mean edge length; optimize: when the minimum scaled Jacobian rose less than this over 3 sweeps")->capture_default_str();
+  refine_cmd->add_flag("--metrics", q.metrics, "print every quality metric (min, mean, max, histogram) and write them as cell data");
   refine_cmd->add_option("-o,--output", q.output, "output mesh, .vtu or .vtk");
   refine_cmd->add_option("--summary", q.summary, "write the summary as JSON");
   refine_cmd->add_flag("-q,--quiet", q.quiet, "do not print the summary table");

@@ -11,8 +11,12 @@
 
 #include "../check/claims.hpp"
 #include "../check/input_grid.hpp"
+#include "../check/jacobian.hpp"
+#include "../check/smoothing.hpp"
 #include "../io/atomic_file.hpp"
 #include "../io/vtk_writer.hpp"
+#include "../quality/quality_report.hpp"
+#include "../smooth/smooth.hpp"
 #include "../summary.hpp"
 #include "../two_refinement.hpp"
 #include "named_shapes.hpp"
@@ -31,10 +35,38 @@ struct RefineRequest {
   int pair_offset = 0;
   bool whole_cell = false;
   bool saddle_repair = true;
+  std::string smooth = "optimize";       ///< none, laplace or optimize
+  std::string smooth_scope;              ///< created or all; empty: the method's default
+  std::string smooth_objective = "min-sj";  ///< min-sj or mean-ratio
+  int smooth_iterations = 20;
+  double smooth_tolerance = 1e-3;
+  bool metrics = false;
   std::string output;
   std::string summary;
   bool quiet = false;
 };
+
+/// Smoothing options of a request. The default scope is the one the issue
+/// names for each method: Laplace on the created nodes only, optimisation on
+/// every node the boundary rule lets move (README "Smoothing").
+inline SmoothOptions smooth_options(const RefineRequest& q) {
+  SmoothOptions o;
+  const auto m = parse_smooth_method(q.smooth);
+  if (!m) throw std::invalid_argument("--smooth " + q.smooth + ": expected none, laplace or optimize");
+  o.method = *m;
+  if (q.smooth_scope.empty()) o.scope = o.method == SmoothMethod::Laplace ? SmoothScope::Created : SmoothScope::All;
+  else if (q.smooth_scope == "created") o.scope = SmoothScope::Created;
+  else if (q.smooth_scope == "all") o.scope = SmoothScope::All;
+  else throw std::invalid_argument("--smooth-scope " + q.smooth_scope + ": expected created or all");
+  if (q.smooth_objective == "min-sj") o.objective = SmoothObjective::MinScaledJacobian;
+  else if (q.smooth_objective == "mean-ratio") o.objective = SmoothObjective::InverseMeanRatio;
+  else throw std::invalid_argument("--smooth-objective " + q.smooth_objective + ": expected min-sj or mean-ratio");
+  if (q.smooth_iterations < 0 || q.smooth_iterations > 100000) throw std::invalid_argument("--smooth-iterations must be between 0 and 100000");
+  if (!(q.smooth_tolerance >= 0)) throw std::invalid_argument("--smooth-tolerance must be a non-negative number");
+  o.iterations = q.smooth_iterations;
+  o.tolerance = q.smooth_tolerance;
+  return o;
+}
 
 /// Build the grid and Ω_URZ of a request.
 template <int D>
@@ -99,14 +131,35 @@ template <int D>
 int run_refine(const RefineRequest& q, std::ostream& out) {
   auto [grid, zone] = build_problem<D>(q);
   const RefinementOptions opt = refinement_options<D>(q);
-  const check::CheckedRefinement<D> checked = check::refine_and_check(grid, zone, opt);
-  const RefinementResult<D>& r = checked.result;
-  Summary s = summarize(r, zone, opt.alternative);
+  const SmoothOptions sopt = smooth_options(q);
+  check::CheckedRefinement<D> checked = check::refine_and_check(grid, zone, opt);
+  Mesh<D>& mesh = checked.result.mesh;
+  Summary s = summarize(checked.result, zone, opt.alternative);
   s.claims = checked.reports;
-  if (!q.output.empty()) io::write_vtk(q.output, r.mesh, io::cell_fields(r.mesh, zone));
+  bool ok = checked.ok();
+  if (sopt.method != SmoothMethod::None) {
+    const std::vector<Point<D>> before = mesh.points();
+    s.smoothing = smooth(mesh, sopt);
+    for (check::Report rep : {check::smoothing_preserved(before, mesh), check::positive_jacobians(mesh)}) {
+      if (rep.claim.rfind("C5", 0) == 0) rep.claim += "-after-smoothing";
+      ok = ok && rep.ok;
+      s.claims.push_back(rep);
+    }
+  }
+  io::CellFields fields = io::cell_fields(mesh, zone);
+  if (q.metrics) {
+    std::vector<CornerPoints<D>> corners;
+    for (ElementId e = 0; e < mesh.element_count(); ++e) corners.push_back(corner_points(mesh, e));
+    QualityReport qr = quality_report<D>(corners);
+    for (std::size_t k = 0; k < all_metrics.size(); ++k)
+      if (all_metrics[k] != Metric::ScaledJacobian) fields.push_back({std::string(metric_name(all_metrics[k])), false, qr.values[k]});
+    qr.values.clear();
+    s.quality = std::move(qr);
+  }
+  if (!q.output.empty()) io::write_vtk(q.output, mesh, fields);
   if (!q.summary.empty()) io::write_file_atomically(q.summary, to_json(s).dump(2) + "\n");
   if (!q.quiet) out << to_table(s);
-  return checked.ok() ? 0 : 3;
+  return ok ? 0 : 3;
 }
 
 }  // namespace pillow::app

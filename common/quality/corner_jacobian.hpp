@@ -37,15 +37,20 @@ double corner_determinant(const CornerPoints<D>& x, int c) {
   return corner_jacobian<D>(x, c).determinant();
 }
 
-/// Scaled corner Jacobian: determinant of the unit edge vectors; 0 when an
-/// edge at the corner has zero length.
+/// det(A) divided by the product of A's column lengths: the determinant of
+/// the unit edge vectors; 0 when a column has zero length.
+template <int D>
+double scaled_determinant(const Eigen::Matrix<double, D, D>& a) {
+  double lengths = 1;  // product of the edge lengths
+  for (int d = 0; d < D; ++d) lengths *= a.col(d).norm();
+  if (lengths == 0) return 0;
+  return a.determinant() / lengths;
+}
+
+/// Scaled corner Jacobian at corner c (thesis Fig. 1-1).
 template <int D>
 double scaled_corner_jacobian(const CornerPoints<D>& x, int c) {
-  const Eigen::Matrix<double, D, D> j = corner_jacobian<D>(x, c);
-  double lengths = 1;  // product of the edge lengths
-  for (int d = 0; d < D; ++d) lengths *= j.col(d).norm();
-  if (lengths == 0) return 0;
-  return j.determinant() / lengths;
+  return scaled_determinant<D>(corner_jacobian<D>(x, c));
 }
 
 /// The thesis's scaled Jacobian of an element (Fig. 1-1): minimum over corners.

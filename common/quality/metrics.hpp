@@ -1,0 +1,131 @@
+#pragma once
+/// @file metrics.hpp
+/// Element quality metrics of quads and hexes, each from the Jacobian matrix
+/// A_c at corner c (corner_jacobian.hpp: column d is the edge from c toward
+/// c ^ (1 << d), oriented along +axis d). One generic loop over the 2^D
+/// corners of Cube<D>; no corner is written out.
+///
+/// Definitions (cited, not copied):
+///  - thesis scaled Jacobian (Malone, Fig. 1-1): min over corners of
+///    det(A_c) / prod_d |A_c e_d|; unit cube = 1, inverted corner < 0.
+///  - Verdict scaled Jacobian (Stimpson, Ernst, Knupp, Pébay, Thompson,
+///    "The Verdict Geometric Quality Library", SAND2007-1751, hex and quad
+///    "Scaled Jacobian"): for hexes the minimum also runs over the centre
+///    point, whose Jacobian has the principal axes as columns (the mean of
+///    the four edges along each axis); for quads it is the corners only.
+///    Verdict's quad version takes its sign from the quad's own normal and so
+///    is unsigned for a clockwise planar quad; ours is signed (SPEC §3).
+///  - Jacobian (Verdict "Jacobian"): min of det(A) over the corners and, for
+///    hexes, the centre (principal axes / 2 each, so a cube of side h gives h^3).
+///  - shape / mean ratio at the corners (Verdict "Shape"; Knupp, "Achieving
+///    finite element mesh quality via optimization of the Jacobian matrix
+///    norm and associated quantities", IJNME 48 (2000)): min over corners of
+///    D det(A)^(2/D) / |A|_F^2; 1 for a cube, 0 when a corner is not positive.
+///  - condition number (Verdict "Condition"; Knupp 2000): max over corners
+///    of |A|_F |A^-1|_F / D; 1 for a cube, +inf when a corner is not positive.
+
+#include <Eigen/Dense>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <string_view>
+
+#include "corner_jacobian.hpp"
+
+namespace pillow {
+
+/// Mean ratio (Knupp 2000) of one corner's Jacobian: D det^(2/D) / |A|_F^2,
+/// 0 when det <= 0.
+template <int D>
+double corner_mean_ratio(const Eigen::Matrix<double, D, D>& a) {
+  const double det = a.determinant();
+  const double frob2 = a.squaredNorm();
+  if (!(det > 0) || !(frob2 > 0)) return 0;
+  return D * std::pow(det, 2.0 / D) / frob2;
+}
+
+/// Condition number |A|_F |A^-1|_F / D of one corner's Jacobian; +inf when
+/// det <= 0.
+template <int D>
+double corner_condition(const Eigen::Matrix<double, D, D>& a) {
+  const double det = a.determinant();
+  if (!(det > 0)) return std::numeric_limits<double>::infinity();
+  return a.norm() * a.inverse().norm() / D;
+}
+
+/// Jacobian matrix at the element centre: column d is the mean of the
+/// 2^(D-1) edges along axis d (Verdict's principal axes, halved).
+template <int D>
+Eigen::Matrix<double, D, D> centre_jacobian(const CornerPoints<D>& x) {
+  Eigen::Matrix<double, D, D> j = Eigen::Matrix<double, D, D>::Zero();
+  for (int c = 0; c < Cube<D>::corners; ++c)
+    for (int d = 0; d < D; ++d)
+      if (!Cube<D>::coordinate(c, d)) j.col(d) += x[Cube<D>::neighbour(c, d)] - x[c];
+  return j / static_cast<double>(Cube<D>::corners_per_facet);
+}
+
+/// Every metric of one element.
+struct ElementMetrics {
+  double scaled_jacobian = 0;          ///< thesis Fig. 1-1, corners only
+  double verdict_scaled_jacobian = 0;  ///< hexes: corners and centre; quads: corners
+  double jacobian = 0;                 ///< min det(A): corners (and hex centre)
+  double shape = 0;                    ///< min corner mean ratio
+  double condition = 0;                ///< max corner condition number
+};
+
+/// All metrics of the element with corners x (Cube<D> order).
+template <int D>
+ElementMetrics element_metrics(const CornerPoints<D>& x) {
+  ElementMetrics m;
+  const double inf = std::numeric_limits<double>::infinity();
+  m.scaled_jacobian = inf;
+  m.jacobian = inf;
+  m.shape = inf;
+  m.condition = 0;
+  for (int c = 0; c < Cube<D>::corners; ++c) {
+    const Eigen::Matrix<double, D, D> a = corner_jacobian<D>(x, c);
+    m.scaled_jacobian = std::min(m.scaled_jacobian, scaled_determinant<D>(a));
+    m.jacobian = std::min(m.jacobian, a.determinant());
+    m.shape = std::min(m.shape, corner_mean_ratio<D>(a));
+    m.condition = std::max(m.condition, corner_condition<D>(a));
+  }
+  m.verdict_scaled_jacobian = m.scaled_jacobian;
+  if constexpr (D == 3) {
+    const Eigen::Matrix<double, D, D> a = centre_jacobian<D>(x);
+    m.verdict_scaled_jacobian = std::min(m.verdict_scaled_jacobian, scaled_determinant<D>(a));
+    m.jacobian = std::min(m.jacobian, a.determinant());
+  }
+  return m;
+}
+
+/// The metrics by name, for reports and cell data.
+enum class Metric { ScaledJacobian, VerdictScaledJacobian, Jacobian, Shape, Condition };
+inline constexpr std::array<Metric, 5> all_metrics = {Metric::ScaledJacobian, Metric::VerdictScaledJacobian, Metric::Jacobian,
+                                                      Metric::Shape, Metric::Condition};
+
+inline std::string_view metric_name(Metric m) {
+  switch (m) {
+    case Metric::ScaledJacobian: return "scaled_jacobian";
+    case Metric::VerdictScaledJacobian: return "verdict_scaled_jacobian";
+    case Metric::Jacobian: return "jacobian";
+    case Metric::Shape: return "shape";
+    case Metric::Condition: return "condition";
+  }
+  return "?";
+}
+
+inline double metric_value(const ElementMetrics& e, Metric m) {
+  switch (m) {
+    case Metric::ScaledJacobian: return e.scaled_jacobian;
+    case Metric::VerdictScaledJacobian: return e.verdict_scaled_jacobian;
+    case Metric::Jacobian: return e.jacobian;
+    case Metric::Shape: return e.shape;
+    case Metric::Condition: return e.condition;
+  }
+  return 0;
+}
+
+/// True when larger values are better (all but the condition number).
+inline bool larger_is_better(Metric m) { return m != Metric::Condition; }
+
+}  // namespace pillow

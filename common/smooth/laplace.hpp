@@ -1,0 +1,75 @@
+#pragma once
+/// @file laplace.hpp
+/// Length-weighted Laplacian smoothing (`--smooth laplace`): each movable
+/// node goes toward the mean of its edge neighbours weighted by the edge
+/// lengths, w_j = |x_j - x_i|, within the axes the boundary rule leaves it
+/// (smoothing_problem.hpp). "Smart" acceptance: a move (or its half, or
+/// quarter) is taken only when every corner around the node stays valid and
+/// the node's local minimum scaled Jacobian stays at least
+/// min(its old value, the mesh minimum at the start of the sweep), so the
+/// mesh minimum never goes down.
+
+#include <vector>
+
+#include "node_star.hpp"
+#include "smooth_options.hpp"
+
+namespace pillow {
+
+/// @return sweeps done.
+template <int D>
+int laplace_smooth(SmoothingProblem<D>& p, const SmoothOptions& opt) {
+  int sweep = 0;
+  std::vector<NodeId> neighbours;
+  for (; sweep < opt.iterations; ++sweep) {
+    const double m0 = p.global_min();
+    double largest_move = 0, scale = 0;
+    for (NodeId n = 0; n < p.node_count(); ++n) {
+      const unsigned free = p.free[static_cast<std::size_t>(n)];
+      if (!free) continue;
+      neighbours.clear();
+      for (ElementId e : p.elements_of(n)) {
+        const auto& v = p.mesh->element(e);
+        const int k = static_cast<int>(std::find(v.begin(), v.end(), n) - v.begin());
+        for (int d = 0; d < D; ++d) neighbours.push_back(v[Cube<D>::neighbour(k, d)]);
+      }
+      std::sort(neighbours.begin(), neighbours.end());
+      neighbours.erase(std::unique(neighbours.begin(), neighbours.end()), neighbours.end());
+      Point<D> target = Point<D>::Zero();
+      double weight = 0;
+      for (NodeId j : neighbours) {
+        const double w = (p.x[j] - p.x[n]).norm();
+        target += w * p.x[j];
+        weight += w;
+      }
+      if (!(weight > 0)) continue;
+      target /= weight;
+      const Point<D> old = p.x[n];
+      Point<D> step = target - old;
+      for (int a = 0; a < D; ++a)
+        if (!(free >> a & 1)) step[a] = 0;
+      scale = std::max(scale, weight / static_cast<double>(neighbours.size()));
+      const NodeStar<D> star(p, n);
+      const double before = star.local_min(p);
+      const double bound = std::min(before, m0);
+      bool moved = false;
+      for (double t : {1.0, 0.5, 0.25}) {
+        p.x[n] = old + t * step;
+        const double q = star.local_min(p);
+        if (q >= bound && q > 0) {
+          largest_move = std::max(largest_move, t * step.norm());
+          moved = true;
+          break;
+        }
+      }
+      if (!moved) p.x[n] = old;
+    }
+    if (largest_move <= opt.tolerance * scale) {
+      ++sweep;
+      break;
+    }
+  }
+  return sweep;
+}
+
+}  // namespace pillow

@@ -1,0 +1,58 @@
+#pragma once
+/// @file node_star.hpp
+/// The corners that move with one node: in each element at the node, the
+/// node's own corner and its D edge neighbours' (every other corner's edges
+/// do not touch the node). A smoother judges a move of the node by these
+/// corners alone; the other corners of the same elements are a fixed floor.
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <utility>
+#include <vector>
+
+#include "smoothing_problem.hpp"
+
+namespace pillow {
+
+template <int D>
+struct NodeStar {
+  NodeId node = -1;
+  std::vector<std::pair<ElementId, int>> corners;  ///< (element, local corner of the node)
+  double floor = std::numeric_limits<double>::infinity();  ///< min scaled Jacobian of the corners that do not move
+
+  NodeStar(const SmoothingProblem<D>& p, NodeId n) : node(n) {
+    for (ElementId e : p.elements_of(n)) {
+      const auto& v = p.mesh->element(e);
+      const int k = static_cast<int>(std::find(v.begin(), v.end(), n) - v.begin());
+      corners.emplace_back(e, k);
+      const CornerPoints<D> x = p.corners(e);
+      for (int c = 0; c < Cube<D>::corners; ++c)
+        if (const unsigned diff = static_cast<unsigned>(c ^ k); (diff & (diff - 1)) != 0) floor = std::min(floor, scaled_corner_jacobian<D>(x, c));
+    }
+  }
+
+  /// Calls visit(A) with the Jacobian matrix of every moving corner, at the
+  /// problem's current positions; stops early when visit returns false.
+  template <class Visit>
+  void for_each_moving(const SmoothingProblem<D>& p, Visit&& visit) const {
+    for (const auto& [e, k] : corners) {
+      const CornerPoints<D> x = p.corners(e);
+      for (int d = -1; d < D; ++d)
+        if (!visit(corner_jacobian<D>(x, d < 0 ? k : Cube<D>::neighbour(k, d)))) return;
+    }
+  }
+
+  /// Minimum scaled Jacobian over every corner of the elements at the node.
+  double local_min(const SmoothingProblem<D>& p) const {
+    double q = floor;
+    for_each_moving(p, [&](const Eigen::Matrix<double, D, D>& a) {
+      const double s = scaled_determinant<D>(a);
+      q = std::isnan(s) ? -std::numeric_limits<double>::infinity() : std::min(q, s);
+      return true;
+    });
+    return q;
+  }
+};
+
+}  // namespace pillow

@@ -1,0 +1,56 @@
+#pragma once
+/// @file smooth.hpp
+/// Smoothing a refined mesh (`--smooth none|laplace|optimize`): untangle
+/// first when a corner is not positive (untangle.hpp), then the chosen
+/// smoother (laplace.hpp, optimize.hpp) on the nodes smoothing_problem.hpp
+/// lets move. The thesis smoothed with Cubit's mean-ratio smoother (§3.2,
+/// Table 3-1 "after smoothing"); `pillowref table` sets ours beside it.
+
+#include <string>
+
+#include "../mesh.hpp"
+#include "laplace.hpp"
+#include "optimize.hpp"
+#include "untangle.hpp"
+
+namespace pillow {
+
+struct SmoothReport {
+  SmoothMethod method = SmoothMethod::None;
+  SmoothScope scope = SmoothScope::Created;
+  int sweeps = 0;
+  int untangle_left = 0;            ///< elements still inverted after untangling
+  double min_scaled_jacobian_before = 0;
+  double min_scaled_jacobian_after = 0;
+  int movable_nodes = 0;
+  int moved_nodes = 0;
+};
+
+/// Smooth `mesh` in place (physical positions only; node parameters keep
+/// the positions placement gave, for the parametric checks of claim C6).
+/// @post every boundary node is where the boundary rule allows; when the
+///       input had every corner positive, the minimum scaled Jacobian did
+///       not go down and every corner is still positive.
+template <int D>
+SmoothReport smooth(Mesh<D>& mesh, const SmoothOptions& opt) {
+  SmoothReport r;
+  r.method = opt.method;
+  r.scope = opt.scope;
+  SmoothingProblem<D> p = smoothing_problem(mesh, opt.scope);
+  r.min_scaled_jacobian_before = p.global_min();
+  for (unsigned f : p.free) r.movable_nodes += f != 0;
+  if (opt.method != SmoothMethod::None) {
+    r.untangle_left = untangle(p, opt);
+    if (opt.method == SmoothMethod::Laplace) r.sweeps = laplace_smooth(p, opt);
+    if (opt.method == SmoothMethod::Optimize) r.sweeps = optimize_smooth(p, opt);
+  }
+  for (NodeId n = 0; n < mesh.node_count(); ++n)
+    if (p.x[n] != mesh.x(n)) {
+      ++r.moved_nodes;
+      mesh.move_physical(n, p.x[n]);
+    }
+  r.min_scaled_jacobian_after = p.global_min();
+  return r;
+}
+
+}  // namespace pillow

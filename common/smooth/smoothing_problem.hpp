@@ -1,0 +1,113 @@
+#pragma once
+/// @file smoothing_problem.hpp
+/// What a smoother may do to a refined mesh (issue 4; the thesis smoothed in
+/// Cubit, §3.2): which nodes move, along which axes, and how a move is
+/// judged. Shared by laplace.hpp, optimize.hpp and untangle.hpp.
+///
+/// Boundary rule (the domain stays exact): a node on one flat boundary plane
+/// of the grid (a side whose nodes all share their coordinate on the side's
+/// axis) slides within it, i.e. it keeps that coordinate; a node on two or
+/// more boundary planes (a boundary edge or corner), or on a side that is not
+/// flat, stays fixed.
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "../mesh.hpp"
+#include "../quality/element_quality.hpp"
+
+namespace pillow {
+
+/// Which nodes a smoother may move.
+enum class SmoothScope {
+  Created,  ///< the nodes the refinement created (every duplicate); original nodes stay
+  All,      ///< every node the boundary rule allows
+};
+
+template <int D>
+struct SmoothingProblem {
+  const Mesh<D>* mesh = nullptr;
+  std::vector<Point<D>> x;        ///< current physical positions, per node
+  std::vector<unsigned> free;     ///< per node: bit a set when it may move along axis a
+
+  int node_count() const { return static_cast<int>(x.size()); }
+  const std::vector<ElementId>& elements_of(NodeId n) const { return mesh->elements_of_node(n); }
+
+  CornerPoints<D> corners(ElementId e) const {
+    CornerPoints<D> c;
+    const auto& v = mesh->element(e);
+    for (int k = 0; k < Cube<D>::corners; ++k) c[k] = x[v[k]];
+    return c;
+  }
+  /// Minimum scaled corner Jacobian over the elements at node n.
+  double local_min(NodeId n) const {
+    double q = std::numeric_limits<double>::infinity();
+    for (ElementId e : elements_of(n)) q = std::min(q, scaled_jacobian<D>(corners(e)));
+    return q;
+  }
+  /// Minimum scaled corner Jacobian over the mesh.
+  double global_min() const {
+    double q = std::numeric_limits<double>::infinity();
+    for (ElementId e = 0; e < mesh->element_count(); ++e) q = std::min(q, scaled_jacobian<D>(corners(e)));
+    return q;
+  }
+  /// Shortest edge at node n (a length scale for its moves).
+  double shortest_edge(NodeId n) const {
+    double s = std::numeric_limits<double>::infinity();
+    for (ElementId e : elements_of(n)) {
+      const auto& v = mesh->element(e);
+      const int k = static_cast<int>(std::find(v.begin(), v.end(), n) - v.begin());
+      for (int d = 0; d < D; ++d) s = std::min(s, (x[v[Cube<D>::neighbour(k, d)]] - x[n]).norm());
+    }
+    return s;
+  }
+};
+
+/// True when every grid node on side (a, side) has the same coordinate a.
+template <int D>
+bool flat_side(const StructuredGrid<D>& grid, int a, int side) {
+  if (grid.uniform()) return true;
+  double value = std::numeric_limits<double>::quiet_NaN();
+  for (std::int64_t k = 0; k < grid.node_count(); ++k) {
+    const Point<D> p = grid.node_index_to_param(k);
+    if (!grid.on_boundary(p, a, side)) continue;
+    const double v = grid.map(p)[a];
+    if (std::isnan(value)) value = v;
+    if (v != value) return false;
+  }
+  return true;
+}
+
+/// The smoothing problem of a refined mesh.
+/// @param mesh   a refinement whose node parameters are still the preimages
+///               of its positions (as two_refine leaves them).
+/// @param scope  which nodes may move.
+template <int D>
+SmoothingProblem<D> smoothing_problem(const Mesh<D>& mesh, SmoothScope scope) {
+  SmoothingProblem<D> p;
+  p.mesh = &mesh;
+  p.x = mesh.points();
+  const auto& grid = mesh.grid();
+  bool flat[2 * D];
+  for (int a = 0; a < D; ++a)
+    for (int side = 0; side < 2; ++side) flat[2 * a + side] = flat_side(grid, a, side);
+  const NodeId first_created = static_cast<NodeId>(grid.node_count());
+  p.free.assign(static_cast<std::size_t>(mesh.node_count()), 0);
+  for (NodeId n = 0; n < mesh.node_count(); ++n) {
+    if (scope == SmoothScope::Created && n < first_created) continue;
+    unsigned mask = (1u << D) - 1;
+    int planes = 0;
+    for (int a = 0; a < D; ++a)
+      for (int side = 0; side < 2; ++side)
+        if (grid.on_boundary(mesh.param(n), a, side)) {
+          ++planes;
+          mask &= flat[2 * a + side] ? ~(1u << a) : 0u;
+        }
+    p.free[static_cast<std::size_t>(n)] = planes >= 2 ? 0u : mask;
+  }
+  return p;
+}
+
+}  // namespace pillow
