@@ -10,7 +10,9 @@ add_executable(unit_tests
   test_table_3_1.cpp
   test_domain_boundary.cpp
   test_vtk_output.cpp
-  test_checks.cpp)
+  test_checks.cpp
+  test_quality_metrics.cpp
+  test_smoothing.cpp)
 target_include_directories(unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(unit_tests PRIVATE pillow_front_ends doctest::doctest)
 doctest_discover_tests(unit_tests PROPERTIES LABELS unit)
@@ -20,7 +22,7 @@ doctest_discover_tests(unit_tests PROPERTIES LABELS unit)
 # longer, larger or with another seed, or to replay a failure (README).
 find_package(rapidcheck REQUIRED)
 set(PILLOW_RC_PARAMS "seed=20261214 max_success=200" CACHE STRING "RC_PARAMS for the property tests under ctest")
-add_executable(property_tests doctest_main.cpp property_claims.cpp)
+add_executable(property_tests doctest_main.cpp property_claims.cpp property_smoothing.cpp)
 target_include_directories(property_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(property_tests PRIVATE pillow_kernel doctest::doctest rapidcheck)
 doctest_discover_tests(property_tests PROPERTIES LABELS property ENVIRONMENT "RC_PARAMS=${PILLOW_RC_PARAMS}")

@@ -25,9 +25,9 @@ void classify(const RegionCase<D>& region) {
   RC_TAG(pillow_test::to_string(region.warp));
 }
 
-/// Fail the property with the first violated claim. C5 is claimed only on
-/// the uniform grid with saddle repair on (INTERPRETATIONS I13, I16); elsewhere
-/// a C5 failure is tagged, so the printed mix shows how often it happens.
+/// Fail the property with the first violated claim. C5 is claimed with the
+/// saddle repair on, on every grid (INTERPRETATIONS I13, I16); with it off a
+/// C5 failure is tagged, so the printed mix shows how often it happens.
 template <int D>
 void assert_claims(const check::CheckedRefinement<D>& checked, bool positive_jacobians_claimed) {
   for (const check::Report& r : checked.reports) {
@@ -51,7 +51,7 @@ void every_claim_holds(const RegionCase<D>& region, Alternative alt) {
   int residual = 0;
   for (const PairRecord& p : checked.result.pairs) residual += p.residual_saddles;
   RC_CLASSIFY(residual > 0, "a saddle the repair could not remove");
-  assert_claims(checked, region.warp == pillow_test::Warp::Uniform);
+  assert_claims(checked, true);
 }
 
 }  // namespace
@@ -85,7 +85,7 @@ void options_keep_claims(const RegionCase<D>& region) {
   opt.pair_offset = *rc::gen::inRange(0, 2).as("slice-pair offset");
   RC_TAG(opt.saddle_repair ? "saddle repair on" : "saddle repair off");
   const auto grid = region.grid();
-  assert_claims(check::refine_and_check(grid, region.zone(), opt), opt.saddle_repair && region.warp == pillow_test::Warp::Uniform);
+  assert_claims(check::refine_and_check(grid, region.zone(), opt), opt.saddle_repair);
 }
 
 /// C7: the same input refined twice gives the same mesh, bit for bit.

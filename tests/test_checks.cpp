@@ -185,11 +185,11 @@ TEST_CASE("C2 fails on a facet shared by three elements; C4 on an untouched cell
   CHECK(mentions(check::element_counts(r, z), "cell (0,0,0) was never in a shrink set but holds 2 elements"));
 }
 
-// proofs/jacobian.md, INTERPRETATIONS I16: the one known counterexample to
-// C5 on a non-uniform grid. Expected to fail until placement handles the bend
-// of the parametric-to-physical map at grid planes; when it starts passing,
-// move C5 back into the claims for graded grids.
-TEST_CASE("known limitation: C5 fails on this graded grid" * doctest::should_fail()) {
+// proofs/jacobian.md, INTERPRETATIONS I16: the counterexample to C5 on a
+// graded grid that the first placement (a rho search along the structured
+// step) failed; the quality search of node_placement.hpp step 3 keeps it
+// valid, and C5 is claimed on every grid again.
+TEST_CASE("C5 holds on the graded grid that was the counterexample to the first placement") {
   pillow_test::RegionCase<3> rc;
   rc.extents = {3, 4, 4};
   rc.selected.assign(48, 0);

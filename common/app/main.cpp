@@ -1,5 +1,5 @@
 /// @file main.cpp
-/// `pillowref`: the command line (CLI11). Subcommands: refine, table, demo.
+/// `pillowref`: the command line (CLI11). Subcommands: refine, quality, table, demo.
 /// A --grid of two extents (or a 2D --shape) runs the quad front end
 /// (src2d/), three the hex front end (src3d/).
 
@@ -12,6 +12,7 @@
 #include "../../src2d/thesis_figures.hpp"
 #include "../../src3d/table_3_1.hpp"
 #include "../../src3d/table_3_1_shapes.hpp"
+#include "quality_command.hpp"
 #include "refine_command.hpp"
 
 namespace {
@@ -84,7 +85,13 @@ int main(int argc, char** argv) {
   refine_cmd->add_option("--summary", q.summary, "write the summary as JSON");
   refine_cmd->add_flag("-q,--quiet", q.quiet, "do not print the summary table");
 
-  app.add_subcommand("table", "thesis Table 3-1 beside our counts and minimum scaled Jacobians");
+  pillow::app::QualityRequest qq;
+  auto* quality_cmd = app.add_subcommand("quality", "every quality metric of a quad or hex mesh (.vtk or .vtu, ASCII)");
+  quality_cmd->add_option("MESH", qq.mesh, "the mesh to measure")->required();
+  quality_cmd->add_option("-o,--output", qq.output, "write the mesh back with the metrics as cell data (.vtu or .vtk)");
+  quality_cmd->add_option("--json", qq.json, "write the report as JSON");
+
+  app.add_subcommand("table", "thesis Table 3-1 beside our counts and minimum scaled Jacobians before and after smoothing");
   std::string demo_dir = "pillowref-demo";
   auto* demo_cmd = app.add_subcommand("demo", "refine the thesis's 2D figures and 3D shapes into a folder, printing the summaries");
   demo_cmd->add_option("-o,--output", demo_dir, "folder for the meshes and summaries")->capture_default_str();
@@ -102,6 +109,7 @@ int main(int argc, char** argv) {
       q.saddle_repair = saddle == "on";
       return refine(q);
     }
+    if (app.got_subcommand("quality")) return pillow::app::run_quality(qq, std::cout);
     if (app.got_subcommand("table")) {
       const auto rows = pillow::compute_table_3_1();
       std::cout << pillow::format_table_3_1(rows);

@@ -11,6 +11,8 @@
 ///    was positive before, every corner is positive after.
 
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -52,7 +54,11 @@ Report smoothing_preserved(const std::vector<Point<D>>& before, const Mesh<D>& m
   }
   if (std::abs(measure_after - measure_before) > 1e-9 * std::abs(measure_before))
     r.fail("the total measure changed from " + std::to_string(measure_before) + " to " + std::to_string(measure_after));
-  if (sj_after < sj_before) r.fail("the minimum scaled Jacobian went down from " + std::to_string(sj_before) + " to " + std::to_string(sj_after));
+  if (sj_after < sj_before) {
+    std::ostringstream o;
+    o << std::setprecision(17) << "the minimum scaled Jacobian went down from " << sj_before << " to " << sj_after;
+    r.fail(o.str());
+  }
   return r;
 }
 
