@@ -27,6 +27,7 @@ target_compile_options(pillow_kernel INTERFACE -Wall -Wextra)
 # The quad and hex front ends.
 add_library(pillow_front_ends STATIC
   src2d/front_end_2d.cpp
+  src2d/demo2d.cpp
   src3d/front_end_3d.cpp
   src3d/table_3_1.cpp)
 target_link_libraries(pillow_front_ends PUBLIC pillow_kernel)

@@ -50,6 +50,12 @@ struct Cube {
     const int a = facet_axis(f);
     return ((c >> (a + 1)) << a) | (c & ((1 << a) - 1));
   }
+  /// Bit c set for every corner c of facet f.
+  static constexpr unsigned facet_mask(int f) {
+    unsigned m = 0;
+    for (int k = 0; k < corners_per_facet; ++k) m |= 1u << facet_corner(f, k);
+    return m;
+  }
   /// True when corner c lies on facet f.
   static constexpr bool on_facet(int f, int c) { return coordinate(c, facet_axis(f)) == facet_side(f); }
 
@@ -75,5 +81,6 @@ static_assert(Cube<3>::position_in_facet(3, Cube<3>::facet_corner(3, 2)) == 2);
 static_assert(Cube<2>::facet_orientation(Cube<2>::facet(1, 0)) == 1);
 static_assert(Cube<2>::facet_orientation(Cube<2>::facet(0, 0)) == -1);
 static_assert(gray(2) == 3 && gray(3) == 2);
+static_assert(Cube<3>::facet_mask(Cube<3>::facet(2, 1)) == 0xf0 && Cube<2>::facet_mask(Cube<2>::facet(0, 0)) == 0x5);
 
 }  // namespace pillow

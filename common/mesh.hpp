@@ -121,14 +121,11 @@ class Mesh {
 
   /// Local facet of e whose node set equals fn, or -1.
   int facet_with_nodes(ElementId e, const FacetNodes& fn) const {
-    int mask = 0;  // corners of e that are in fn
+    unsigned mask = 0;  // corners of e that are in fn
     for (int k = 0; k < Cube<D>::corners; ++k)
-      if (std::find(fn.begin(), fn.end(), elements_[e][k]) != fn.end()) mask |= 1 << k;
-    for (int f = 0; f < Cube<D>::facets; ++f) {
-      int fm = 0;
-      for (int k = 0; k < Cube<D>::corners_per_facet; ++k) fm |= 1 << Cube<D>::facet_corner(f, k);
-      if (fm == mask) return f;
-    }
+      if (std::find(fn.begin(), fn.end(), elements_[e][k]) != fn.end()) mask |= 1u << k;
+    for (int f = 0; f < Cube<D>::facets; ++f)
+      if (Cube<D>::facet_mask(f) == mask) return f;
     return -1;
   }
 

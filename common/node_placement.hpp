@@ -280,8 +280,11 @@ int place_duplicates(Mesh<D>& mesh, std::vector<Duplicate<D>>& dups, const std::
   //    search never leaves a valid placement. The high exponent makes the sum
   //    a smooth stand-in for the minimum that still improves every corner,
   //    which leaves later pillows better elements to cut (proofs/jacobian.md).
-  std::vector<std::pair<ElementId, int>> moving;  // (element, local corner of the duplicate)
+  // The elements at the duplicate, copied once per duplicate; a trial
+  // position only overwrites the duplicate's corner in the copies.
+  std::vector<std::pair<detail::PlacementCorners<D>, int>> moving;  // (element's corners, local corner of the duplicate)
   const double inf = std::numeric_limits<double>::infinity();
+  const StructuredGrid<D>& grid = mesh.grid();
   for (int sweep = 0; sweep < opt.search_sweeps; ++sweep)
     for (auto& dp : dups) {
       moving.clear();
@@ -289,16 +292,17 @@ int place_duplicates(Mesh<D>& mesh, std::vector<Duplicate<D>>& dups, const std::
       for (ElementId e : mesh.elements_of_node(dp.copy)) {
         const auto& v = mesh.element(e);
         const int k = static_cast<int>(std::find(v.begin(), v.end(), dp.copy) - v.begin());
-        moving.emplace_back(e, k);
+        moving.emplace_back(detail::PlacementCorners<D>(mesh, e), k);
         for (int d = 0; d < D; ++d) scale = std::min(scale, (mesh.param(v[Cube<D>::neighbour(k, d)]) - mesh.param(dp.copy)).norm());
       }
       auto objective = [&](const Point<D>& p) {
-        mesh.place(dp.copy, p);
+        const Point<D> x = grid.map(p);
         double sum = 0;
-        for (const auto& [e, k] : moving) {
-          const detail::PlacementCorners<D> x(mesh, e);
+        for (auto& [corners, k] : moving) {
+          corners.x[k] = x;
+          if (corners.parametric_too) corners.u[k] = p;
           for (int d = -1; d < D; ++d) {
-            const double q = x.quality(d < 0 ? k : Cube<D>::neighbour(k, d));
+            const double q = corners.quality(d < 0 ? k : Cube<D>::neighbour(k, d));
             if (!(q >= detail::kMinScaledCorner)) return inf;
             sum += inverse_power(q);
           }
@@ -307,13 +311,10 @@ int place_duplicates(Mesh<D>& mesh, std::vector<Duplicate<D>>& dups, const std::
       };
       const Point<D> start = mesh.param(dp.copy);
       const double f0 = objective(start);
-      // Corners all at least kSearchEnough (the objective at most that
-      // bound's share): nothing worth the search.
+      // The objective no larger than if every moving corner had
+      // kSearchEnough: nothing worth the search.
       const double enough = static_cast<double>(moving.size() * (D + 1)) * inverse_power(kSearchEnough);
-      if (!std::isfinite(f0) || f0 <= enough) {
-        mesh.place(dp.copy, start);
-        continue;
-      }
+      if (!std::isfinite(f0) || f0 <= enough) continue;
       const LocalMinimum<D> best = minimize_locally<D>(start, f0, dp.free_axes, scale, objective, opt.search);
       mesh.place(dp.copy, best.p);
     }

@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cstdint>
 #include <iomanip>
 #include <map>
@@ -146,7 +147,9 @@ inline nlohmann::ordered_json to_json(const Summary& s) {
 /// The summary as an aligned two-column table.
 inline std::string to_table(const Summary& s) {
   std::ostringstream o;
-  auto row = [&](const std::string& k, const std::string& v) { o << "  " << std::left << std::setw(24) << k << v << "\n"; };
+  auto row = [&](const std::string& k, const std::string& v) {
+    o << "  " << std::left << std::setw(static_cast<int>(std::max<std::size_t>(24, k.size() + 2))) << k << v << "\n";
+  };
   row("dimension", std::to_string(s.dimension));
   row("alternative", std::string(1, s.alternative));
   row("original_cells", std::to_string(s.original_cells));
@@ -166,7 +169,7 @@ inline std::string to_table(const Summary& s) {
   row("residual_saddles", std::to_string(s.residual_saddles));
   std::ostringstream q;
   q << std::fixed << std::setprecision(4) << s.min_scaled_jacobian << " (mean " << s.mean_scaled_jacobian << ")";
-  row("min_scaled_jacobian", q.str());
+  row("min_scaled_jacobian", q.str() + (s.smoothing ? ", before smoothing" : ""));
   row("nonpositive_corners", std::to_string(s.nonpositive_corners));
   std::string hist;
   for (int b = 0; b < 20; ++b)

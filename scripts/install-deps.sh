@@ -1,7 +1,12 @@
 #!/usr/bin/env bash
 # Install the Debian 12 packages pillowref builds with, when any is missing.
+# --test: also what the tests use (Debian's Python for the picture checks,
+# Chromium for the demo2d page, rsvg-convert for PNG output).
 set -euo pipefail
 packages=(build-essential cmake ninja-build libeigen3-dev doctest-dev librapidcheck-dev libcli11-dev nlohmann-json3-dev libbenchmark-dev)
+if [ "${1:-}" = "--test" ]; then
+  packages+=(python3 chromium librsvg2-bin)
+fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -5,6 +5,7 @@
 # them runs as the unit test exhaustive.smoke), with fewer property cases.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+./scripts/install-deps.sh --test
 dir=$(./scripts/build.sh "${1:-}" | tail -n 1)
 cd "$dir"
 if [ "${1:-}" = "--sanitize" ]; then

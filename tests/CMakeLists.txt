@@ -92,7 +92,49 @@ set_tests_properties(cli.deterministic_clean PROPERTIES FIXTURES_SETUP determini
 set_tests_properties(cli.deterministic_run1 cli.deterministic_run2 PROPERTIES FIXTURES_SETUP deterministic_runs FIXTURES_REQUIRED deterministic_clean)
 set_tests_properties(cli.deterministic_compare cli.deterministic_compare_summary PROPERTIES FIXTURES_REQUIRED deterministic_runs)
 add_test(NAME cli.no_output_on_error COMMAND ${CMAKE_COMMAND} -E cat ${OUT}/never.vtu)
+add_test(NAME cli.no_picture_on_error COMMAND ${CMAKE_COMMAND} -E cat ${OUT}/never.svg)
+set_tests_properties(cli.no_picture_on_error PROPERTIES WILL_FAIL TRUE DEPENDS "cli.error_render_cut;cli.error_render_zone_data" LABELS cli)
 set_tests_properties(cli.no_output_on_error PROPERTIES WILL_FAIL TRUE DEPENDS "cli.error_out_of_range;cli.error_empty")
+# Quality, smoothing, pictures (issues 4 and 6). The picture checks use
+# Debian's Python (scripts/install-deps.sh --test installs it and Chromium).
+set(SYSTEM_PYTHON /usr/bin/python3)
+add_test(NAME cli.refine_smooth_metrics COMMAND ${PR} refine --shape stair --smooth laplace --metrics -o ${OUT}/stair.vtk --summary ${OUT}/stair.json)
+set_tests_properties(cli.refine_smooth_metrics PROPERTIES PASS_REGULAR_EXPRESSION "S1-smoothing-kept-domain-and-quality +holds.*condition" FAIL_REGULAR_EXPRESSION "FAILS"
+  FIXTURES_SETUP stair_mesh)
+add_test(NAME cli.quality COMMAND ${PR} quality ${OUT}/stair.vtk -o ${OUT}/stair-quality.vtu --json ${OUT}/stair-quality.json)
+set_tests_properties(cli.quality PROPERTIES PASS_REGULAR_EXPRESSION "2928 hexes.*verdict_scaled_jacobian.*shape.*condition" FIXTURES_REQUIRED stair_mesh FIXTURES_SETUP stair_quality)
+add_test(NAME cli.quality_reads_its_own_output COMMAND ${PR} quality ${OUT}/stair-quality.vtu)
+set_tests_properties(cli.quality_reads_its_own_output PROPERTIES PASS_REGULAR_EXPRESSION "2928 hexes" FIXTURES_REQUIRED stair_quality)
+add_test(NAME cli.error_quality_missing COMMAND ${PR} quality ${OUT}/no-such-mesh.vtu)
+set_tests_properties(cli.error_quality_missing PROPERTIES PASS_REGULAR_EXPRESSION "no-such-mesh.vtu: cannot open")
+add_test(NAME cli.error_quality_bad_file COMMAND ${PR} quality ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_cells.txt)
+set_tests_properties(cli.error_quality_bad_file PROPERTIES PASS_REGULAR_EXPRESSION "bad_cells.txt: unknown mesh format")
+add_test(NAME cli.error_smooth COMMAND ${PR} refine --shape cube --smooth wobble)
+set_tests_properties(cli.error_smooth PROPERTIES PASS_REGULAR_EXPRESSION "--smooth: wobble not in")
+# demo2d: pass X1 meets the pairs {0,1}, {2,3}, {4,5} of columns 1-4, pass X2
+# the pair {2,3} of row 2: 4 processed pairs, so 2 + 2 x 4 = 10 pictures.
+add_test(NAME cli.demo2d COMMAND ${PR} demo2d --grid 8x6 --select box:1:5,2:3 -o ${OUT}/demo2d)
+set_tests_properties(cli.demo2d PROPERTIES PASS_REGULAR_EXPRESSION "wrote 10 steps \\(4 processed slice pairs\\)" FIXTURES_SETUP demo2d)
+add_test(NAME cli.demo2d_pictures COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_pictures.py demo2d ${OUT}/demo2d 10)
+add_test(NAME cli.demo2d_browser COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser_demo2d.sh ${OUT}/demo2d 10)
+set_tests_properties(cli.demo2d_pictures cli.demo2d_browser PROPERTIES FIXTURES_REQUIRED demo2d)
+set_tests_properties(cli.demo2d_browser PROPERTIES SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+add_test(NAME cli.render COMMAND ${PR} render ${OUT}/stair-quality.vtu -o ${OUT}/stair-cut.svg --cut x<8 --color quality --png ${OUT}/stair-cut.png)
+set_tests_properties(cli.render PROPERTIES PASS_REGULAR_EXPRESSION "faces of [0-9]+ elements" FIXTURES_REQUIRED stair_quality FIXTURES_SETUP render)
+add_test(NAME cli.render_zone COMMAND ${PR} render ${OUT}/stair.vtk -o ${OUT}/stair-zone.svg --cut y<7 --color zone)
+set_tests_properties(cli.render_zone PROPERTIES FIXTURES_REQUIRED stair_mesh FIXTURES_SETUP render_zone)
+add_test(NAME cli.render_picture COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_pictures.py render ${OUT}/stair-cut.svg)
+set_tests_properties(cli.render_picture PROPERTIES FIXTURES_REQUIRED render)
+add_test(NAME cli.render_zone_picture COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_pictures.py render ${OUT}/stair-zone.svg)
+set_tests_properties(cli.render_zone_picture PROPERTIES FIXTURES_REQUIRED render_zone)
+add_test(NAME cli.error_render_cut COMMAND ${PR} render ${OUT}/stair.vtk -o ${OUT}/never.svg --cut w<3)
+set_tests_properties(cli.error_render_cut PROPERTIES PASS_REGULAR_EXPRESSION "--cut w<3: expected AXIS<VALUE" FIXTURES_REQUIRED stair_mesh)
+add_test(NAME cli.error_render_zone_data COMMAND ${PR} render ${OUT}/stair-quality.vtu -o ${OUT}/never.svg --color zone)
+set_tests_properties(cli.error_render_zone_data PROPERTIES PASS_REGULAR_EXPRESSION "no in_urz cell data" FIXTURES_REQUIRED stair_quality)
+set_tests_properties(cli.refine_smooth_metrics cli.quality cli.quality_reads_its_own_output cli.error_quality_missing cli.error_quality_bad_file
+  cli.error_smooth cli.demo2d cli.demo2d_pictures cli.demo2d_browser cli.render cli.render_zone cli.render_picture cli.render_zone_picture
+  cli.error_render_cut cli.error_render_zone_data PROPERTIES LABELS cli)
+
 set_tests_properties(cli.refine_box_3d cli.refine_2d_legacy cli.refine_corner_sphere cli.refine_one_axis cli.table cli.demo
   cli.error_out_of_range cli.error_empty cli.error_bad_grid cli.error_huge_grid cli.error_bad_cell_file cli.error_unknown_shape
   cli.refine_warped_grid cli.error_inverted_grid cli.no_output_on_error

@@ -1,5 +1,5 @@
 /// @file main.cpp
-/// `pillowref`: the command line (CLI11). Subcommands: refine, quality, table, demo.
+/// `pillowref`: the command line (CLI11). Subcommands: refine, quality, table, demo, demo2d, render.
 /// A --grid of two extents (or a 2D --shape) runs the quad front end
 /// (src2d/), three the hex front end (src3d/).
 
@@ -9,9 +9,11 @@
 #include <iostream>
 #include <string>
 
+#include "../../src2d/demo2d.hpp"
 #include "../../src2d/thesis_figures.hpp"
 #include "../../src3d/table_3_1.hpp"
 #include "../../src3d/table_3_1_shapes.hpp"
+#include "../../src3d/render_command.hpp"
 #include "quality_command.hpp"
 #include "refine_command.hpp"
 
@@ -92,6 +94,26 @@ int main(int argc, char** argv) {
   quality_cmd->add_option("--json", qq.json, "write the report as JSON");
 
   app.add_subcommand("table", "thesis Table 3-1 beside our counts and minimum scaled Jacobians before and after smoothing");
+  RefineRequest dq;
+  std::string dgrid, demo2d_dir;
+  auto* demo2d_cmd = app.add_subcommand("demo2d", "the 2D algorithm step by step: one SVG per step and an index.html to step through them");
+  demo2d_cmd->add_option("--grid", dgrid, "cells per axis, e.g. 16x14 (default: the shape's grid)");
+  demo2d_cmd->add_option("--select", dq.select, "box:a:b,c:d or sphere:cx,cy,r; repeatable");
+  demo2d_cmd->add_option("--unselect", dq.unselect, "remove a box or sphere; repeatable");
+  demo2d_cmd->add_option("--shape", dq.shape, "a built-in 2D region: fig-1-3, fig-1-4, fig-1-5, example-2d (default when nothing is selected)");
+  demo2d_cmd->add_option("--alternative", dq.alternative, "A, B, C or D")->capture_default_str();
+  demo2d_cmd->add_option("-o,--output", demo2d_dir, "folder for the pictures and index.html")->required();
+
+  pillow::app::RenderRequest rq;
+  auto* render_cmd = app.add_subcommand("render", "a 3D cut-away picture (SVG) of a hex mesh, painter's algorithm");
+  render_cmd->add_option("MESH", rq.mesh, "the mesh (.vtu or .vtk, ASCII)")->required();
+  render_cmd->add_option("-o,--output", rq.output, "the SVG to write")->required();
+  render_cmd->add_option("--cut", rq.cut, "keep the elements whose centroid satisfies e.g. x<6 or z>2.5");
+  render_cmd->add_option("--color", rq.colour, "quality (scaled Jacobian) or zone (Ω_URZ, transition, original)")
+      ->check(CLI::IsMember({"quality", "zone"}))
+      ->capture_default_str();
+  render_cmd->add_option("--png", rq.png, "also write a PNG through rsvg-convert, when it is installed");
+
   std::string demo_dir = "pillowref-demo";
   auto* demo_cmd = app.add_subcommand("demo", "refine the thesis's 2D figures and 3D shapes into a folder, printing the summaries");
   demo_cmd->add_option("-o,--output", demo_dir, "folder for the meshes and summaries")->capture_default_str();
@@ -109,6 +131,13 @@ int main(int argc, char** argv) {
       q.saddle_repair = saddle == "on";
       return refine(q);
     }
+    if (app.got_subcommand("demo2d")) {
+      if (!dgrid.empty()) dq.grid = pillow::app::parse_grid_extents(dgrid);
+      if (dq.grid.size() != 0 && dq.grid.size() != 2) throw std::invalid_argument("demo2d: --grid needs two extents (a 2D grid)");
+      if (dq.shape.empty() && dq.select.empty()) dq.shape = "example-2d";
+      return pillow::app::run_demo2d(dq, demo2d_dir, std::cout);
+    }
+    if (app.got_subcommand("render")) return pillow::app::run_render(rq, std::cout);
     if (app.got_subcommand("quality")) return pillow::app::run_quality(qq, std::cout);
     if (app.got_subcommand("table")) {
       const auto rows = pillow::compute_table_3_1();

@@ -11,6 +11,7 @@
 #include <cctype>
 #include <cstdint>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -27,6 +28,7 @@ struct ReadMesh {
   int dimension = 0;
   std::vector<Eigen::Vector3d> points;
   std::vector<std::vector<std::int64_t>> cells;  ///< internal Cube<D> order
+  std::map<std::string, std::vector<double>> cell_data;  ///< one-component cell arrays, by name
 };
 
 namespace detail {
@@ -129,6 +131,7 @@ inline ReadMesh read_legacy_vtk(const std::string& file, const std::string& text
   std::vector<Eigen::Vector3d> points;
   std::vector<std::vector<std::int64_t>> cells;
   std::vector<int> types;
+  std::map<std::string, std::vector<double>> cell_data;
   bool grid = false;
   while (!t.done()) {
     const int l = t.line();
@@ -157,14 +160,30 @@ inline ReadMesh read_legacy_vtk(const std::string& file, const std::string& text
       const auto n = t.number<std::int64_t>("the number of cell types");
       if (n < 0 || n > (std::int64_t{1} << 31)) read_error(file, "line " + std::to_string(l) + ": bad number of cell types");
       for (std::int64_t j = 0; j < n; ++j) types.push_back(t.number<int>("a cell type"));
-    } else if (key == "CELL_DATA" || key == "POINT_DATA") {
-      break;  // data arrays are not needed
+    } else if (key == "CELL_DATA") {
+      const auto n = t.number<std::int64_t>("the number of cell values");
+      // SCALARS name type [1] / LOOKUP_TABLE name / n values; anything else ends the cell data.
+      while (!t.done() && t.peek() == "SCALARS") {
+        t.next("SCALARS");
+        const std::string name = t.next("the array name");
+        t.next("the array type");
+        if (!t.done() && t.peek() == "1") t.next("the component count");
+        if (t.next("LOOKUP_TABLE") != "LOOKUP_TABLE") read_error(file, "line " + std::to_string(t.line()) + ": SCALARS " + name + " without LOOKUP_TABLE");
+        t.next("the lookup table name");
+        std::vector<double>& values = cell_data[name];
+        for (std::int64_t j = 0; j < n; ++j) values.push_back(t.number<double>("a value of " + name));
+      }
+      break;
+    } else if (key == "POINT_DATA") {
+      break;  // point data is not needed
     } else {
       read_error(file, "line " + std::to_string(l) + ": unexpected '" + key + "'");
     }
   }
   if (!grid) read_error(file, "no DATASET UNSTRUCTURED_GRID");
-  return finish_read(file, std::move(points), cells, types);
+  ReadMesh m = finish_read(file, std::move(points), cells, types);
+  m.cell_data = std::move(cell_data);
+  return m;
 }
 
 /// The text of the first <DataArray ...>...</DataArray> after `from` whose
@@ -223,7 +242,27 @@ inline ReadMesh read_vtu(const std::string& file, const std::string& text) {
   }
   std::vector<int> types;
   while (!tt.done()) types.push_back(tt.number<int>("a cell type"));
-  return finish_read(file, std::move(points), cells, types);
+  ReadMesh m = finish_read(file, std::move(points), cells, types);
+  // <CellData>: every ascii DataArray with a Name.
+  const std::size_t cd = text.find("<CellData");
+  const std::size_t cd_end = cd == std::string::npos ? cd : text.find("</CellData>", cd);
+  for (std::size_t at = cd; cd != std::string::npos && (at = text.find("<DataArray", at)) != std::string::npos && at < cd_end;) {
+    const std::size_t start = at, close = text.find('>', at);
+    if (close == std::string::npos) break;
+    const std::string tag = text.substr(start, close - start);
+    const std::size_t n0 = tag.find("Name=\"");
+    at = close;
+    if (n0 == std::string::npos || tag.find("format=\"ascii\"") == std::string::npos) continue;
+    const std::string name = tag.substr(n0 + 6, tag.find('"', n0 + 6) - n0 - 6);
+    auto [vtext, vline] = vtu_array(file, text, start, name);
+    Tokens vt = tokenize(file, vtext, vline);
+    std::vector<double>& values = m.cell_data[name];
+    while (!vt.done()) values.push_back(vt.number<double>("a value of " + name));
+  }
+  for (const auto& [name, values] : m.cell_data)
+    if (values.size() != m.cells.size())
+      read_error(file, "cell array " + name + " has " + std::to_string(values.size()) + " values for " + std::to_string(m.cells.size()) + " cells");
+  return m;
 }
 
 }  // namespace detail
