@@ -81,11 +81,22 @@ inline std::string shaded(int r, int g, int b, double shade) {
 
 /// Draw the cut-away of hex mesh `m`.
 /// @pre m.dimension == 3; for CutawayColour::Zone, cell data in_urz (and
-///      optionally created_pass) as pillowref refine writes them.
+///      original_cell or created_pass) as pillowref refine writes them.
 inline CutawayResult cutaway_svg(const io::ReadMesh& m, const CutawayOptions& opt, const std::string& title) {
   if (m.dimension != 3) throw std::invalid_argument("render draws hex meshes; for quads use demo2d");
   const auto urz = m.cell_data.find("in_urz");
   const auto pass = m.cell_data.find("created_pass");
+  const auto cell = m.cell_data.find("original_cell");
+  // Transition zone: elements of a non-Ω_URZ original cell that became more
+  // than one element (by original_cell), else those a pillow made.
+  std::vector<char> transition(m.cells.size(), 0);
+  if (cell != m.cell_data.end()) {
+    std::map<double, int> per_cell;
+    for (double c : cell->second) ++per_cell[c];
+    for (std::size_t e = 0; e < m.cells.size(); ++e) transition[e] = per_cell[cell->second[e]] > 1;
+  } else if (pass != m.cell_data.end()) {
+    for (std::size_t e = 0; e < m.cells.size(); ++e) transition[e] = pass->second[e] > 0;
+  }
   if (opt.colour == CutawayColour::Zone && urz == m.cell_data.end())
     throw std::invalid_argument("the mesh has no in_urz cell data (pillowref refine writes it); use --color quality");
   using V = Eigen::Vector3d;
@@ -147,7 +158,7 @@ inline CutawayResult cutaway_svg(const io::ReadMesh& m, const CutawayOptions& op
       fill = detail::quality_rgb(quality[e], shade);
     } else if (urz->second[e] != 0) {
       fill = detail::shaded(110, 160, 215, shade);
-    } else if (pass != m.cell_data.end() && pass->second[e] > 0) {
+    } else if (transition[e]) {
       fill = detail::shaded(245, 150, 70, shade);
     } else {
       fill = detail::shaded(215, 215, 215, shade);
@@ -181,7 +192,7 @@ inline CutawayResult cutaway_svg(const io::ReadMesh& m, const CutawayOptions& op
       svg.text(lx + 22, top + 22 * k + 13, "scaled Jacobian " + std::to_string(q).substr(0, 3), 12);
     }
   } else {
-    const char* label[] = {"Ω_URZ elements", "transition zone (made by a pillow)", "original cells"};
+    const char* label[] = {"Ω_URZ elements", "transition zone", "cells left whole"};
     const std::string fill[] = {detail::shaded(110, 160, 215, 1), detail::shaded(245, 150, 70, 1), detail::shaded(215, 215, 215, 1)};
     for (int k = 0; k < 3; ++k) {
       svg.rect(lx, top + 22 * k, 16, 16, fill[k], "#202020");

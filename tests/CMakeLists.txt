@@ -12,7 +12,8 @@ add_executable(unit_tests
   test_vtk_output.cpp
   test_checks.cpp
   test_quality_metrics.cpp
-  test_smoothing.cpp)
+  test_smoothing.cpp
+  test_pictures.cpp)
 target_include_directories(unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(unit_tests PRIVATE pillow_front_ends doctest::doctest)
 doctest_discover_tests(unit_tests PROPERTIES LABELS unit)
@@ -33,22 +34,30 @@ doctest_discover_tests(property_tests PROPERTIES LABELS property ENVIRONMENT "RC
 add_executable(exhaustive_regions exhaustive_regions.cpp)
 target_include_directories(exhaustive_regions PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(exhaustive_regions PRIVATE pillow_kernel CLI11::CLI11)
+# The whole 3x3x2 grids (about 1 200 CPU-s) carry the label proof-long, run by
+# `scripts/test.sh --long` and by CI after the default run; the default run
+# (label proof) has an eighth of each, besides the 4x4 and 2x2x4 grids whole.
 set(PILLOW_PROOF_TESTS "")
+set(PILLOW_PROOF_LONG_TESTS "")
 foreach(alt A B C D)
   add_test(NAME proof.4x4.${alt} COMMAND exhaustive_regions --grid 4x4 --alternative ${alt})
   list(APPEND PILLOW_PROOF_TESTS proof.4x4.${alt})
 endforeach()
 foreach(alt B D)
   foreach(shard RANGE 3)
-    add_test(NAME proof.3x3x2.${alt}.shard${shard} COMMAND exhaustive_regions --grid 3x3x2 --alternative ${alt} --shard ${shard}/4)
-    list(APPEND PILLOW_PROOF_TESTS proof.3x3x2.${alt}.shard${shard})
+    add_test(NAME proof-long.3x3x2.${alt}.shard${shard} COMMAND exhaustive_regions --grid 3x3x2 --alternative ${alt} --shard ${shard}/4)
+    list(APPEND PILLOW_PROOF_LONG_TESTS proof-long.3x3x2.${alt}.shard${shard})
   endforeach()
+  add_test(NAME proof.3x3x2.${alt}.eighth COMMAND exhaustive_regions --grid 3x3x2 --alternative ${alt} --shard 3/8)
+  list(APPEND PILLOW_PROOF_TESTS proof.3x3x2.${alt}.eighth)
   add_test(NAME proof.2x2x4.${alt} COMMAND exhaustive_regions --grid 2x2x4 --alternative ${alt})
   list(APPEND PILLOW_PROOF_TESTS proof.2x2x4.${alt})
 endforeach()
 # PASS_REGULAR_EXPRESSION replaces the exit status, so sanitizer reports are failures by name.
 set(PILLOW_SANITIZER_REPORTS "FAILED:|ERROR: AddressSanitizer|ERROR: LeakSanitizer|runtime error:")
 set_tests_properties(${PILLOW_PROOF_TESTS} PROPERTIES LABELS proof PASS_REGULAR_EXPRESSION "claims C1-C6 hold on every one"
+  FAIL_REGULAR_EXPRESSION "${PILLOW_SANITIZER_REPORTS}")
+set_tests_properties(${PILLOW_PROOF_LONG_TESTS} PROPERTIES LABELS proof-long PASS_REGULAR_EXPRESSION "claims C1-C6 hold on every one"
   FAIL_REGULAR_EXPRESSION "${PILLOW_SANITIZER_REPORTS}")
 # A 1/256 slice of one 3D grid, so the sanitizer job runs the exhaustive checker too.
 add_test(NAME exhaustive.smoke COMMAND exhaustive_regions --grid 3x3x2 --alternative D --shard 5/256)

@@ -47,7 +47,11 @@ int demo(const std::string& dir) {
   };
   for (const auto& s : pillow::thesis_figures_2d()) one(s.name, s.name + ".vtu");
   for (const auto& s : pillow::table_3_1_shapes()) one(s.name, s.name + ".vtu");
-  std::cout << "\nwrote meshes and JSON summaries to " << dir << "/\n";
+  RefineRequest steps;
+  steps.shape = "example-2d";
+  std::cout << "== example-2d step by step -> " << dir << "/demo2d/\n";
+  status |= pillow::app::run_demo2d(steps, (std::filesystem::path(dir) / "demo2d").string(), std::cout);
+  std::cout << "\nwrote meshes and JSON summaries to " << dir << "/; open " << dir << "/demo2d/index.html to step through the 2D algorithm\n";
   return status;
 }
 

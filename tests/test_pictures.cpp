@@ -1,0 +1,58 @@
+// Pictures: the 2D step SVG holds one polygon per element; the cut-away of a
+// single cube shows exactly the three faces that face the camera (the others
+// are culled), and a cut keeps the elements by centroid.
+#include <doctest/doctest.h>
+
+
+#include "src2d/step_pictures.hpp"
+#include "src3d/cutaway.hpp"
+
+using namespace pillow;
+
+namespace {
+std::size_t count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+io::ReadMesh bar(int cells) {  // cells unit hexes along x, internal corner order
+  io::ReadMesh m;
+  m.dimension = 3;
+  for (int k = 0; k < 4; ++k)
+    for (int i = 0; i <= cells; ++i) m.points.emplace_back(i, k & 1, k >> 1);
+  auto node = [&](int i, int j, int k) { return static_cast<std::int64_t>((j + 2 * k) * (cells + 1) + i); };
+  for (int i = 0; i < cells; ++i) {
+    std::vector<std::int64_t> c(8);
+    for (int b = 0; b < 8; ++b) c[b] = node(i + (b & 1), b >> 1 & 1, b >> 2 & 1);
+    m.cells.push_back(c);
+  }
+  return m;
+}
+}  // namespace
+
+TEST_CASE("step picture: one polygon per element, legend as rectangles") {
+  const StructuredGrid<2> grid({5, 3});
+  const Mesh<2> mesh(grid);
+  UniformRefinementZone<2> z(grid.extents());
+  z.set_box({1, 1}, {3, 2}, true);
+  const std::string svg = mesh_svg(mesh, role_fills(mesh, z, {}, palette::urz), "t", {"c"}, {{palette::urz, "Ω_URZ"}});
+  CHECK(count(svg, "<polygon") == 15);
+  CHECK(count(svg, "fill=\"" + std::string(palette::urz) + "\"") == 2 + 1);  // two Ω_URZ cells and the legend swatch
+  CHECK(svg.find("data-elements=\"15\"") != std::string::npos);
+}
+
+TEST_CASE("cut-away: a cube shows three faces; a cut keeps elements by centroid") {
+  const CutawayResult one = cutaway_svg(bar(1), {}, "cube");
+  CHECK(one.faces_drawn == 3);
+  CHECK(count(one.svg, "<polygon") == 3);
+  // Three hexes in a row: the outer surface has 14 faces, 3 + 3 + 1 face the camera
+  // (top and side of each, and one end); cut x<1 keeps the first hex only.
+  CHECK(cutaway_svg(bar(3), {}, "bar").faces_drawn == 7);
+  CutawayOptions cut;
+  cut.cut = parse_cut("x<1");
+  const CutawayResult first = cutaway_svg(bar(3), cut, "bar");
+  CHECK(first.elements_kept == 1);
+  CHECK(first.faces_drawn == 3);
+  CHECK_THROWS_WITH(parse_cut("q<1"), doctest::Contains("expected AXIS<VALUE"));
+  CHECK_THROWS_WITH(parse_cut("x<abc"), doctest::Contains("is not a number"));
+}
