@@ -18,8 +18,12 @@ namespace pillow::app {
 namespace {
 std::string pair_name(const SlicePair& p) {
   std::string s = "{";
-  for (int l = 0; l < p.layers; ++l) s += (l ? "," : "") + std::to_string(p.first_layer + l);
-  return s + "}";
+  for (int l = 0; l < p.layers; ++l) {
+    if (l) s += ',';
+    s += std::to_string(p.first_layer + l);
+  }
+  s += '}';
+  return s;
 }
 }  // namespace
 

@@ -82,12 +82,16 @@ if (location.search.indexOf("selftest") >= 0) {
     if (img.naturalWidth === 0) { out.textContent = "selftest failed: step " + (at + 1) + " did not load"; return; }
     seen.push(at);
     if (at < steps.length - 1) { document.getElementById("next").click(); return; }
+    img.removeEventListener("load", loaded);
     document.getElementById("prev").click();
     const back = at === steps.length - 2;
-    out.textContent = back && seen.length === steps.length
-      ? "selftest passed: " + steps.length + " steps loaded through the Next button, Previous went back"
-      : "selftest failed: " + seen.length + " of " + steps.length + " steps";
-    img.removeEventListener("load", loaded);
+    document.dispatchEvent(new KeyboardEvent("keydown", {key: "ArrowRight"}));
+    const right = at === steps.length - 1;
+    document.dispatchEvent(new KeyboardEvent("keydown", {key: "ArrowLeft"}));
+    const left = at === steps.length - 2;
+    out.textContent = back && right && left && seen.length === steps.length
+      ? "selftest passed: " + steps.length + " steps loaded through the Next button; Previous and the arrow keys moved back and forth"
+      : "selftest failed: " + seen.length + " of " + steps.length + " steps, Previous " + back + ", arrow keys " + right + " " + left;
   }
   img.addEventListener("load", loaded);
   img.addEventListener("error", () => { out.textContent = "selftest failed: step " + (at + 1) + " did not load"; });

@@ -55,6 +55,15 @@ int demo(const std::string& dir) {
   return status;
 }
 
+/// The options that say which grid and which cells: shared by refine and demo2d.
+void add_region_options(CLI::App* cmd, RefineRequest& q, std::string& grid) {
+  cmd->add_option("--grid", grid, "cells per axis, e.g. 12x12x12 (two extents: 2D)");
+  cmd->add_option("--select", q.select, "box:a:b,c:d[,e:f] (half-open cell ranges) or sphere:cx,cy[,cz],r; repeatable");
+  cmd->add_option("--unselect", q.unselect, "remove a box or sphere from the selection; repeatable");
+  cmd->add_option("--shape", q.shape, "a built-in region: cube, stair, tripod, chopped-odd, chopped-even, fig-1-3, fig-1-4, fig-1-5, example-2d");
+  cmd->add_option("--alternative", q.alternative, "A, B, C or D (thesis §3.1)")->capture_default_str();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -64,13 +73,9 @@ int main(int argc, char** argv) {
   RefineRequest q;
   std::string grid, axes;
   auto* refine_cmd = app.add_subcommand("refine", "refine a structured grid on a selected region (Ω_URZ)");
-  refine_cmd->add_option("--grid", grid, "cells per axis, e.g. 12x12x12 (two extents: 2D)");
+  add_region_options(refine_cmd, q, grid);
   refine_cmd->add_option("--nodes", q.nodes_file, "node coordinates, one 'x y [z]' a line, axis 1 fastest (default: unit spacing)");
-  refine_cmd->add_option("--select", q.select, "box:a:b,c:d[,e:f] (half-open cell ranges) or sphere:cx,cy[,cz],r; repeatable");
-  refine_cmd->add_option("--unselect", q.unselect, "remove a box or sphere from the selection; repeatable");
   refine_cmd->add_option("--select-file", q.select_files, "file of cells, one 'i j [k]' a line; repeatable");
-  refine_cmd->add_option("--shape", q.shape, "a built-in region: cube, stair, tripod, chopped-odd, chopped-even, fig-1-3, fig-1-4, fig-1-5, example-2d");
-  refine_cmd->add_option("--alternative", q.alternative, "A, B, C or D (thesis §3.1)")->capture_default_str();
   refine_cmd->add_option("--axes", axes, "pass axes in order, e.g. 1,2,3 (one axis: 1-to-2 refinement)");
   refine_cmd->add_option("--pair-offset", q.pair_offset, "0: slice pairs {0,1},{2,3},... from the origin; 1: {0},{1,2},...")->capture_default_str();
   refine_cmd->add_flag("--whole-cell", q.whole_cell, "gather shrink sets from whole original cells (SPEC §2 option)");
@@ -101,11 +106,7 @@ int main(int argc, char** argv) {
   RefineRequest dq;
   std::string dgrid, demo2d_dir;
   auto* demo2d_cmd = app.add_subcommand("demo2d", "the 2D algorithm step by step: one SVG per step and an index.html to step through them");
-  demo2d_cmd->add_option("--grid", dgrid, "cells per axis, e.g. 16x14 (default: the shape's grid)");
-  demo2d_cmd->add_option("--select", dq.select, "box:a:b,c:d or sphere:cx,cy,r; repeatable");
-  demo2d_cmd->add_option("--unselect", dq.unselect, "remove a box or sphere; repeatable");
-  demo2d_cmd->add_option("--shape", dq.shape, "a built-in 2D region: fig-1-3, fig-1-4, fig-1-5, example-2d (default when nothing is selected)");
-  demo2d_cmd->add_option("--alternative", dq.alternative, "A, B, C or D")->capture_default_str();
+  add_region_options(demo2d_cmd, dq, dgrid);  // a 2D grid or shape; example-2d when nothing is selected
   demo2d_cmd->add_option("-o,--output", demo2d_dir, "folder for the pictures and index.html")->required();
 
   pillow::app::RenderRequest rq;
