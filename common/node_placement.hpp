@@ -52,8 +52,9 @@ inline double inverse_power(double q) {
   const double r = 1 / q, r2 = r * r, r4 = r2 * r2;
   return r4 * r4;
 }
-/// A duplicate whose moving corners all have at least this quality is left
-/// where the structured step put it.
+/// A duplicate whose objective is no larger than if every moving corner had
+/// this quality is left where steps 1 and 2 put it (a single corner may be
+/// lower, e.g. one at 0.7 among fifteen at 1 in 3D).
 inline constexpr double kSearchEnough = 0.9;
 
 /// A structured step closer than this cosine to a face plane of F is
@@ -233,9 +234,10 @@ bool all_corners_positive(const Mesh<D>& mesh, ElementId e) {
 /// Place the duplicates of one pillow.
 /// @param dups      the duplicates, with `step` and `rho` set (step 1 above).
 /// @param affected  every element holding a duplicate node.
-/// @post each duplicate sits at original + rho * step (parametric); returns
-///       the number of affected elements left with a scaled corner Jacobian
-///       below kMinScaledCorner (0 unless the halvings run out).
+/// @post each duplicate sits at original + rho * step (parametric), moved
+///       by the quality search of step 3 where that helped; returns the number
+///       of affected elements left with a scaled corner Jacobian below
+///       kMinScaledCorner (0 unless the halvings run out).
 template <int D>
 int place_duplicates(Mesh<D>& mesh, std::vector<Duplicate<D>>& dups, const std::vector<ElementId>& affected,
                      const PlacementOptions& opt) {

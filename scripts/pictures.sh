@@ -10,9 +10,9 @@ trap 'rm -rf "$tmp"' EXIT
 mkdir -p "$out"
 ./build/pillowref demo2d --shape example-2d -o "$tmp/demo2d" > /dev/null
 # The grid, pass X1's first shrink set and its pillow, and the final mesh.
-cp "$tmp/demo2d/step-01.svg" "$out/demo2d-grid.svg"
-cp "$tmp/demo2d/step-02.svg" "$out/demo2d-x1-shrink-set.svg"
-cp "$tmp/demo2d/step-03.svg" "$out/demo2d-x1-pillow.svg"
+cp "$tmp/demo2d/step-001.svg" "$out/demo2d-grid.svg"
+cp "$tmp/demo2d/step-002.svg" "$out/demo2d-x1-shrink-set.svg"
+cp "$tmp/demo2d/step-003.svg" "$out/demo2d-x1-pillow.svg"
 last=$(ls "$tmp/demo2d"/step-*.svg | tail -n 1)
 cp "$last" "$out/demo2d-final.svg"
 ./build/pillowref refine --shape stair --smooth none -q -o "$tmp/stair.vtu"

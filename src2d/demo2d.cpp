@@ -32,11 +32,13 @@ int run_demo2d(const RefineRequest& q, const std::string& dir, std::ostream& out
   const RefinementOptions opt = refinement_options<2>(q);
   namespace fs = std::filesystem;
   fs::create_directories(dir);
+  for (const auto& f : fs::directory_iterator(dir))  // pictures of an earlier run
+    if (f.path().filename().string().rfind("step-", 0) == 0 && f.path().extension() == ".svg") fs::remove(f.path());
   std::vector<StepRecord> steps;
   nlohmann::ordered_json json = nlohmann::ordered_json::array();
   auto emit = [&](const std::string& title, const std::string& counts, const std::string& svg, nlohmann::ordered_json info) {
     std::ostringstream name;
-    name << "step-" << std::setw(2) << std::setfill('0') << steps.size() + 1 << ".svg";
+    name << "step-" << std::setw(3) << std::setfill('0') << steps.size() + 1 << ".svg";
     io::write_file_atomically((fs::path(dir) / name.str()).string(), svg);
     steps.push_back({name.str(), title, counts});
     info["file"] = name.str();

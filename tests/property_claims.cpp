@@ -103,7 +103,7 @@ void deterministic(const RegionCase<D>& region) {
 }
 }  // namespace
 
-RC_DOCTEST_PROP("property: 2D options (axes; whole-cell; saddle repair): claims C1-C6", (const RegionCase<2>& r)) { options_keep_claims(r); }
-RC_DOCTEST_PROP("property: 3D options (axes; whole-cell; saddle repair): claims C1-C6", (const RegionCase<3>& r)) { options_keep_claims(r); }
+RC_DOCTEST_PROP("property: 2D options (axes / whole-cell / saddle repair): claims C1-C6", (const RegionCase<2>& r)) { options_keep_claims(r); }
+RC_DOCTEST_PROP("property: 3D options (axes / whole-cell / saddle repair): claims C1-C6", (const RegionCase<3>& r)) { options_keep_claims(r); }
 RC_DOCTEST_PROP("property: 2D claim C7 (deterministic)", (const RegionCase<2>& r)) { deterministic(r); }
 RC_DOCTEST_PROP("property: 3D claim C7 (deterministic)", (const RegionCase<3>& r)) { deterministic(r); }

@@ -35,7 +35,44 @@ void smoothing_keeps_claims(const RegionCase<D>& region) {
   for (const check::Report& c : {check::conformal(r.mesh), check::positive_jacobians(r.mesh), check::smoothing_preserved(before, r.mesh)})
     if (!c.ok) RC_FAIL(c.claim + ": " + c.first);
 }
+/// A uniform grid with a few interior nodes pushed by up to 0.9 of a cell
+/// (often past a neighbour): the untangler, then the optimiser, must never
+/// add an inverted corner to any element, must keep the boundary, and must
+/// leave at most as many inverted elements as it found.
+template <int D>
+void untangling_never_inverts(int) {
+  Index<D> ext;
+  for (int d = 0; d < D; ++d) ext[d] = *rc::gen::inRange(2, 7).as("extent");
+  const StructuredGrid<D> grid(ext);
+  Mesh<D> mesh(grid);
+  const int pushes = *rc::gen::inRange(1, 5).as("nodes pushed");
+  for (int k = 0; k < pushes; ++k) {
+    Index<D> at;
+    for (int d = 0; d < D; ++d) at[d] = *rc::gen::inRange(1, ext[d]).as("interior node index");
+    Point<D> push;
+    for (int d = 0; d < D; ++d) push[d] = *rc::gen::inRange(-90, 91).as("push, hundredths of a cell") / 100.0;
+    const NodeId n = static_cast<NodeId>(grid.node_id(at));
+    mesh.move_physical(n, mesh.x(n) + push);
+  }
+  auto inverted = [&] {
+    int k = 0;
+    for (ElementId e = 0; e < mesh.element_count(); ++e) k += nonpositive_corners<D>(corner_points(mesh, e)) > 0;
+    return k;
+  };
+  const int tangled = inverted();
+  RC_CLASSIFY(tangled > 0, "tangled input");
+  const std::vector<Point<D>> before = mesh.points();
+  SmoothOptions so;
+  so.scope = SmoothScope::All;
+  smooth(mesh, so);
+  RC_CLASSIFY(tangled > 0 && inverted() == 0, "fully untangled");
+  const check::Report s1 = check::smoothing_preserved(before, mesh);
+  if (!s1.ok) RC_FAIL(s1.claim + ": " + s1.first);
+  RC_ASSERT(inverted() <= tangled);
+}
 }  // namespace
 
+RC_DOCTEST_PROP("property: 2D untangling never inverts a valid corner", (int seed)) { untangling_never_inverts<2>(seed); }
+RC_DOCTEST_PROP("property: 3D untangling never inverts a valid corner", (int seed)) { untangling_never_inverts<3>(seed); }
 RC_DOCTEST_PROP("property: 2D smoothing keeps C2 C5 and S1", (const RegionCase<2>& r)) { smoothing_keeps_claims(r); }
 RC_DOCTEST_PROP("property: 3D smoothing keeps C2 C5 and S1", (const RegionCase<3>& r)) { smoothing_keeps_claims(r); }

@@ -98,17 +98,19 @@ TEST_CASE("the untangler repairs an inverted node of a grid, boundary untouched"
   CHECK(r.min_scaled_jacobian_after > 0.5);
 }
 
-TEST_CASE("a perfect grid is left as it is") {
+// On a uniform grid every node already sits at the length-weighted mean of
+// its edge neighbours, so the Laplacian must not move it. (optimize skips
+// nodes whose corners are all nearly perfect, so it is not tested here.)
+TEST_CASE("the Laplacian leaves a uniform grid as it is") {
   const StructuredGrid<2> grid({5, 4});
   Mesh<2> mesh(grid);
   const std::vector<Point<2>> before = mesh.points();
-  for (SmoothMethod m : {SmoothMethod::Laplace, SmoothMethod::Optimize}) {
-    SmoothOptions o;
-    o.method = m;
-    o.scope = SmoothScope::All;
-    smooth(mesh, o);
-    CHECK(mesh.points() == before);
-  }
+  SmoothOptions o;
+  o.method = SmoothMethod::Laplace;
+  o.scope = SmoothScope::All;
+  const SmoothReport r = smooth(mesh, o);
+  CHECK(r.movable_nodes == 4 * 3 + 2 * 4 + 2 * 3);  // interior nodes, and the non-corner boundary nodes that slide
+  CHECK(mesh.points() == before);
 }
 
 // Issue 4's targets, from the figures typed in table_3_1_reference() (thesis

@@ -7,8 +7,11 @@
 ///  - a node on one boundary plane kept its coordinate on that plane's axis;
 ///    a node on two or more (a boundary edge or corner) did not move at all;
 ///  - the total physical measure is unchanged (relative 1e-9);
-///  - the minimum scaled Jacobian did not go down, and, when every corner
-///    was positive before, every corner is positive after.
+///  - no element has more
+///    non-positive corners than before, and when every corner was positive
+///    before, every corner is positive after and the minimum scaled
+///    Jacobian did not go down (on a tangled input the untangler may trade
+///    one negative corner for others).
 
 #include <cmath>
 #include <iomanip>
@@ -39,22 +42,26 @@ Report smoothing_preserved(const std::vector<Point<D>>& before, const Mesh<D>& m
         }
     if (planes >= 2 && mesh.x(n) != before[n]) r.fail("node " + std::to_string(n) + " on a boundary edge or corner moved");
   }
-  double measure_before = 0, measure_after = 0, sj_before = 2, sj_after = 2;
-  bool valid_before = true;
-  for (ElementId e = 0; e < mesh.element_count(); ++e) {
+  auto corners_before = [&](ElementId e) {
     CornerPoints<D> x0;
     for (int c = 0; c < Cube<D>::corners; ++c) x0[c] = before[mesh.element(e)[c]];
+    return x0;
+  };
+  bool valid_before = true;
+  for (ElementId e = 0; e < mesh.element_count() && valid_before; ++e) valid_before = nonpositive_corners<D>(corners_before(e)) == 0;
+  double measure_before = 0, measure_after = 0, sj_before = 2, sj_after = 2;
+  for (ElementId e = 0; e < mesh.element_count(); ++e) {
+    const CornerPoints<D> x0 = corners_before(e);
     const CornerPoints<D> x1 = corner_points(mesh, e);
     measure_before += element_measure<D>(x0);
     measure_after += element_measure<D>(x1);
     sj_before = std::min(sj_before, scaled_jacobian<D>(x0));
     sj_after = std::min(sj_after, scaled_jacobian<D>(x1));
-    valid_before = valid_before && nonpositive_corners<D>(x0) == 0;
-    if (valid_before && nonpositive_corners<D>(x1) > 0) r.fail("smoothing inverted a corner of element " + std::to_string(e));
+    if (nonpositive_corners<D>(x1) > nonpositive_corners<D>(x0) || (valid_before && nonpositive_corners<D>(x1) > 0)) r.fail("smoothing inverted a corner of element " + std::to_string(e));
   }
   if (std::abs(measure_after - measure_before) > 1e-9 * std::abs(measure_before))
     r.fail("the total measure changed from " + std::to_string(measure_before) + " to " + std::to_string(measure_after));
-  if (sj_after < sj_before) {
+  if (valid_before && sj_after < sj_before) {
     std::ostringstream o;
     o << std::setprecision(17) << "the minimum scaled Jacobian went down from " << sj_before << " to " << sj_after;
     r.fail(o.str());

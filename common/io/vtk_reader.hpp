@@ -10,6 +10,8 @@
 #include <array>
 #include <cctype>
 #include <cstdint>
+#include <cstdlib>
+#include <type_traits>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -73,6 +75,7 @@ struct Tokens {
   std::vector<std::pair<std::string, int>> items;
   std::size_t at = 0;
   bool done() const { return at >= items.size(); }
+  std::size_t left() const { return items.size() - at; }
   const std::string& peek() const { return items[at].first; }
   int line() const { return done() ? (items.empty() ? 0 : items.back().second) : items[at].second; }
   std::string next(const std::string& what) {
@@ -85,6 +88,12 @@ struct Tokens {
     const std::string s = next(what);
     std::istringstream in(s);
     T v{};
+    if constexpr (std::is_floating_point_v<T>) {
+      char* end = nullptr;
+      v = static_cast<T>(std::strtod(s.c_str(), &end));  // also reads inf and nan
+      if (end != s.c_str() + s.size() || s.empty()) read_error(file, "line " + std::to_string(l) + ": expected " + what + ", found '" + s + "'");
+      return v;
+    }
     in >> v;
     if (in.fail() || !in.eof()) read_error(file, "line " + std::to_string(l) + ": expected " + what + ", found '" + s + "'");
     return v;
@@ -126,6 +135,7 @@ inline ReadMesh read_legacy_vtk(const std::string& file, const std::string& text
   std::getline(in, format);
   if (version.rfind("# vtk DataFile", 0) != 0) read_error(file, "line 1: not a legacy VTK file (no '# vtk DataFile' header)");
   if (format.find("ASCII") == std::string::npos) read_error(file, "line 3: only ASCII legacy files are read (found '" + format + "')");
+  if (!in) read_error(file, "ends after its header");
   const std::size_t body = static_cast<std::size_t>(in.tellg());
   Tokens t = tokenize(file, text.substr(body), 4);
   std::vector<Eigen::Vector3d> points;
@@ -142,14 +152,14 @@ inline ReadMesh read_legacy_vtk(const std::string& file, const std::string& text
     } else if (key == "POINTS") {
       const auto n = t.number<std::int64_t>("the number of points");
       t.next("the point type");
-      if (n < 0 || n > (std::int64_t{1} << 31)) read_error(file, "line " + std::to_string(l) + ": bad number of points");
+      if (n < 0 || static_cast<std::size_t>(n) > t.left() / 3) read_error(file, "line " + std::to_string(l) + ": " + std::to_string(n) + " points announced, the file is shorter");
       points.resize(static_cast<std::size_t>(n));
       for (auto& p : points)
         for (int d = 0; d < 3; ++d) p[d] = t.number<double>("a point coordinate");
     } else if (key == "CELLS") {
       const auto n = t.number<std::int64_t>("the number of cells");
       t.number<std::int64_t>("the size of the cell list");
-      if (n < 0 || n > (std::int64_t{1} << 31)) read_error(file, "line " + std::to_string(l) + ": bad number of cells");
+      if (n < 0 || static_cast<std::size_t>(n) > t.left()) read_error(file, "line " + std::to_string(l) + ": " + std::to_string(n) + " cells announced, the file is shorter");
       cells.resize(static_cast<std::size_t>(n));
       for (auto& c : cells) {
         const auto k = t.number<std::int64_t>("a cell's node count");
@@ -158,10 +168,12 @@ inline ReadMesh read_legacy_vtk(const std::string& file, const std::string& text
       }
     } else if (key == "CELL_TYPES") {
       const auto n = t.number<std::int64_t>("the number of cell types");
-      if (n < 0 || n > (std::int64_t{1} << 31)) read_error(file, "line " + std::to_string(l) + ": bad number of cell types");
+      if (n < 0 || static_cast<std::size_t>(n) > t.left()) read_error(file, "line " + std::to_string(l) + ": " + std::to_string(n) + " cell types announced, the file is shorter");
       for (std::int64_t j = 0; j < n; ++j) types.push_back(t.number<int>("a cell type"));
     } else if (key == "CELL_DATA") {
       const auto n = t.number<std::int64_t>("the number of cell values");
+      if (n != static_cast<std::int64_t>(cells.size()))
+        read_error(file, "line " + std::to_string(l) + ": CELL_DATA " + std::to_string(n) + " for " + std::to_string(cells.size()) + " cells");
       // SCALARS name type [1] / LOOKUP_TABLE name / n values; anything else ends the cell data.
       while (!t.done() && t.peek() == "SCALARS") {
         t.next("SCALARS");

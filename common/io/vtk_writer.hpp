@@ -6,6 +6,7 @@
 /// metric of quality/metrics.hpp). 2D meshes are written
 /// with z = 0. Corner order is converted through vertex_order.hpp.
 
+#include <cmath>
 #include <iomanip>
 #include <limits>
 #include <sstream>
@@ -63,8 +64,12 @@ void write_point(std::ostringstream& o, const Point<D>& x) {
 }  // namespace detail
 
 namespace detail {
+/// Infinite values (the condition number of an inverted element) are written
+/// as +-1e30, Verdict's VERDICT_DBL_MAX convention, so that every reader
+/// parses them; NaN as 0 is never produced by the metrics.
 inline void write_value(std::ostringstream& o, const CellField& f, double v) {
   if (f.integer) o << static_cast<std::int64_t>(v);
+  else if (std::isinf(v)) o << (v > 0 ? "1e30" : "-1e30");
   else o << v;
   o << "\n";
 }

@@ -16,7 +16,8 @@
 ///    Verdict's quad version takes its sign from the quad's own normal and so
 ///    is unsigned for a clockwise planar quad; ours is signed (SPEC §3).
 ///  - Jacobian (Verdict "Jacobian"): min of det(A) over the corners and, for
-///    hexes, the centre (principal axes / 2 each, so a cube of side h gives h^3).
+///    hexes, the centre (Verdict's principal axes, sums of four edges, over 4
+///    each: the mean edges, so a cube of side h gives h^3).
 ///  - shape / mean ratio at the corners (Verdict "Shape"; Knupp, "Achieving
 ///    finite element mesh quality via optimization of the Jacobian matrix
 ///    norm and associated quantities", IJNME 48 (2000)): min over corners of
@@ -54,7 +55,7 @@ double corner_condition(const Eigen::Matrix<double, D, D>& a) {
 }
 
 /// Jacobian matrix at the element centre: column d is the mean of the
-/// 2^(D-1) edges along axis d (Verdict's principal axes, halved).
+/// 2^(D-1) edges along axis d (Verdict's principal axes divided by 2^(D-1)).
 template <int D>
 Eigen::Matrix<double, D, D> centre_jacobian(const CornerPoints<D>& x) {
   Eigen::Matrix<double, D, D> j = Eigen::Matrix<double, D, D>::Zero();

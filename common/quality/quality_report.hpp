@@ -88,9 +88,11 @@ QualityReport quality_report(const std::vector<CornerPoints<D>>& elements) {
       sum += v;
       ++finite;
     }
-    s.min = finite ? lo : 0;
-    s.max = finite ? hi : 0;
-    s.mean = finite ? sum / static_cast<double>(finite) : 0;
+    // No finite value (every condition number infinite): say so, not 0.
+    const double none = s.infinite ? std::numeric_limits<double>::infinity() : 0;
+    s.min = finite ? lo : none;
+    s.max = finite ? hi : none;
+    s.mean = finite ? sum / static_cast<double>(finite) : none;
     const std::vector<double> edges = detail::bin_edges(s.metric, s.min, s.max);
     for (std::size_t b = 0; b + 1 < edges.size(); ++b) s.histogram.push_back({edges[b], edges[b + 1], 0});
     if (s.metric == Metric::Condition) s.histogram.push_back({edges.back(), std::numeric_limits<double>::infinity(), 0});

@@ -23,7 +23,8 @@ int laplace_smooth(SmoothingProblem<D>& p, const SmoothOptions& opt) {
   std::vector<NodeId> neighbours;
   for (; sweep < opt.iterations; ++sweep) {
     const double m0 = p.global_min();
-    double largest_move = 0, scale = 0;
+    double largest_move = 0, scale_sum = 0;
+    int counted = 0;
     for (NodeId n = 0; n < p.node_count(); ++n) {
       const unsigned free = p.free[static_cast<std::size_t>(n)];
       if (!free) continue;
@@ -48,7 +49,8 @@ int laplace_smooth(SmoothingProblem<D>& p, const SmoothOptions& opt) {
       Point<D> step = target - old;
       for (int a = 0; a < D; ++a)
         if (!(free >> a & 1)) step[a] = 0;
-      scale = std::max(scale, weight / static_cast<double>(neighbours.size()));
+      scale_sum += weight / static_cast<double>(neighbours.size());  // the node's mean edge length
+      ++counted;
       const NodeStar<D> star(p, n);
       const double before = star.local_min(p);
       const double bound = std::min(before, m0);
@@ -64,7 +66,7 @@ int laplace_smooth(SmoothingProblem<D>& p, const SmoothOptions& opt) {
       }
       if (!moved) p.x[n] = old;
     }
-    if (largest_move <= opt.tolerance * scale) {
+    if (largest_move <= opt.tolerance * (counted ? scale_sum / counted : 0)) {
       ++sweep;
       break;
     }

@@ -22,16 +22,12 @@ struct SmoothOptions {
   SmoothObjective objective = SmoothObjective::MinScaledJacobian;
   SmoothScope scope = SmoothScope::Created;
   int iterations = 20;       ///< sweeps over the movable nodes at most
-  /// laplace: stop when no node moved more than this times the mean edge
-  /// length in a sweep; optimize: stop when the minimum scaled Jacobian rose
+  /// laplace: stop when no node moved more than this times the mean over
+  /// the movable nodes of their mean edge length, in a sweep; optimize: stop when the minimum scaled Jacobian rose
   /// by less than this over the last 3 sweeps.
   double tolerance = 1e-3;
   int untangle_iterations = 50;
 };
-
-/// A corner below this scaled Jacobian counts as invalid for a smoother:
-/// no accepted move makes one.
-inline constexpr double kSmoothValid = 1e-3;
 
 inline std::string_view to_string(SmoothMethod m) {
   switch (m) {

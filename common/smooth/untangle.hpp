@@ -7,10 +7,14 @@
 /// smooth form, sum over the moving corners of max(0, beta - q)^2 with q the
 /// scaled corner Jacobian and beta = kUntangleTarget (Knupp, "Hexahedral and
 /// tetrahedral mesh untangling", Eng. Comput. 17 (2001): zero exactly when
-/// every corner reaches beta). A move is taken only when it lowers that sum,
-/// so no corner around the node that had reached beta falls below it.
+/// every corner reaches beta). A move is taken only when it lowers that sum
+/// and no positive corner around the node turns non-positive: untangling
+/// never inverts a corner that was valid (a valid corner may lose quality on
+/// the way; the smoother that follows works on that).
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <vector>
 
 #include "local_minimizer.hpp"
@@ -47,16 +51,29 @@ int untangle(SmoothingProblem<D>& p, const SmoothOptions& opt) {
     bool any = false;
     for (NodeId n : nodes) {
       const NodeStar<D> star(p, n);
+      // Per moving corner, its quality before the move: a positive one must
+      // stay positive.
+      std::vector<double> start;
+      star.for_each_moving(p, [&](const Eigen::Matrix<double, D, D>& a) {
+        const double q = scaled_determinant<D>(a);
+        start.push_back(std::isnan(q) ? -1.0 : q);
+        return true;
+      });
       auto objective = [&](const Point<D>& x) {
         p.x[n] = x;
         double sum = 0;
+        std::size_t k = 0;
+        bool ok = true;
         star.for_each_moving(p, [&](const Eigen::Matrix<double, D, D>& a) {
-          const double q = scaled_determinant<D>(a);
-          const double gap = std::max(0.0, kUntangleTarget - (std::isnan(q) ? -1.0 : q));
+          const double s = scaled_determinant<D>(a);
+          const double q = std::isnan(s) ? -1.0 : s;
+          const double q0 = start[k++];
+          if (q0 > 0 && q <= 0) return ok = false;
+          const double gap = std::max(0.0, kUntangleTarget - q);
           sum += gap * gap;
           return true;
         });
-        return sum;
+        return ok ? sum : std::numeric_limits<double>::infinity();
       };
       const Point<D> old = p.x[n];
       const double f0 = objective(old);
