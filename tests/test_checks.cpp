@@ -115,7 +115,7 @@ TEST_CASE("C7 notices a single node placed differently") {
   CHECK(mentions(rep, "node " + std::to_string(n)));
 }
 
-TEST_CASE("region pictures: a 2D region as rows, y upward; a 3D region as z-slices") {
+TEST_CASE("region pictures: a 2D region as rows, y upward - a 3D region as z-slices") {
   pillow_test::RegionCase<2> r2;
   r2.extents = {3, 2};
   r2.selected = {1, 0, 0, 0, 0, 1};  // cells (0,0) and (2,1)
@@ -172,7 +172,7 @@ TEST_CASE("C2 and C5 in 2D: a mirrored quad clashes in orientation and has negat
   CHECK(mentions(check::positive_jacobians(r.mesh), "element " + std::to_string(e)));
 }
 
-TEST_CASE("C2 fails on a facet shared by three elements; C4 on an untouched cell that gained an element") {
+TEST_CASE("C2 fails on a facet shared by three elements - C4 on an untouched cell that gained an element") {
   const auto z = zone666();
   auto r = two_refine(grid666(), z, RefinementOptions{});
   const ElementId e = r.mesh.elements_of_cell(grid666().cell_id({0, 0, 0})).front();

@@ -34,7 +34,7 @@ TEST_CASE("Fig. 1-3: a 2x2 region") {
   CHECK(s.nonpositive_corners == 0);
 }
 
-TEST_CASE("Fig. 1-4: a 1x1 region; two cells become 5 (thesis §2.2 'heavy' transition)") {
+TEST_CASE("Fig. 1-4: a 1x1 region - two cells become 5 (thesis §2.2 'heavy' transition)") {
   const Summary s = run("fig-1-4");
   CHECK(s.urz_elements == 4);
   CHECK(s.elements == 86);

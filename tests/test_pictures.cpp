@@ -41,7 +41,7 @@ TEST_CASE("step picture: one polygon per element, legend as rectangles") {
   CHECK(svg.find("data-elements=\"15\"") != std::string::npos);
 }
 
-TEST_CASE("cut-away: a cube shows three faces; a cut keeps elements by centroid") {
+TEST_CASE("cut-away: a cube shows three faces - a cut keeps elements by centroid") {
   const CutawayResult one = cutaway_svg(bar(1), {}, "cube");
   CHECK(one.faces_drawn == 3);
   CHECK(count(one.svg, "<polygon") == 3);

@@ -4,7 +4,7 @@
 
 using namespace pillow;
 
-TEST_CASE("slice pairs from the origin; an odd last layer is a pair of one") {
+TEST_CASE("slice pairs from the origin - an odd last layer is a pair of one") {
   const auto p = slice_pairs(0, 5, 0);
   REQUIRE(p.size() == 3);
   CHECK(p[0].first_layer == 0);
