@@ -126,7 +126,4 @@ inline double metric_value(const ElementMetrics& e, Metric m) {
   return 0;
 }
 
-/// True when larger values are better (all but the condition number).
-inline bool larger_is_better(Metric m) { return m != Metric::Condition; }
-
 }  // namespace pillow

@@ -41,12 +41,6 @@ struct SmoothingProblem {
     for (int k = 0; k < Cube<D>::corners; ++k) c[k] = x[v[k]];
     return c;
   }
-  /// Minimum scaled corner Jacobian over the elements at node n.
-  double local_min(NodeId n) const {
-    double q = std::numeric_limits<double>::infinity();
-    for (ElementId e : elements_of(n)) q = std::min(q, scaled_jacobian<D>(corners(e)));
-    return q;
-  }
   /// Minimum scaled corner Jacobian over the mesh.
   double global_min() const {
     double q = std::numeric_limits<double>::infinity();
