@@ -17,12 +17,35 @@ endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(ZLIB REQUIRED)
+
+# Exodus II output is optional: Debian's libexodusii-dev (exodusII.h, libexoIIv2c, on netCDF).
+find_path(EXODUS_INCLUDE_DIR exodusII.h)
+find_library(EXODUS_LIBRARY NAMES exoIIv2c exodus)
+find_library(NETCDF_LIBRARY NAMES netcdf)
+if(EXODUS_INCLUDE_DIR AND EXODUS_LIBRARY AND NETCDF_LIBRARY)
+  set(PILLOW_EXODUS ON)
+  message(STATUS "pillowref: Exodus II output enabled (${EXODUS_LIBRARY})")
+else()
+  set(PILLOW_EXODUS OFF)
+  message(STATUS "pillowref: Exodus II output DISABLED: exodusII.h or libexoIIv2c/libnetcdf not found (apt install libexodusii-dev)")
+endif()
 
 # The dimension-generic kernel (header-only, templated on D).
 add_library(pillow_kernel INTERFACE)
 target_include_directories(pillow_kernel INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(pillow_kernel INTERFACE Eigen3::Eigen nlohmann_json::nlohmann_json)
+target_link_libraries(pillow_kernel INTERFACE Eigen3::Eigen nlohmann_json::nlohmann_json ZLIB::ZLIB)
 target_compile_options(pillow_kernel INTERFACE -Wall -Wextra)
+
+# The Exodus II writer, or its stand-in that says the build lacks it.
+if(PILLOW_EXODUS)
+  add_library(pillow_exodus STATIC common/io/exodus_writer.cpp)
+  target_include_directories(pillow_exodus PRIVATE ${EXODUS_INCLUDE_DIR})
+  target_link_libraries(pillow_exodus PUBLIC pillow_kernel PRIVATE ${EXODUS_LIBRARY} ${NETCDF_LIBRARY})
+else()
+  add_library(pillow_exodus STATIC common/io/exodus_unavailable.cpp)
+  target_link_libraries(pillow_exodus PUBLIC pillow_kernel)
+endif()
 
 # The quad and hex front ends.
 add_library(pillow_front_ends STATIC
@@ -30,7 +53,7 @@ add_library(pillow_front_ends STATIC
   src2d/demo2d.cpp
   src3d/front_end_3d.cpp
   src3d/table_3_1.cpp)
-target_link_libraries(pillow_front_ends PUBLIC pillow_kernel)
+target_link_libraries(pillow_front_ends PUBLIC pillow_kernel pillow_exodus)
 
 add_executable(pillowref common/app/main.cpp)
 target_link_libraries(pillowref PRIVATE pillow_front_ends CLI11::CLI11)

@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
 # Install the Debian 12 packages pillowref builds with, when any is missing.
 # --test: also what the tests use (Debian's Python for the picture checks,
-# Chromium for the demo2d page, rsvg-convert for PNG output).
+# Chromium for the demo2d page, rsvg-convert for PNG output, and the
+# independent readers of our mesh files: VTK 9, Gmsh and meshio for Debian's
+# Python, with netCDF4 so that meshio reads Exodus II).
 set -euo pipefail
-packages=(build-essential cmake ninja-build libeigen3-dev doctest-dev librapidcheck-dev libcli11-dev nlohmann-json3-dev libbenchmark-dev)
+packages=(build-essential cmake ninja-build libeigen3-dev doctest-dev librapidcheck-dev libcli11-dev nlohmann-json3-dev libbenchmark-dev zlib1g-dev libexodusii-dev)
 if [ "${1:-}" = "--test" ]; then
-  packages+=(python3 chromium librsvg2-bin)
+  packages+=(python3 chromium librsvg2-bin python3-vtk9 python3-gmsh gmsh python3-meshio python3-netcdf4 python3-numpy)
 fi
 missing=()
 for p in "${packages[@]}"; do

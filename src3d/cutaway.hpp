@@ -16,7 +16,7 @@
 
 #include "../common/cube.hpp"
 #include "../common/io/svg.hpp"
-#include "../common/io/vtk_reader.hpp"
+#include "../common/io/mesh_reader.hpp"
 #include "../common/quality/metrics.hpp"
 
 namespace pillow {

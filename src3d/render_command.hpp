@@ -30,6 +30,7 @@ inline int run_render(const RenderRequest& q, std::ostream& out) {
   if (q.colour != "quality" && q.colour != "zone") throw std::invalid_argument("--color " + q.colour + ": expected quality or zone");
   opt.colour = q.colour == "zone" ? CutawayColour::Zone : CutawayColour::Quality;
   const io::ReadMesh m = io::read_mesh(q.mesh);
+  io::require_only_cubes(m, q.mesh);
   const std::string title = std::filesystem::path(q.mesh).filename().string() + (q.cut.empty() ? "" : ", cut " + q.cut) + ", coloured by " +
                             (opt.colour == CutawayColour::Zone ? "zone" : "scaled Jacobian");
   const CutawayResult r = cutaway_svg(m, opt, title);

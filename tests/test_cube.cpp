@@ -57,13 +57,13 @@ TEST_CASE("VTK order: the permutation lands on the documented VTK_HEXAHEDRON and
   // VTK file formats, linear cells: hexahedron points 0..7 at
   // (0,0,0) (1,0,0) (1,1,0) (0,1,0) (0,0,1) (1,0,1) (1,1,1) (0,1,1).
   const int vtk_hex[8][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
-  const auto p3 = vtk_from_internal<3>();
+  const auto p3 = corner_of_format_vertex<3>(VertexOrder::Vtk);
   for (int v = 0; v < 8; ++v)
     for (int d = 0; d < 3; ++d) CHECK(Cube<3>::coordinate(p3[v], d) == vtk_hex[v][d]);
-  const auto p2 = vtk_from_internal<2>();
+  const auto p2 = corner_of_format_vertex<2>(VertexOrder::Vtk);
   for (int v = 0; v < 4; ++v)
     for (int d = 0; d < 2; ++d) CHECK(Cube<2>::coordinate(p2[v], d) == vtk_hex[v][d]);
-  const auto q3 = internal_from_vtk<3>();
+  const auto q3 = format_vertex_of_corner<3>(VertexOrder::Vtk);
   for (int c = 0; c < 8; ++c) CHECK(p3[q3[c]] == c);
 }
 

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "common/io/vtk_writer.hpp"
+#include "common/io/mesh_writer.hpp"
 #include "common/two_refinement.hpp"
 
 using namespace pillow;
@@ -33,7 +33,7 @@ TEST_CASE("legacy VTK: cells read back through the inverse permutation are the m
   in >> n >> size;
   REQUIRE(n == r.mesh.element_count());
   CHECK(size == n * 9);
-  const auto to_internal = internal_from_vtk<3>();
+  const auto to_internal = format_vertex_of_corner<3>(VertexOrder::Vtk);
   for (ElementId e = 0; e < n; ++e) {
     int k = 0;
     in >> k;
@@ -61,7 +61,7 @@ TEST_CASE("an unknown extension is refused and nothing is written") {
   UniformRefinementZone<3> z(r.mesh.grid().extents());
   const auto path = std::filesystem::temp_directory_path() / "pillowref-test-out.xyz";
   std::filesystem::remove(path);
-  CHECK_THROWS_WITH(io::write_vtk(path.string(), r.mesh, io::cell_fields(r.mesh, z)), doctest::Contains("unknown output format"));
+  CHECK_THROWS_WITH(io::write_mesh(path.string(), r.mesh, io::cell_fields(r.mesh, z)), doctest::Contains("unknown output format"));
   CHECK_FALSE(std::filesystem::exists(path));
 }
 

@@ -92,14 +92,15 @@ int main(int argc, char** argv) {
   refine_cmd->add_option("--smooth-iterations", q.smooth_iterations, "sweeps over the movable nodes at most")->capture_default_str();
   refine_cmd->add_option("--smooth-tolerance", q.smooth_tolerance, "laplace: stop when no node moved more than this times the mean edge length; optimize: when the minimum scaled Jacobian rose less than this over 3 sweeps")->capture_default_str();
   refine_cmd->add_flag("--metrics", q.metrics, "print every quality metric (min, mean, max, histogram) and write them as cell data");
-  refine_cmd->add_option("-o,--output", q.output, "output mesh, .vtu or .vtk");
+  refine_cmd->add_option("-o,--output", q.output, "output mesh: .vtu, .vtk, .msh (Gmsh 4.1), .inp (Abaqus) or .exo (Exodus II)");
+  refine_cmd->add_flag("--binary", q.binary, "binary VTK data (.vtk: big-endian blocks; .vtu: inline base64)");
   refine_cmd->add_option("--summary", q.summary, "write the summary as JSON");
   refine_cmd->add_flag("-q,--quiet", q.quiet, "do not print the summary table");
 
   pillow::app::QualityRequest qq;
-  auto* quality_cmd = app.add_subcommand("quality", "every quality metric of a quad or hex mesh (.vtk or .vtu, ASCII)");
+  auto* quality_cmd = app.add_subcommand("quality", "every quality metric of a quad or hex mesh (.vtk, .vtu or .msh)");
   quality_cmd->add_option("MESH", qq.mesh, "the mesh to measure")->required();
-  quality_cmd->add_option("-o,--output", qq.output, "write the mesh back with the metrics as cell data (.vtu or .vtk)");
+  quality_cmd->add_option("-o,--output", qq.output, "write the mesh back with the metrics as cell data (.vtu, .vtk, .msh, .inp, .exo)");
   quality_cmd->add_option("--json", qq.json, "write the report as JSON");
 
   app.add_subcommand("table", "thesis Table 3-1 beside our counts and minimum scaled Jacobians before and after smoothing");
@@ -111,7 +112,7 @@ int main(int argc, char** argv) {
 
   pillow::app::RenderRequest rq;
   auto* render_cmd = app.add_subcommand("render", "a 3D cut-away picture (SVG) of a hex mesh, painter's algorithm");
-  render_cmd->add_option("MESH", rq.mesh, "the mesh (.vtu or .vtk, ASCII)")->required();
+  render_cmd->add_option("MESH", rq.mesh, "the mesh (.vtu, .vtk or .msh)")->required();
   render_cmd->add_option("-o,--output", rq.output, "the SVG to write")->required();
   render_cmd->add_option("--cut", rq.cut, "keep the elements whose centroid satisfies e.g. x<6 or z>2.5");
   render_cmd->add_option("--color", rq.colour, "quality (scaled Jacobian) or zone (Ω_URZ, transition, original)")

@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "../io/atomic_file.hpp"
-#include "../io/vtk_reader.hpp"
-#include "../io/vtk_writer.hpp"
+#include "../io/mesh_reader.hpp"
+#include "../io/mesh_writer.hpp"
 #include "../quality/quality_report.hpp"
 
 namespace pillow::app {
@@ -43,7 +43,7 @@ int run_quality_d(const QualityRequest& q, const io::ReadMesh& m, std::ostream& 
   if (!q.output.empty()) {
     io::CellFields fields;
     for (std::size_t k = 0; k < all_metrics.size(); ++k) fields.push_back({std::string(metric_name(all_metrics[k])), false, r.values[k]});
-    io::write_vtk<D>(q.output, io::MeshArrays<D>{points, cells}, fields);
+    io::write_mesh<D>(q.output, io::MeshArrays<D>{points, cells}, fields);
   }
   if (!q.json.empty()) io::write_file_atomically(q.json, to_json(r).dump(2) + "\n");
   return 0;
@@ -51,6 +51,7 @@ int run_quality_d(const QualityRequest& q, const io::ReadMesh& m, std::ostream& 
 
 inline int run_quality(const QualityRequest& q, std::ostream& out) {
   const io::ReadMesh m = io::read_mesh(q.mesh);
+  io::require_only_cubes(m, q.mesh);
   return m.dimension == 2 ? run_quality_d<2>(q, m, out) : run_quality_d<3>(q, m, out);
 }
 

@@ -14,7 +14,7 @@
 #include "../check/jacobian.hpp"
 #include "../check/smoothing.hpp"
 #include "../io/atomic_file.hpp"
-#include "../io/vtk_writer.hpp"
+#include "../io/mesh_writer.hpp"
 #include "../quality/quality_report.hpp"
 #include "../smooth/smooth.hpp"
 #include "../summary.hpp"
@@ -42,6 +42,7 @@ struct RefineRequest {
   double smooth_tolerance = 1e-3;
   bool metrics = false;
   std::string output;
+  bool binary = false;  ///< binary VTK (.vtk big-endian blocks, .vtu base64)
   std::string summary;
   bool quiet = false;
 };
@@ -156,7 +157,7 @@ int run_refine(const RefineRequest& q, std::ostream& out) {
     qr.values.clear();
     s.quality = std::move(qr);
   }
-  if (!q.output.empty()) io::write_vtk(q.output, mesh, fields);
+  if (!q.output.empty()) io::write_mesh(q.output, mesh, fields, q.binary ? io::Encoding::Binary : io::Encoding::Ascii);
   if (!q.summary.empty()) io::write_file_atomically(q.summary, to_json(s).dump(2) + "\n");
   if (!q.quiet) out << to_table(s);
   return ok ? 0 : 3;

@@ -1,0 +1,38 @@
+#pragma once
+/// @file exodus_writer.hpp
+/// Exodus II output through Debian's libexodusii (optional at build time:
+/// CMake defines it when it finds exodusII.h and the library; without it the
+/// writer throws a one-line error saying so). One element block (QUAD4 or
+/// HEX8, Exodus vertex order through vertex_order.hpp), 1-based
+/// connectivity, each cell field an element variable at time step 1.
+
+#include <string>
+#include <vector>
+
+#include "mesh_arrays.hpp"
+#include "vertex_order.hpp"
+
+namespace pillow::io {
+
+/// True when this build can write Exodus II.
+bool exodus_available();
+
+/// @param dimension   2 or 3
+/// @param xyz         3 coordinates per node
+/// @param connectivity 2^dimension 1-based node numbers per element, Exodus order
+/// @throws std::runtime_error naming the path when the library fails or is absent.
+void write_exodus_file(const std::string& path, int dimension, const std::vector<double>& xyz, const std::vector<int>& connectivity, const CellFields& fields);
+
+template <int D>
+void write_exodus(const std::string& path, const MeshArrays<D>& mesh, const CellFields& f) {
+  const auto perm = corner_of_format_vertex<D>(VertexOrder::Exodus);
+  std::vector<double> xyz;
+  for (const auto& x : mesh.points)
+    for (int d = 0; d < 3; ++d) xyz.push_back(d < D ? x[d] : 0.0);
+  std::vector<int> con;
+  for (const auto& c : mesh.cells)
+    for (int v = 0; v < Cube<D>::corners; ++v) con.push_back(c[perm[v]] + 1);
+  write_exodus_file(path, D, xyz, con, f);
+}
+
+}  // namespace pillow::io

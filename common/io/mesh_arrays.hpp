@@ -1,0 +1,49 @@
+#pragma once
+/// @file mesh_arrays.hpp
+/// What every writer takes: points, cells in the internal Cube<D> order, and
+/// named per-element arrays; plus the number formatting they share.
+
+#include <array>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "../cube.hpp"
+#include "../mesh.hpp"
+
+namespace pillow::io {
+
+/// One per-element array written as cell data: integers (written without
+/// a fraction) or reals.
+struct CellField {
+  std::string name;
+  bool integer = false;
+  std::vector<double> values;
+};
+using CellFields = std::vector<CellField>;
+
+/// Points and cells (internal corner order) of any D-cube mesh, as written.
+template <int D>
+struct MeshArrays {
+  const std::vector<Point<D>>& points;
+  const std::vector<std::array<NodeId, Cube<D>::corners>>& cells;
+};
+
+/// ASCII or binary data, for the formats that have both.
+enum class Encoding { Ascii, Binary };
+
+/// A stream that prints doubles with enough digits to read back exactly.
+inline std::ostringstream number_stream() {
+  std::ostringstream o;
+  o << std::setprecision(std::numeric_limits<double>::max_digits10);
+  return o;
+}
+template <int D>
+void write_point(std::ostringstream& o, const Point<D>& x, const char* sep = " ") {
+  for (int d = 0; d < 3; ++d) o << (d ? sep : "") << (d < D ? x[d] : 0.0);
+  o << "\n";
+}
+
+}  // namespace pillow::io

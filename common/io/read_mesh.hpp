@@ -1,0 +1,109 @@
+#pragma once
+/// @file read_mesh.hpp
+/// A quad (D = 2) or hex (D = 3) mesh as read from someone else's file, with
+/// the file's own node and element ids kept for reports, and the step every
+/// reader shares: sort the file's cells into the mesh's quads or hexes, the
+/// lower-dimensional cells a file may carry beside them (boundary faces,
+/// edges, points), and the other cells of the mesh's dimension (triangles,
+/// tetrahedra, prisms, ...), which `pillowref check` reports; convert each
+/// quad or hex from the format's vertex order to the internal Cube<D> order
+/// through the named permutation of vertex_order.hpp.
+
+#include <Eigen/Dense>
+#include <array>
+#include <cstdint>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "../cube.hpp"
+#include "vertex_order.hpp"
+
+namespace pillow::io {
+
+/// An unstructured quad or hex mesh as read.
+struct ReadMesh {
+  int dimension = 0;                                ///< 2: quads, 3: hexes
+  std::vector<Eigen::Vector3d> points;
+  std::vector<std::int64_t> node_ids;               ///< the file's id of each point (VTK: its index; Gmsh: its tag)
+  std::vector<std::vector<std::int64_t>> cells;     ///< quads or hexes, internal Cube<D> order, indices into points
+  std::vector<std::int64_t> cell_ids;               ///< the file's id of each cell (VTK: index among all cells; Gmsh: element tag)
+  /// A cell of the mesh's dimension that is not a quad or hex.
+  struct OtherCell {
+    std::int64_t id;
+    std::string type;
+  };
+  std::vector<OtherCell> other_cells;
+  std::int64_t lower_dimensional_cells = 0;         ///< points, edges or faces beside the cells (ignored)
+  std::map<std::string, std::vector<double>> cell_data;  ///< one value per entry of cells, by name
+};
+
+[[noreturn]] inline void read_error(const std::string& file, const std::string& what) { throw std::runtime_error(file + ": " + what); }
+
+/// @throws naming the file when the mesh holds anything but quads or hexes.
+inline void require_only_cubes(const ReadMesh& m, const std::string& file) {
+  if (!m.other_cells.empty())
+    read_error(file, "element " + std::to_string(m.other_cells.front().id) + " is a " + m.other_cells.front().type + "; only quad and hex meshes are read here (pillowref check reports such cells)");
+}
+
+/// One cell as a format describes it, before sorting.
+struct FileCell {
+  std::int64_t id;                   ///< the file's element id
+  int dimension;                     ///< 0..3
+  bool cube;                         ///< a linear quad (dimension 2) or hex (dimension 3)
+  std::string type;                  ///< the format's name for the type, for messages
+  std::vector<std::int64_t> nodes;   ///< indices into points, in the format's vertex order
+};
+
+/// The reader's common end (see the file comment).
+/// @param cells      every cell of the file, in file order
+/// @param cell_data  arrays over `cells` (one value each); kept for the quads or hexes
+/// @param to_internal_2d, to_internal_3d  the format's named permutations: entry v is the internal corner of format vertex v
+inline ReadMesh finish_read(const std::string& file, std::vector<Eigen::Vector3d> points, std::vector<std::int64_t> node_ids, const std::vector<FileCell>& cells,
+                            const std::map<std::string, std::vector<double>>& cell_data, const std::array<int, 4>& to_internal_2d,
+                            const std::array<int, 8>& to_internal_3d) {
+  ReadMesh m;
+  m.points = std::move(points);
+  m.node_ids = std::move(node_ids);
+  if (m.node_ids.empty())
+    for (std::size_t n = 0; n < m.points.size(); ++n) m.node_ids.push_back(static_cast<std::int64_t>(n));
+  for (const FileCell& c : cells) m.dimension = std::max(m.dimension, c.dimension);
+  if (cells.empty()) read_error(file, "the mesh has no cells");
+  if (m.dimension < 2) read_error(file, "the mesh has no quads or hexes (its cells are points or lines)");
+  for (const auto& [name, values] : cell_data)
+    if (values.size() != cells.size())
+      read_error(file, "cell array " + name + " has " + std::to_string(values.size()) + " values for " + std::to_string(cells.size()) + " cells");
+  const std::size_t corners = std::size_t{1} << m.dimension;
+  for (std::size_t k = 0; k < cells.size(); ++k) {
+    const FileCell& c = cells[k];
+    if (c.dimension < m.dimension) {
+      ++m.lower_dimensional_cells;
+      continue;
+    }
+    if (!c.cube) {
+      m.other_cells.push_back({c.id, c.type});
+      continue;
+    }
+    if (c.nodes.size() != corners)
+      read_error(file, "element " + std::to_string(c.id) + " has " + std::to_string(c.nodes.size()) + " nodes, a " + c.type + " needs " + std::to_string(corners));
+    std::vector<std::int64_t> internal(corners);
+    for (std::size_t v = 0; v < corners; ++v) {
+      const std::int64_t n = c.nodes[v];
+      if (n < 0 || n >= static_cast<std::int64_t>(m.points.size()))
+        read_error(file, "element " + std::to_string(c.id) + " refers to a node that is not in the file (position " + std::to_string(n) + " of " + std::to_string(m.points.size()) + ")");
+      internal[static_cast<std::size_t>(m.dimension == 2 ? to_internal_2d[v] : to_internal_3d[v])] = n;
+    }
+    m.cells.push_back(std::move(internal));
+    m.cell_ids.push_back(c.id);
+    for (const auto& [name, values] : cell_data) m.cell_data[name].push_back(values[k]);
+  }
+  if (m.cells.empty() && m.other_cells.empty()) read_error(file, "the mesh has no quads or hexes");
+  if (m.dimension == 2)
+    for (std::size_t n = 0; n < m.points.size(); ++n)
+      if (m.points[n].z() != m.points.front().z())
+        read_error(file, "node " + std::to_string(m.node_ids[n]) + " of a quad mesh is off the plane z = " + std::to_string(m.points.front().z()) + " of the first node");
+  return m;
+}
+
+}  // namespace pillow::io
