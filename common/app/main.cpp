@@ -1,5 +1,5 @@
 /// @file main.cpp
-/// `pillowref`: the command line (CLI11). Subcommands: refine, quality, table, demo, demo2d, render.
+/// `pillowref`: the command line (CLI11). Subcommands: refine, check, quality, table, demo, demo2d, render.
 /// A --grid of two extents (or a 2D --shape) runs the quad front end
 /// (src2d/), three the hex front end (src3d/).
 
@@ -14,6 +14,7 @@
 #include "../../src3d/table_3_1.hpp"
 #include "../../src3d/table_3_1_shapes.hpp"
 #include "../../src3d/render_command.hpp"
+#include "check_command.hpp"
 #include "quality_command.hpp"
 #include "refine_command.hpp"
 
@@ -103,6 +104,23 @@ int main(int argc, char** argv) {
   quality_cmd->add_option("-o,--output", qq.output, "write the mesh back with the metrics as cell data (.vtu, .vtk, .msh, .inp, .exo)");
   quality_cmd->add_option("--json", qq.json, "write the report as JSON");
 
+  pillow::app::CheckRequest cq;
+  std::string cgrid;
+  auto* check_cmd = app.add_subcommand("check", "check a refined quad or hex mesh from any program: conformity, hanging nodes, inverted corners, volume, boundary, elements per selected cell");
+  check_cmd->add_option("MESH", cq.mesh, "the refined mesh (.vtk, .vtu or .msh)")->required();
+  check_cmd->add_option("--grid", cgrid, "the original structured grid, cells per axis, e.g. 12x12x12");
+  check_cmd->add_option("--shape", cq.region.shape, "the original grid and selection of a built-in region (as refine --shape)");
+  check_cmd->add_option("--nodes", cq.region.nodes_file, "node coordinates of the original grid (as refine --nodes)");
+  check_cmd->add_option("--original", cq.original, "the original mesh as a file instead of --grid");
+  check_cmd->add_option("--select", cq.region.select, "the selected cells: box:/sphere: with --grid; cells:0-4,9 or sphere: with --original; repeatable");
+  check_cmd->add_option("--unselect", cq.region.unselect, "remove cells from the selection; repeatable");
+  check_cmd->add_option("--select-file", cq.region.select_files, "file of selected cells ('i j [k]' with --grid, one position with --original)");
+  check_cmd->add_option("--expect", cq.expect, "2: two-refinement (2^D elements per selected cell), 3: three-refinement (3^D)")->capture_default_str();
+  check_cmd->add_option("--tolerance", cq.options.tolerance, "length tolerance, relative to the mean edge length")->capture_default_str();
+  check_cmd->add_option("--volume-tolerance", cq.options.volume_tolerance, "relative tolerance of the total volume")->capture_default_str();
+  check_cmd->add_option("--list", cq.listed, "violations printed (the JSON report has all)")->capture_default_str();
+  check_cmd->add_option("--json", cq.json, "write the report as JSON, one entry per violation");
+
   app.add_subcommand("table", "thesis Table 3-1 beside our counts and minimum scaled Jacobians before and after smoothing");
   RefineRequest dq;
   std::string dgrid, demo2d_dir;
@@ -145,6 +163,10 @@ int main(int argc, char** argv) {
     }
     if (app.got_subcommand("render")) return pillow::app::run_render(rq, std::cout);
     if (app.got_subcommand("quality")) return pillow::app::run_quality(qq, std::cout);
+    if (app.got_subcommand("check")) {
+      if (!cgrid.empty()) cq.region.grid = pillow::app::parse_grid_extents(cgrid);
+      return pillow::app::run_check(cq, std::cout);
+    }
     if (app.got_subcommand("table")) {
       const auto rows = pillow::compute_table_3_1();
       std::cout << pillow::format_table_3_1(rows);

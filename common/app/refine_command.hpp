@@ -70,8 +70,9 @@ inline SmoothOptions smooth_options(const RefineRequest& q) {
 }
 
 /// Build the grid and Ω_URZ of a request.
+/// @param require_selection  throw when no cell is selected (refine); `check` may run without a selection.
 template <int D>
-std::pair<StructuredGrid<D>, UniformRefinementZone<D>> build_problem(const RefineRequest& q) {
+std::pair<StructuredGrid<D>, UniformRefinementZone<D>> build_problem(const RefineRequest& q, bool require_selection = true) {
   std::optional<Shape<D>> shape;
   if (!q.shape.empty()) {
     std::string names;
@@ -83,6 +84,7 @@ std::pair<StructuredGrid<D>, UniformRefinementZone<D>> build_problem(const Refin
   }
   Index<D> ext{};
   if (!q.grid.empty()) {
+    if (static_cast<int>(q.grid.size()) != D) throw std::invalid_argument("--grid has " + std::to_string(q.grid.size()) + " extents, the mesh is " + std::to_string(D) + "D");
     for (int d = 0; d < D; ++d) ext[d] = q.grid[d];
   } else if (shape) {
     ext = shape->grid;
@@ -107,7 +109,7 @@ std::pair<StructuredGrid<D>, UniformRefinementZone<D>> build_problem(const Refin
   for (const auto& s : q.select) apply_selection(s, true, grid, zone);
   for (const auto& f : q.select_files) apply_cell_file(f, grid, zone);
   for (const auto& s : q.unselect) apply_selection(s, false, grid, zone);
-  if (zone.empty()) throw std::invalid_argument("refine: the selection is empty (no cell of the grid is selected)");
+  if (require_selection && zone.empty()) throw std::invalid_argument("refine: the selection is empty (no cell of the grid is selected)");
   return {std::move(grid), std::move(zone)};
 }
 

@@ -7,6 +7,12 @@
 ///  - a node on one boundary plane kept its coordinate on that plane's axis;
 ///    a node on two or more (a boundary edge or corner) did not move at all;
 ///  - the total physical measure is unchanged (relative 1e-9);
+///  - every element whose centroid lay inside its original cell (as the grid
+///    places it) still has it there, so the Ω_URZ cells still hold their 2^D
+///    elements when counted by centroid (`pillowref check`);
+///  - no edge collapsed: every edge is at least kEdgeFloor times the
+///    shortest edge its two nodes had before (the scaled Jacobian alone
+///    does not notice an edge shrinking to nothing);
 ///  - no element has more
 ///    non-positive corners than before, and when every corner was positive
 ///    before, every corner is positive after and the minimum scaled
@@ -22,6 +28,7 @@
 #include "../mesh.hpp"
 #include "../quality/element_quality.hpp"
 #include "../quality/measure.hpp"
+#include "../smooth/smoothing_problem.hpp"
 #include "report.hpp"
 
 namespace pillow::check {
@@ -58,6 +65,39 @@ Report smoothing_preserved(const std::vector<Point<D>>& before, const Mesh<D>& m
     sj_before = std::min(sj_before, scaled_jacobian<D>(x0));
     sj_after = std::min(sj_after, scaled_jacobian<D>(x1));
     if (nonpositive_corners<D>(x1) > nonpositive_corners<D>(x0) || (valid_before && nonpositive_corners<D>(x1) > 0)) r.fail("smoothing inverted a corner of element " + std::to_string(e));
+  }
+  std::vector<double> shortest(static_cast<std::size_t>(mesh.node_count()), INFINITY);
+  auto for_each_edge = [&](auto&& visit) {
+    for (ElementId e = 0; e < mesh.element_count(); ++e)
+      for (int c = 0; c < Cube<D>::corners; ++c)
+        for (int d = 0; d < D; ++d)
+          if (!Cube<D>::coordinate(c, d)) visit(e, mesh.element(e)[c], mesh.element(e)[Cube<D>::neighbour(c, d)]);
+  };
+  for_each_edge([&](ElementId, NodeId a, NodeId b) {
+    const double l = (before[a] - before[b]).norm();
+    shortest[a] = std::min(shortest[a], l);
+    shortest[b] = std::min(shortest[b], l);
+  });
+  for_each_edge([&](ElementId e, NodeId a, NodeId b) {
+    const double floor = kEdgeFloor * std::max(shortest[a], shortest[b]) * (1 - 1e-12);
+    if ((mesh.x(a) - mesh.x(b)).norm() < floor) r.fail("the edge from node " + std::to_string(a) + " to node " + std::to_string(b) + " of element " + std::to_string(e) + " collapsed below half the shortest edge its nodes had");
+  });
+  for (ElementId e = 0; e < mesh.element_count(); ++e) {
+    const Index<D> ci = grid.cell_index(mesh.info(e).cell);
+    CornerPoints<D> cell;
+    for (int k = 0; k < Cube<D>::corners; ++k) {
+      Index<D> v = ci;
+      for (int d = 0; d < D; ++d) v[d] += Cube<D>::coordinate(k, d);
+      cell[k] = grid.nodes()[static_cast<std::size_t>(grid.node_id(v))];
+    }
+    auto centroid = [&](const CornerPoints<D>& x) {
+      Point<D> m = Point<D>::Zero();
+      for (const auto& q : x) m += q / static_cast<double>(Cube<D>::corners);
+      return m;
+    };
+    const double tol = 1e-12 * (cell[Cube<D>::corners - 1] - cell[0]).norm();
+    if (inside_element<D>(cell, centroid(corners_before(e)), tol, 0.0) && !inside_element<D>(cell, centroid(corner_points(mesh, e)), tol, 0.0))
+      r.fail("smoothing moved the centroid of element " + std::to_string(e) + " out of its original " + cell_name(grid, mesh.info(e).cell));
   }
   if (std::abs(measure_after - measure_before) > 1e-9 * std::abs(measure_before))
     r.fail("the total measure changed from " + std::to_string(measure_before) + " to " + std::to_string(measure_after));

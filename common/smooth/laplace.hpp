@@ -58,7 +58,7 @@ int laplace_smooth(SmoothingProblem<D>& p, const SmoothOptions& opt) {
       for (double t : {1.0, 0.5, 0.25}) {
         p.x[n] = old + t * step;
         const double q = star.local_min(p);
-        if (q >= bound && q > 0) {
+        if (q >= bound && q > 0 && p.edges_long_enough(n) && p.centroids_kept(n)) {
           largest_move = std::max(largest_move, t * step.norm());
           moved = true;
           break;

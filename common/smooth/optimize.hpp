@@ -6,7 +6,8 @@
 ///  - MinScaledJacobian: sum of (1/q)^16 over those corners, q the scaled
 ///    corner Jacobian: a smooth stand-in for maximising their minimum;
 ///  - InverseMeanRatio: sum of 1/mean ratio (Knupp 2000) over them.
-/// A move is acceptable only when every corner stays positive and the node's
+/// A move is acceptable only when every corner stays positive, no edge at the
+/// node shrinks below its floor (SmoothingProblem::edge_floor), and the node's
 /// local minimum scaled Jacobian stays at least min(its old value, the mesh
 /// minimum at the start of the sweep); unacceptable positions are +inf to the
 /// minimiser, so no accepted move inverts an element or lowers the mesh
@@ -68,7 +69,7 @@ int optimize_smooth(SmoothingProblem<D>& p, const SmoothOptions& opt) {
           }
           return true;
         });
-        return ok && low >= bound ? sum : inf;
+        return ok && low >= bound && p.edges_long_enough(n) && p.centroids_kept(n) ? sum : inf;
       };
       const Point<D> old = p.x[n];
       const double f0 = objective(old);

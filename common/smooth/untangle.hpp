@@ -73,7 +73,7 @@ int untangle(SmoothingProblem<D>& p, const SmoothOptions& opt) {
           sum += gap * gap;
           return true;
         });
-        return ok ? sum : std::numeric_limits<double>::infinity();
+        return ok && p.edges_long_enough(n) && p.centroids_kept(n) ? sum : std::numeric_limits<double>::infinity();
       };
       const Point<D> old = p.x[n];
       const double f0 = objective(old);

@@ -1,0 +1,118 @@
+#pragma once
+/// @file check_command.hpp
+/// `pillowref check REFINED [--grid … --select … | --shape … | --original
+/// ORIGINAL --select …] [--expect 2|3] [--json REPORT]`: every check of
+/// check/external/mesh_check.hpp on a mesh from any program, a report naming
+/// each violation by the file's element and node ids, exit status 0 only
+/// when every check passes (3 otherwise, 1 on bad input).
+
+#include <iostream>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "../check/external/mesh_check.hpp"
+#include "../io/atomic_file.hpp"
+#include "../io/mesh_reader.hpp"
+#include "refine_command.hpp"
+
+namespace pillow::app {
+
+struct CheckRequest {
+  std::string mesh;
+  RefineRequest region;  ///< --grid/--shape/--nodes/--select/--unselect/--select-file, as refine takes them
+  std::string original;  ///< an original mesh file instead of a grid
+  int expect = 2;
+  std::string json;
+  check::MeshCheckOptions options;
+  std::size_t listed = 20;
+};
+
+/// With --original, --select takes cells:LIST (file positions, 0-based,
+/// ranges a-b) or sphere:c…,r (cell centroids), --select-file one position a
+/// line; with neither, an integer cell array in_urz of the file selects.
+template <int D>
+std::vector<char> original_selection(const CheckRequest& q, const io::ReadMesh& o, const check::CubeMesh<D>& om) {
+  const std::size_t n = om.elements.size();
+  std::vector<char> sel(n, 0);
+  bool any = false;
+  auto set = [&](long k, bool on, const std::string& what) {
+    if (k < 0 || static_cast<std::size_t>(k) >= n) throw std::invalid_argument(what + ": cell " + std::to_string(k) + " is outside 0.." + std::to_string(n - 1) + " (positions in " + q.original + ")");
+    sel[static_cast<std::size_t>(k)] = on;
+  };
+  auto apply = [&](const std::string& spec, bool on) {
+    const std::string flag = on ? "--select " : "--unselect ";
+    any = true;
+    if (spec.rfind("cells:", 0) == 0) {
+      for (const auto& part : split(spec.substr(6), ',')) {
+        const auto r = split(part, '-');
+        if (r.size() == 1) set(parse_integer(r[0], flag + spec), on, flag + spec);
+        else if (r.size() == 2)
+          for (long k = parse_integer(r[0], flag + spec), e = parse_integer(r[1], flag + spec); k <= e; ++k) set(k, on, flag + spec);
+        else throw std::invalid_argument(flag + spec + ": '" + part + "' is not a cell or a range a-b");
+      }
+    } else if (spec.rfind("sphere:", 0) == 0) {
+      const auto v = split(spec.substr(7), ',');
+      if (static_cast<int>(v.size()) != D + 1) throw std::invalid_argument(flag + spec + ": a " + std::to_string(D) + "D sphere needs " + std::to_string(D) + " centre coordinates and a radius");
+      Point<D> c;
+      for (int d = 0; d < D; ++d) c[d] = parse_real(v[d], flag + spec);
+      const double rad = parse_real(v[D], flag + spec);
+      for (std::size_t k = 0; k < n; ++k) {
+        Point<D> m = Point<D>::Zero();
+        for (const auto& p : om.corners(k)) m += p / static_cast<double>(Cube<D>::corners);
+        if ((m - c).norm() < rad) sel[k] = on;
+      }
+    } else {
+      throw std::invalid_argument(flag + spec + ": with --original, select cells:LIST or sphere:...");
+    }
+  };
+  for (const auto& s : q.region.select) apply(s, true);
+  for (const auto& f : q.region.select_files)
+    for_each_data_line(f, "cell file", [&](const std::vector<std::string>& tok, const std::string& where) {
+      if (tok.size() != 1) throw std::invalid_argument(where + ": expected one cell position");
+      any = true;
+      set(parse_integer(tok[0], where), true, where);
+    });
+  for (const auto& s : q.region.unselect) apply(s, false);
+  if (!any)
+    if (const auto it = o.cell_data.find("in_urz"); it != o.cell_data.end()) {
+      for (std::size_t k = 0; k < n; ++k) sel[k] = it->second[k] != 0;
+      any = true;
+    }
+  if (!any) return {};
+  return sel;
+}
+
+template <int D>
+int run_check_d(const CheckRequest& q, const io::ReadMesh& m, std::ostream& out) {
+  std::optional<check::OriginalDomain<D>> domain;
+  if (!q.original.empty()) {
+    if (!q.region.grid.empty() || !q.region.shape.empty()) throw std::invalid_argument("check: give --original or --grid/--shape, not both");
+    const io::ReadMesh o = io::read_mesh(q.original);
+    io::require_only_cubes(o, q.original);
+    if (o.dimension != D) throw std::invalid_argument(q.original + ": the original is " + std::to_string(o.dimension) + "D, the mesh " + std::to_string(D) + "D");
+    const auto om = check::cube_mesh<D>(o);
+    domain = check::original_from_mesh<D>(om, original_selection<D>(q, o, om), q.options.tolerance * check::mean_edge_length<D>(om), q.original);
+  } else if (!q.region.grid.empty() || !q.region.shape.empty()) {
+    auto [grid, zone] = build_problem<D>(q.region, false);
+    const bool selected = !zone.empty();
+    domain = check::original_from_grid<D>(grid, selected ? &zone : nullptr);
+  } else if (!q.region.select.empty() || !q.region.select_files.empty()) {
+    throw std::invalid_argument("check: --select needs the original: give --grid, --shape or --original");
+  }
+  check::MeshCheckOptions opt = q.options;
+  opt.expect = q.expect;
+  const check::MeshCheckReport r = check::check_mesh<D>(m, q.mesh, domain, opt);
+  if (!q.json.empty()) io::write_file_atomically(q.json, check::to_json(r).dump(2) + "\n");
+  out << check::to_text(r, q.listed);
+  return r.ok() ? 0 : 3;
+}
+
+inline int run_check(const CheckRequest& q, std::ostream& out) {
+  if (q.expect != 2 && q.expect != 3) throw std::invalid_argument("--expect " + std::to_string(q.expect) + ": expected 2 (two-refinement) or 3 (three-refinement)");
+  if (!(q.options.tolerance > 0) || !(q.options.volume_tolerance > 0)) throw std::invalid_argument("--tolerance and --volume-tolerance must be positive");
+  const io::ReadMesh m = io::read_mesh(q.mesh);
+  return m.dimension == 2 ? run_check_d<2>(q, m, out) : run_check_d<3>(q, m, out);
+}
+
+}  // namespace pillow::app
