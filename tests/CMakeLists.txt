@@ -13,8 +13,11 @@ add_executable(unit_tests
   test_checks.cpp
   test_quality_metrics.cpp
   test_smoothing.cpp
-  test_pictures.cpp)
+  test_pictures.cpp
+  test_mesh_io.cpp
+  test_mesh_check.cpp)
 target_include_directories(unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(unit_tests PRIVATE PILLOW_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_link_libraries(unit_tests PRIVATE pillow_front_ends doctest::doctest)
 doctest_discover_tests(unit_tests PROPERTIES LABELS unit)
 

@@ -7,6 +7,7 @@
 /// by their string tag. Other sections are read past. Errors name the file
 /// and the line.
 
+#include <cmath>
 #include <map>
 #include <string>
 #include <unordered_map>
@@ -64,7 +65,10 @@ inline void read_gmsh_element_data(Tokens& t, const std::unordered_map<std::int6
   std::string name = "element_data";
   for (std::size_t k = 0; k < strings; ++k) {
     std::string s = t.next("a string tag");
-    while (s.size() > 1 && s.front() == '"' && s.back() != '"') s += " " + t.next("the rest of a string tag");  // quoted names may hold spaces
+    while (s.size() > 1 && s.front() == '"' && s.back() != '"') {  // quoted names may hold spaces
+      s += ' ';
+      s.append(t.next("the rest of a string tag"));
+    }
     if (k == 0) name = s.size() >= 2 && s.front() == '"' ? s.substr(1, s.size() - 2) : s;
   }
   const std::size_t reals = t.count("real tags", 1);
@@ -74,7 +78,7 @@ inline void read_gmsh_element_data(Tokens& t, const std::unordered_map<std::int6
   for (std::size_t k = 0; k < ints; ++k) it.push_back(t.number<std::int64_t>("an integer tag"));
   const std::int64_t comps = ints > 1 ? it[1] : 1, n = ints > 2 ? it[2] : 0;
   if (comps < 1 || n < 0 || static_cast<std::size_t>(n) > t.left() / (1 + static_cast<std::size_t>(comps))) read_error(t.file, t.where() + ": $ElementData " + name + " announces more values than the file holds");
-  std::vector<double> values(cells, 0.0);
+  std::vector<double> values(cells, std::nan(""));  // elements the view leaves out have no value
   for (std::int64_t k = 0; k < n; ++k) {
     const int l = t.line();
     const auto tag = t.number<std::int64_t>("an element tag");
@@ -85,7 +89,7 @@ inline void read_gmsh_element_data(Tokens& t, const std::unordered_map<std::int6
     values[it2->second] = v[0];
   }
   t.expect("$EndElementData");
-  if (comps == 1 && static_cast<std::size_t>(n) == cells) data[name] = std::move(values);
+  if (comps == 1) data[name] = std::move(values);
 }
 
 }  // namespace detail
