@@ -152,3 +152,35 @@ set_tests_properties(cli.refine_box_3d cli.refine_2d_legacy cli.refine_corner_sp
   cli.refine_warped_grid cli.error_inverted_grid cli.no_output_on_error
   cli.deterministic_run1 cli.deterministic_run2 cli.deterministic_compare cli.deterministic_compare_summary cli.deterministic_clean
   PROPERTIES LABELS cli)
+
+# pillowref check (issue 5): our refine's meshes pass in every format, each
+# broken fixture fails with its own kind (broken_fixtures.py), and VTK, Gmsh
+# and meshio read our files and agree with our counts and scaled Jacobians,
+# and write files our readers read (oracles.py; Debian's Python packages,
+# installed by scripts/install-deps.sh --test).
+add_test(NAME cli.check_broken_fixtures COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/broken_fixtures.py ${PR} ${OUT}/broken)
+set_tests_properties(cli.check_broken_fixtures PROPERTIES PASS_REGULAR_EXPRESSION "every broken fixture fails check with its own kind")
+add_test(NAME cli.check_oracles COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/oracles.py ${PR} ${OUT}/oracles)
+set_tests_properties(cli.check_oracles PROPERTIES PASS_REGULAR_EXPRESSION "VTK, Gmsh and meshio agree with pillowref on every file")
+foreach(fmt vtu vtk msh)
+  add_test(NAME cli.check_stair_${fmt} COMMAND ${CMAKE_COMMAND} -E env bash -c "$<TARGET_FILE:pillowref> refine --shape stair -q -o ${OUT}/check-stair.${fmt} && $<TARGET_FILE:pillowref> check ${OUT}/check-stair.${fmt} --shape stair --json ${OUT}/check-stair-${fmt}.json")
+  set_tests_properties(cli.check_stair_${fmt} PROPERTIES PASS_REGULAR_EXPRESSION "elements per selected cell \\(48 cells, expect 8\\): 8: 48 cells.*every check passes" LABELS cli)
+endforeach()
+add_test(NAME cli.check_expect_3 COMMAND ${PR} check ${OUT}/box.vtu --grid 12x12x12 --select box:4:6,4:6,4:6 --expect 3)
+set_tests_properties(cli.check_expect_3 PROPERTIES PASS_REGULAR_EXPRESSION "cell \\(4,4,4\\) is selected and holds 8 elements, not 27" DEPENDS cli.refine_box_3d)
+add_test(NAME cli.check_expect_3_status COMMAND ${PR} check ${OUT}/box.vtu --grid 12x12x12 --select box:4:6,4:6,4:6 --expect 3)
+set_tests_properties(cli.check_expect_3_status PROPERTIES WILL_FAIL TRUE DEPENDS cli.refine_box_3d)
+add_test(NAME cli.check_without_domain COMMAND ${PR} check ${OUT}/box.vtu)
+set_tests_properties(cli.check_without_domain PROPERTIES PASS_REGULAR_EXPRESSION "volume equals the original domain's +not checked.*every check passes" DEPENDS cli.refine_box_3d)
+add_test(NAME cli.error_check_missing COMMAND ${PR} check ${OUT}/no-such-mesh.msh)
+set_tests_properties(cli.error_check_missing PROPERTIES PASS_REGULAR_EXPRESSION "no-such-mesh.msh: cannot open")
+add_test(NAME cli.error_check_select_without_grid COMMAND ${PR} check ${OUT}/box.vtu --select box:0:1,0:1,0:1)
+set_tests_properties(cli.error_check_select_without_grid PROPERTIES PASS_REGULAR_EXPRESSION "--select needs the original" DEPENDS cli.refine_box_3d)
+add_test(NAME cli.error_check_dimension COMMAND ${PR} check ${OUT}/box.vtu --grid 4x4 --select box:0:1,0:1)
+set_tests_properties(cli.error_check_dimension PROPERTIES PASS_REGULAR_EXPRESSION "--grid has 2 extents, the mesh is 3D" DEPENDS cli.refine_box_3d)
+add_test(NAME cli.error_check_expect COMMAND ${PR} check ${OUT}/box.vtu --expect 4)
+set_tests_properties(cli.error_check_expect PROPERTIES PASS_REGULAR_EXPRESSION "--expect 4: expected 2" DEPENDS cli.refine_box_3d)
+add_test(NAME cli.error_refine_format COMMAND ${PR} refine --grid 4x4 --select box:0:1,0:1 -o ${OUT}/never.stl)
+set_tests_properties(cli.error_refine_format PROPERTIES PASS_REGULAR_EXPRESSION "never.stl: unknown output format")
+set_tests_properties(cli.check_broken_fixtures cli.check_oracles cli.check_expect_3 cli.check_expect_3_status cli.check_without_domain cli.error_check_missing
+  cli.error_check_select_without_grid cli.error_check_dimension cli.error_check_expect cli.error_refine_format PROPERTIES LABELS cli)

@@ -114,11 +114,21 @@ inline std::vector<double> read_data_array(const VtuContext& c, const XmlTag& ta
   const auto type = vtk_xml_type(tag.attribute("type"));
   if (!type) read_error(c.file, what + ": DataArray type '" + tag.attribute("type") + "' is not read");
   const std::string format = tag.attribute("format", "ascii");
+  // The array's text, without the <InformationKey> elements VTK writes into it (range metadata).
   auto content = [&]() -> std::string {
     const std::size_t e = text.find("</DataArray>", tag.end);
     if (text[tag.end - 2] == '/') return "";
     if (e == std::string::npos) read_error(c.file, what + ": DataArray is not closed");
-    return text.substr(tag.end, e - tag.end);
+    std::string s = text.substr(tag.end, e - tag.end);
+    for (std::size_t k; (k = s.find("<InformationKey")) != std::string::npos;) {
+      const std::size_t close = s.find('>', k);
+      if (close == std::string::npos) read_error(c.file, what + ": an <InformationKey> is not closed");
+      const std::size_t end = s[close - 1] == '/' ? close + 1 : s.find("</InformationKey>", close);
+      if (end == std::string::npos) read_error(c.file, what + ": an <InformationKey> is not closed");
+      s.erase(k, (s[close - 1] == '/' ? end : end + 17) - k);
+    }
+    if (s.find('<') != std::string::npos) read_error(c.file, what + ": unexpected markup inside the DataArray");
+    return s;
   };
   if (format == "ascii") {
     const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(tag.end), '\n'));
