@@ -26,7 +26,7 @@ doctest_discover_tests(unit_tests PROPERTIES LABELS unit)
 # longer, larger or with another seed, or to replay a failure (README).
 find_package(rapidcheck REQUIRED)
 set(PILLOW_RC_PARAMS "seed=20261214 max_success=200" CACHE STRING "RC_PARAMS for the property tests under ctest")
-add_executable(property_tests doctest_main.cpp property_claims.cpp property_smoothing.cpp)
+add_executable(property_tests doctest_main.cpp property_claims.cpp property_smoothing.cpp property_external_check.cpp)
 target_include_directories(property_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(property_tests PRIVATE pillow_kernel doctest::doctest rapidcheck)
 doctest_discover_tests(property_tests PROPERTIES LABELS property ENVIRONMENT "RC_PARAMS=${PILLOW_RC_PARAMS}")
@@ -163,7 +163,7 @@ set_tests_properties(cli.check_broken_fixtures PROPERTIES PASS_REGULAR_EXPRESSIO
 add_test(NAME cli.check_oracles COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/oracles.py ${PR} ${OUT}/oracles)
 set_tests_properties(cli.check_oracles PROPERTIES PASS_REGULAR_EXPRESSION "VTK, Gmsh and meshio agree with pillowref on every file")
 foreach(fmt vtu vtk msh)
-  add_test(NAME cli.check_stair_${fmt} COMMAND ${CMAKE_COMMAND} -E env bash -c "$<TARGET_FILE:pillowref> refine --shape stair -q -o ${OUT}/check-stair.${fmt} && $<TARGET_FILE:pillowref> check ${OUT}/check-stair.${fmt} --shape stair --json ${OUT}/check-stair-${fmt}.json")
+  add_test(NAME cli.check_stair_${fmt} COMMAND bash -c "$<TARGET_FILE:pillowref> refine --shape stair -q -o ${OUT}/check-stair.${fmt} && $<TARGET_FILE:pillowref> check ${OUT}/check-stair.${fmt} --shape stair --json ${OUT}/check-stair-${fmt}.json")
   set_tests_properties(cli.check_stair_${fmt} PROPERTIES PASS_REGULAR_EXPRESSION "elements per selected cell \\(48 cells, expect 8\\): 8: 48 cells.*every check passes" LABELS cli)
 endforeach()
 add_test(NAME cli.check_expect_3 COMMAND ${PR} check ${OUT}/box.vtu --grid 12x12x12 --select box:4:6,4:6,4:6 --expect 3)
@@ -184,3 +184,7 @@ add_test(NAME cli.error_refine_format COMMAND ${PR} refine --grid 4x4 --select b
 set_tests_properties(cli.error_refine_format PROPERTIES PASS_REGULAR_EXPRESSION "never.stl: unknown output format")
 set_tests_properties(cli.check_broken_fixtures cli.check_oracles cli.check_expect_3 cli.check_expect_3_status cli.check_without_domain cli.error_check_missing
   cli.error_check_select_without_grid cli.error_check_dimension cli.error_check_expect cli.error_refine_format PROPERTIES LABELS cli)
+# Regression: before smoothing had an edge floor, `optimize` shrank an edge of
+# this sphere region to 1.8e-7, which check reported as coincident nodes.
+add_test(NAME cli.check_sphere_smoothed COMMAND bash -c "$<TARGET_FILE:pillowref> refine --grid 12x12x12 --select sphere:6,6,6,4 -q -o ${OUT}/sphere.vtu --binary && $<TARGET_FILE:pillowref> check ${OUT}/sphere.vtu --grid 12x12x12 --select sphere:6,6,6,4")
+set_tests_properties(cli.check_sphere_smoothed PROPERTIES PASS_REGULAR_EXPRESSION "280 cells, expect 8\\): 8: 280 cells.*every check passes" LABELS cli)
