@@ -58,6 +58,11 @@ target_link_libraries(pillow_front_ends PUBLIC pillow_kernel pillow_exodus)
 add_executable(pillowref common/app/main.cpp)
 target_link_libraries(pillowref PRIVATE pillow_front_ends CLI11::CLI11)
 
+option(PILLOW_BENCHMARKS "Build the benchmarks (bench/, Google Benchmark)" ON)
+if(PILLOW_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+
 include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)

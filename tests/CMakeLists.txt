@@ -188,3 +188,7 @@ set_tests_properties(cli.check_broken_fixtures cli.check_oracles cli.check_expec
 # this sphere region to 1.8e-7, which check reported as coincident nodes.
 add_test(NAME cli.check_sphere_smoothed COMMAND bash -c "$<TARGET_FILE:pillowref> refine --grid 12x12x12 --select sphere:6,6,6,4 -q -o ${OUT}/sphere.vtu --binary && $<TARGET_FILE:pillowref> check ${OUT}/sphere.vtu --grid 12x12x12 --select sphere:6,6,6,4")
 set_tests_properties(cli.check_sphere_smoothed PROPERTIES PASS_REGULAR_EXPRESSION "280 cells, expect 8\\): 8: 280 cells.*every check passes" LABELS cli)
+add_test(NAME cli.error_check_empty_selection COMMAND ${PR} check ${OUT}/box.vtu --grid 12x12x12 --select sphere:100,100,100,1)
+set_tests_properties(cli.error_check_empty_selection PROPERTIES PASS_REGULAR_EXPRESSION "check: the selection is empty" DEPENDS cli.refine_box_3d LABELS cli)
+add_test(NAME cli.error_check_tolerance COMMAND ${PR} check ${OUT}/box.vtu --tolerance inf)
+set_tests_properties(cli.error_check_tolerance PROPERTIES PASS_REGULAR_EXPRESSION "must be positive and at most 0.1" DEPENDS cli.refine_box_3d LABELS cli)

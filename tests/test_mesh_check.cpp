@@ -247,3 +247,27 @@ TEST_CASE("an original mesh that is not valid is refused, naming the file") {
   CHECK(o.boundary.size() == 6);
   CHECK(o.volume == doctest::Approx(2));
 }
+
+TEST_CASE("robust geometry: far from the origin, a node at 1e308, a gap wider than the tolerance") {
+  // A 3x3x3 grid of 0.1 cells at (5e5, 5e5, 5e5): every check passes.
+  auto far = grid_mesh<3>({3, 3, 3}, 0.1);
+  for (auto& p : far.points) p += Eigen::Vector3d::Constant(5e5);
+  std::vector<Point<3>> nodes;
+  for (const auto& p : far.points) nodes.push_back(p);
+  static const StructuredGrid<3> grid({3, 3, 3}, nodes);
+  UniformRefinementZone<3> z(grid.extents());
+  z.set({1, 1, 1}, true);
+  const MeshCheckReport r = run<3>(far, check::original_from_grid<3>(grid, &z), 2);
+  CHECK(kinds(r) == std::set<std::string>{"selected_cell_count"});  // 1 element, not 8: found by centroid at 5e5
+  // One node thrown to 1e308: reported, and the buckets stay small (this used to loop for ever).
+  auto thrown = grid_mesh<3>({4, 4, 4});
+  thrown.points[30].x() = 1e308;
+  thrown.points[31].y() = -INFINITY;
+  const MeshCheckReport t = run<3>(thrown);
+  CHECK(t.count("bad_coordinate") == 1);  // the node at 1e308 is finite: its elements are merely huge
+  // Two quads 2e-4 apart (200 times the tolerance): a gap, not a non-conformal edge.
+  auto slit = grid_mesh<2>({1, 1});
+  const auto a = add_point(slit, 1.0002, 0), b = add_point(slit, 2, 0), c = add_point(slit, 1.0002, 1), d = add_point(slit, 2, 1);
+  add_cell(slit, {a, b, c, d});
+  CHECK(run<2>(slit).ok());
+}

@@ -200,3 +200,29 @@ TEST_CASE("base64: RFC 4648 vectors and two streams one after the other") {
   const io::Bytes back = io::zlib_uncompress(z.data(), z.size(), s.size());
   CHECK(std::string(back.begin(), back.end()) == s);
 }
+
+TEST_CASE("readers: counts whose product is not in the file, zlib headers that promise too much, other VTK attributes, voxels") {
+  const auto d = scratch();
+  auto read_text = [&](const std::string& name, const std::string& text) {
+    const std::string p = (d / name).string();
+    spit(p, text);
+    return p;
+  };
+  const std::string head = "# vtk DataFile Version 3.0\nt\nASCII\nDATASET UNSTRUCTURED_GRID\n";
+  const std::string voxel = "POINTS 8 double\n0 0 0 1 0 0 0 1 0 1 1 0 0 0 1 1 0 1 0 1 1 1 1 1\nCELLS 1 9\n8 0 1 2 3 4 5 6 7\nCELL_TYPES 1\n11\n";
+  CHECK_THROWS_WITH(io::read_mesh(read_text("field.vtk", head + "FIELD FieldData 1\nTimeValue 100 100 double\n0\n" + voxel)), doctest::Contains("100 x 100 values announced"));
+  // A voxel (VTK type 11) is a hex in the internal bit order; point data of other kinds is read past.
+  const io::ReadMesh v = io::read_mesh(read_text("voxel.vtk", head + voxel + "POINT_DATA 8\nTEXTURE_COORDINATES tc 2 float\n" + std::string(16 * 2, '0').replace(1, 30, " 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0") + "\nGLOBAL_IDS ids int\n0 1 2 3 4 5 6 7\n"));
+  REQUIRE(v.cells.size() == 1);
+  for (int c = 0; c < 8; ++c) CHECK(v.cells[0][static_cast<std::size_t>(c)] == c);
+  // A zlib block header announcing 2^31 bytes from 12 compressed ones.
+  io::Bytes header;
+  for (std::uint32_t x : {1u, 1u << 31, 1u << 31, 12u}) io::append_little_endian<std::uint32_t>(header, x);
+  const std::string bomb = "<VTKFile type=\"UnstructuredGrid\" compressor=\"vtkZLibDataCompressor\"><UnstructuredGrid><Piece><Points><DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"binary\">" +
+                           io::base64_encode(header) + io::base64_encode(io::Bytes(12, 0)) + "</DataArray></Points></Piece></UnstructuredGrid></VTKFile>";
+  CHECK_THROWS_WITH(io::read_mesh(read_text("bomb.vtu", bomb)), doctest::Contains("more than zlib can"));
+  const std::string bad_offset = "<VTKFile type=\"UnstructuredGrid\"><UnstructuredGrid><Piece><Points><DataArray type=\"Float64\" format=\"appended\" offset=\"-1\"/></Points></Piece></UnstructuredGrid><AppendedData encoding=\"raw\">_</AppendedData></VTKFile>";
+  CHECK_THROWS_WITH(io::read_mesh(read_text("offset.vtu", bad_offset)), doctest::Contains("appended without a valid offset (found '-1')"));
+  std::filesystem::create_directories(d / "folder.vtk");
+  CHECK_THROWS_WITH(io::read_mesh((d / "folder.vtk").string()), doctest::Contains("folder.vtk: is a directory"));
+}

@@ -6,6 +6,7 @@
 /// each violation by the file's element and node ids, exit status 0 only
 /// when every check passes (3 otherwise, 1 on bad input).
 
+#include <algorithm>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -47,8 +48,13 @@ std::vector<char> original_selection(const CheckRequest& q, const io::ReadMesh& 
       for (const auto& part : split(spec.substr(6), ',')) {
         const auto r = split(part, '-');
         if (r.size() == 1) set(parse_integer(r[0], flag + spec), on, flag + spec);
-        else if (r.size() == 2)
-          for (long k = parse_integer(r[0], flag + spec), e = parse_integer(r[1], flag + spec); k <= e; ++k) set(k, on, flag + spec);
+        else if (r.size() == 2) {
+          const long a = parse_integer(r[0], flag + spec), e = parse_integer(r[1], flag + spec);
+          if (a > e) throw std::invalid_argument(flag + spec + ": range " + part + " runs backwards");
+          set(a, on, flag + spec);
+          set(e, on, flag + spec);
+          for (long k = a; k <= e; ++k) set(k, on, flag + spec);
+        }
         else throw std::invalid_argument(flag + spec + ": '" + part + "' is not a cell or a range a-b");
       }
     } else if (spec.rfind("sphere:", 0) == 0) {
@@ -80,6 +86,7 @@ std::vector<char> original_selection(const CheckRequest& q, const io::ReadMesh& 
       any = true;
     }
   if (!any) return {};
+  if (std::find(sel.begin(), sel.end(), 1) == sel.end()) throw std::invalid_argument("check: the selection is empty (no cell of " + q.original + " is selected)");
   return sel;
 }
 
@@ -95,6 +102,8 @@ int run_check_d(const CheckRequest& q, const io::ReadMesh& m, std::ostream& out)
     domain = check::original_from_mesh<D>(om, original_selection<D>(q, o, om), q.options.tolerance * check::mean_edge_length<D>(om), q.original);
   } else if (!q.region.grid.empty() || !q.region.shape.empty()) {
     auto [grid, zone] = build_problem<D>(q.region, false);
+    const bool asked = !q.region.select.empty() || !q.region.select_files.empty() || !q.region.shape.empty();
+    if (asked && zone.empty()) throw std::invalid_argument("check: the selection is empty (no cell of the grid is selected)");
     const bool selected = !zone.empty();
     domain = check::original_from_grid<D>(grid, selected ? &zone : nullptr);
   } else if (!q.region.select.empty() || !q.region.select_files.empty()) {
@@ -103,14 +112,15 @@ int run_check_d(const CheckRequest& q, const io::ReadMesh& m, std::ostream& out)
   check::MeshCheckOptions opt = q.options;
   opt.expect = q.expect;
   const check::MeshCheckReport r = check::check_mesh<D>(m, q.mesh, domain, opt);
-  if (!q.json.empty()) io::write_file_atomically(q.json, check::to_json(r).dump(2) + "\n");
+  if (!q.json.empty()) io::write_file_atomically(q.json, check::to_json(r).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
   out << check::to_text(r, q.listed);
   return r.ok() ? 0 : 3;
 }
 
 inline int run_check(const CheckRequest& q, std::ostream& out) {
   if (q.expect != 2 && q.expect != 3) throw std::invalid_argument("--expect " + std::to_string(q.expect) + ": expected 2 (two-refinement) or 3 (three-refinement)");
-  if (!(q.options.tolerance > 0) || !(q.options.volume_tolerance > 0)) throw std::invalid_argument("--tolerance and --volume-tolerance must be positive");
+  if (!(q.options.tolerance > 0 && q.options.tolerance <= 0.1) || !(q.options.volume_tolerance > 0 && q.options.volume_tolerance <= 0.1))
+    throw std::invalid_argument("--tolerance and --volume-tolerance must be positive and at most 0.1 (they are relative)");
   const io::ReadMesh m = io::read_mesh(q.mesh);
   return m.dimension == 2 ? run_check_d<2>(q, m, out) : run_check_d<3>(q, m, out);
 }

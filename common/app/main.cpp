@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <iostream>
+#include <sstream>
 #include <string>
 
 #include "../../src2d/demo2d.hpp"
@@ -48,11 +49,26 @@ int demo(const std::string& dir) {
   };
   for (const auto& s : pillow::thesis_figures_2d()) one(s.name, s.name + ".vtu");
   for (const auto& s : pillow::table_3_1_shapes()) one(s.name, s.name + ".vtu");
+  std::cout << "\n== pillowref check: each 3D mesh against its grid and selection, as someone else's mesh would be checked\n";
+  for (const auto& s : pillow::table_3_1_shapes()) {
+    pillow::app::CheckRequest c;
+    c.mesh = (std::filesystem::path(dir) / (s.name + ".vtu")).string();
+    c.region.shape = s.name;
+    c.json = (std::filesystem::path(dir) / (s.name + "-check.json")).string();
+    std::ostringstream report;
+    const int rc = pillow::app::run_check(c, report);
+    status |= rc;
+    std::string line, last;
+    std::istringstream lines(report.str());
+    while (std::getline(lines, line))
+      if (line.rfind("  elements per selected cell", 0) == 0 || line == "every check passes" || line.find(" violations") != std::string::npos) last += (last.empty() ? "" : ";") + line;
+    std::cout << c.mesh << ": " << last << "\n";
+  }
   RefineRequest steps;
   steps.shape = "example-2d";
   std::cout << "== example-2d step by step -> " << dir << "/demo2d/\n";
   status |= pillow::app::run_demo2d(steps, (std::filesystem::path(dir) / "demo2d").string(), std::cout);
-  std::cout << "\nwrote meshes and JSON summaries to " << dir << "/; open " << dir << "/demo2d/index.html to step through the 2D algorithm\n";
+  std::cout << "\nwrote meshes, JSON summaries and check reports to " << dir << "/; open " << dir << "/demo2d/index.html to step through the 2D algorithm\n";
   return status;
 }
 

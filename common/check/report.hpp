@@ -5,6 +5,7 @@
 /// the element, face or cell.
 
 #include <cstdint>
+#include <cstdio>
 #include <string>
 
 #include "../structured_grid.hpp"
@@ -25,6 +26,13 @@ struct Report {
     ++violations;
   }
 };
+
+/// A number for a message: 10 significant digits, exponent when needed.
+inline std::string number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
 
 /// "cell (i,j,k)", 0-based indices, as every report names an original cell.
 template <int D>

@@ -100,7 +100,7 @@ Report smoothing_preserved(const std::vector<Point<D>>& before, const Mesh<D>& m
       r.fail("smoothing moved the centroid of element " + std::to_string(e) + " out of its original " + cell_name(grid, mesh.info(e).cell));
   }
   if (std::abs(measure_after - measure_before) > 1e-9 * std::abs(measure_before))
-    r.fail("the total measure changed from " + std::to_string(measure_before) + " to " + std::to_string(measure_after));
+    r.fail("the total measure changed from " + number(measure_before) + " to " + number(measure_after));
   if (valid_before && sj_after < sj_before) {
     std::ostringstream o;
     o << std::setprecision(17) << "the minimum scaled Jacobian went down from " << sj_before << " to " << sj_after;

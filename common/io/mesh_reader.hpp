@@ -3,6 +3,7 @@
 /// Read a quad or hex mesh by its extension: .vtk (legacy VTK, ASCII or
 /// binary), .vtu (VTK XML), .msh (Gmsh 4.1 or 2.2 ASCII).
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -19,6 +20,8 @@ inline bool has_extension(const std::string& path, const std::string& ext) {
 }
 
 inline std::string read_file(const std::string& file) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec)) read_error(file, "is a directory, not a mesh file");
   std::ifstream in(file, std::ios::binary);
   if (!in) read_error(file, "cannot open");
   std::ostringstream s;

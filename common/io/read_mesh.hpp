@@ -11,6 +11,8 @@
 
 #include <Eigen/Dense>
 #include <array>
+#include <cmath>
+#include <cstdio>
 #include <cstdint>
 #include <map>
 #include <stdexcept>
@@ -36,10 +38,18 @@ struct ReadMesh {
   };
   std::vector<OtherCell> other_cells;
   std::int64_t lower_dimensional_cells = 0;         ///< points, edges or faces beside the cells (ignored)
+  bool single_precision_points = false;             ///< the file stores the points as 32-bit floats
   std::map<std::string, std::vector<double>> cell_data;  ///< one value per entry of cells, by name
 };
 
 [[noreturn]] inline void read_error(const std::string& file, const std::string& what) { throw std::runtime_error(file + ": " + what); }
+
+/// A node id, offset or cell type read as a number: an integer in
+/// [-2^53, 2^53], else an error naming the file and `what`.
+inline std::int64_t integer_value(double v, const std::string& file, const std::string& what) {
+  if (!(std::abs(v) <= 9007199254740992.0) || v != std::floor(v)) read_error(file, what + ": " + std::to_string(v) + " is not an integer in range");
+  return static_cast<std::int64_t>(v);
+}
 
 /// @throws naming the file when the mesh holds anything but quads or hexes.
 inline void require_only_cubes(const ReadMesh& m, const std::string& file) {
@@ -54,6 +64,7 @@ struct FileCell {
   bool cube;                         ///< a linear quad (dimension 2) or hex (dimension 3)
   std::string type;                  ///< the format's name for the type, for messages
   std::vector<std::int64_t> nodes;   ///< indices into points, in the format's vertex order
+  bool bit_order = false;            ///< nodes already in the internal bit order (VTK pixel and voxel)
 };
 
 /// The reader's common end (see the file comment).
@@ -92,17 +103,27 @@ inline ReadMesh finish_read(const std::string& file, std::vector<Eigen::Vector3d
       const std::int64_t n = c.nodes[v];
       if (n < 0 || n >= static_cast<std::int64_t>(m.points.size()))
         read_error(file, "element " + std::to_string(c.id) + " refers to a node that is not in the file (position " + std::to_string(n) + " of " + std::to_string(m.points.size()) + ")");
-      internal[static_cast<std::size_t>(m.dimension == 2 ? to_internal_2d[v] : to_internal_3d[v])] = n;
+      internal[c.bit_order ? v : static_cast<std::size_t>(m.dimension == 2 ? to_internal_2d[v] : to_internal_3d[v])] = n;
     }
     m.cells.push_back(std::move(internal));
     m.cell_ids.push_back(c.id);
     for (const auto& [name, values] : cell_data) m.cell_data[name].push_back(values[k]);
   }
   if (m.cells.empty() && m.other_cells.empty()) read_error(file, "the mesh has no quads or hexes");
-  if (m.dimension == 2)
+  if (m.dimension == 2 && !m.points.empty()) {  // quads must lie in a plane z = const (to 1e-9 of the mesh's extent)
+    Eigen::Vector3d lo = m.points.front(), hi = lo;
+    for (const auto& p : m.points) {
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+    const double tol = 1e-9 * (hi - lo).norm();
     for (std::size_t n = 0; n < m.points.size(); ++n)
-      if (m.points[n].z() != m.points.front().z())
-        read_error(file, "node " + std::to_string(m.node_ids[n]) + " of a quad mesh is off the plane z = " + std::to_string(m.points.front().z()) + " of the first node");
+      if (!(std::abs(m.points[n].z() - m.points.front().z()) <= tol)) {
+        char z[32];
+        std::snprintf(z, sizeof z, "%.10g", m.points.front().z());
+        read_error(file, "node " + std::to_string(m.node_ids[n]) + " of a quad mesh is off the plane z = " + z + " of the first node (quad meshes are read in a plane z = constant)");
+      }
+  }
   return m;
 }
 

@@ -48,6 +48,11 @@ class LegacyCursor {
     while (pos_ < text_.size() && !std::isspace(static_cast<unsigned char>(text_[pos_]))) ++pos_;
     return text_.substr(b, pos_ - b);
   }
+  /// a * b for two counts, or an error when the product cannot be in the file.
+  std::size_t product(std::size_t a, std::size_t b, const std::string& what) {
+    if (b && a > (text_.size() + 1) / b) fail(what + ": " + std::to_string(a) + " x " + std::to_string(b) + " values announced, the file is shorter");
+    return a * b;
+  }
   std::int64_t integer(const std::string& what) {
     const std::string s = word(what);
     std::size_t used = 0;
@@ -59,6 +64,11 @@ class LegacyCursor {
     }
     if (used == 0 || used != s.size()) fail("expected " + what + ", found '" + s + "'");
     return v;
+  }
+  /// True when the next word starts with a digit (an optional count).
+  bool peek_is_number() {
+    skip_space();
+    return pos_ < text_.size() && std::isdigit(static_cast<unsigned char>(text_[pos_]));
   }
   /// A count announced by the file, bounded by the bytes left (each value takes at least `min_bytes`).
   std::size_t count(const std::string& what, std::size_t min_bytes) {
@@ -73,6 +83,7 @@ class LegacyCursor {
     const auto t = vtk_legacy_type(type);
     if (!t) fail("data type '" + type + "' of " + what + " is not read");
     if (!binary) {
+      if (n > (text_.size() - pos_ + 1) / 2) fail(std::to_string(n) + " values of " + what + " announced, the file is shorter");  // each takes a digit and a space
       std::vector<double> v(n);
       for (std::size_t k = 0; k < n; ++k) {
         const std::string s = word("the values of " + what);
@@ -121,15 +132,11 @@ inline bool read_legacy_attributes(LegacyCursor& c, std::size_t n, std::map<std:
     next = c.word("a section");
     if (next == "SCALARS") {
       const std::string name = c.word("the array name"), type = c.word("the array type");
-      std::string w = c.word("LOOKUP_TABLE");
       std::size_t comps = 1;
-      if (w != "LOOKUP_TABLE") {
-        comps = static_cast<std::size_t>(std::max<std::int64_t>(1, std::stoll(w)));
-        w = c.word("LOOKUP_TABLE");
-      }
-      if (w != "LOOKUP_TABLE") c.fail("SCALARS " + name + " without LOOKUP_TABLE");
+      if (c.peek_is_number()) comps = std::max<std::size_t>(1, c.count("components", 1));
+      if (c.word("LOOKUP_TABLE") != "LOOKUP_TABLE") c.fail("SCALARS " + name + " without LOOKUP_TABLE");
       c.word("the lookup table name");
-      auto v = c.values(n * comps, type, "SCALARS " + name);
+      auto v = c.values(c.product(n, comps, "SCALARS " + name), type, "SCALARS " + name);
       if (out && comps == 1) (*out)[name] = std::move(v);
     } else if (next == "FIELD") {
       c.word("the field name");
@@ -143,12 +150,27 @@ inline bool read_legacy_attributes(LegacyCursor& c, std::size_t n, std::map<std:
         }
         const std::size_t comps = c.count("components", 1), tuples = c.count("tuples", 1);
         const std::string type = c.word("the array type");
-        auto v = c.values(comps * tuples, type, "FIELD array " + name);
+        auto v = c.values(c.product(comps, tuples, "FIELD array " + name), type, "FIELD array " + name);
         if (out && comps == 1 && tuples == n) (*out)[name] = std::move(v);
       }
     } else if (next == "VECTORS" || next == "NORMALS" || next == "TENSORS") {
       const std::string name = c.word("the array name"), type = c.word("the array type");
-      c.values(n * (next == "TENSORS" ? 9 : 3), type, next + " " + name);
+      c.values(c.product(n, next == "TENSORS" ? 9 : 3, next), type, next + " " + name);
+    } else if (next == "TEXTURE_COORDINATES") {
+      const std::string name = c.word("the array name");
+      const std::size_t dim = c.count("texture dimensions", 1);
+      c.values(c.product(n, dim, next), c.word("the array type"), next + " " + name);
+    } else if (next == "GLOBAL_IDS" || next == "PEDIGREE_IDS") {
+      const std::string name = c.word("the array name");
+      c.values(n, c.word("the array type"), next + " " + name);
+    } else if (next == "COLOR_SCALARS") {
+      const std::string name = c.word("the array name");
+      const std::size_t comps = c.count("colour components", 1);
+      c.values(c.product(n, comps, next), c.binary ? "unsigned_char" : "float", next + " " + name);
+    } else if (next == "LOOKUP_TABLE") {
+      const std::string name = c.word("the table name");
+      const std::size_t size = c.count("table entries", 4);
+      c.values(c.product(size, 4, next), c.binary ? "unsigned_char" : "float", next + " " + name);
     } else if (next == "METADATA") {
       c.skip_metadata();
     } else {
@@ -179,7 +201,7 @@ inline ReadMesh read_legacy_vtk(const std::string& file, const std::string& text
   std::vector<std::vector<std::int64_t>> connectivity;
   std::vector<int> types;
   std::map<std::string, std::vector<double>> cell_data;
-  bool grid = false;
+  bool grid = false, single = false;
   std::string key;
   bool have_key = false;
   while (have_key || !c.at_end()) {
@@ -190,7 +212,9 @@ inline ReadMesh read_legacy_vtk(const std::string& file, const std::string& text
       grid = true;
     } else if (key == "POINTS") {
       const std::size_t n = c.count("points", 3);
-      const auto v = c.values(3 * n, c.word("the point type"), "POINTS");
+      const std::string type = c.word("the point type");
+      single = type == "float";
+      const auto v = c.values(3 * n, type, "POINTS");
       points.resize(n);
       for (std::size_t k = 0; k < n; ++k) points[k] = Eigen::Vector3d(v[3 * k], v[3 * k + 1], v[3 * k + 2]);
     } else if (key == "CELLS" && !v5) {
@@ -199,9 +223,11 @@ inline ReadMesh read_legacy_vtk(const std::string& file, const std::string& text
       std::size_t at = 0;
       for (std::size_t e = 0; e < n; ++e) {
         if (at >= v.size()) c.fail("CELLS: the cell list ends at cell " + std::to_string(e) + " of " + std::to_string(n));
-        const auto k = static_cast<std::int64_t>(v[at++]);
+        const std::int64_t k = integer_value(v[at++], file, "CELLS: the node count of cell " + std::to_string(e));
         if (k < 0 || static_cast<std::size_t>(k) > v.size() - at) c.fail("CELLS: cell " + std::to_string(e) + " announces " + std::to_string(k) + " nodes, past the list");
-        connectivity.emplace_back(v.begin() + static_cast<std::ptrdiff_t>(at), v.begin() + static_cast<std::ptrdiff_t>(at + static_cast<std::size_t>(k)));
+        std::vector<std::int64_t> ids;
+        for (std::size_t j = at; j < at + static_cast<std::size_t>(k); ++j) ids.push_back(integer_value(v[j], file, "CELLS: a node of cell " + std::to_string(e)));
+        connectivity.push_back(std::move(ids));
         at += static_cast<std::size_t>(k);
       }
     } else if (key == "CELLS") {  // version 5.1: CELLS offsets connectivity, then the two arrays
@@ -211,13 +237,15 @@ inline ReadMesh read_legacy_vtk(const std::string& file, const std::string& text
       if (c.word("CONNECTIVITY") != "CONNECTIVITY") c.fail("OFFSETS without CONNECTIVITY");
       const auto con = c.values(nc, c.word("the connectivity type"), "CONNECTIVITY");
       for (std::size_t e = 0; e + 1 < off.size(); ++e) {
-        const auto a = static_cast<std::int64_t>(off[e]), b = static_cast<std::int64_t>(off[e + 1]);
+        const std::int64_t a = integer_value(off[e], file, "OFFSETS"), b = integer_value(off[e + 1], file, "OFFSETS");
         if (a < 0 || b < a || b > static_cast<std::int64_t>(con.size())) c.fail("OFFSETS: offsets of cell " + std::to_string(e) + " out of order or past CONNECTIVITY");
-        connectivity.emplace_back(con.begin() + a, con.begin() + b);
+        std::vector<std::int64_t> ids;
+        for (std::int64_t j = a; j < b; ++j) ids.push_back(integer_value(con[static_cast<std::size_t>(j)], file, "CONNECTIVITY"));
+        connectivity.push_back(std::move(ids));
       }
     } else if (key == "CELL_TYPES") {
       const std::size_t n = c.count("cell types", 1);
-      for (double t : c.values(n, "int", "CELL_TYPES")) types.push_back(static_cast<int>(t));
+      for (double t : c.values(n, "int", "CELL_TYPES")) types.push_back(static_cast<int>(std::clamp<std::int64_t>(integer_value(t, file, "CELL_TYPES"), -1, 1000)));
     } else if (key == "CELL_DATA" || key == "POINT_DATA") {
       const bool cell = key == "CELL_DATA";
       const std::size_t n = c.count(cell ? "cell values" : "point values", 1);
@@ -231,12 +259,14 @@ inline ReadMesh read_legacy_vtk(const std::string& file, const std::string& text
       for (std::size_t a = 0; a < arrays; ++a) {
         const std::string name = c.word("a field array name");
         const std::size_t comps = c.count("components", 1), tuples = c.count("tuples", 1);
-        c.values(comps * tuples, c.word("the array type"), "FIELD array " + name);
+        c.values(c.product(comps, tuples, "FIELD array " + name), c.word("the array type"), "FIELD array " + name);
       }
     } else if (key == "METADATA") {
       c.skip_metadata();
     } else {
-      c.fail("unexpected '" + key + "'");
+      bool printable = !key.empty() && key.size() < 64;
+      for (char ch : key) printable = printable && std::isprint(static_cast<unsigned char>(ch));
+      c.fail(printable ? "unexpected '" + key + "'" : std::string("unexpected data where a section keyword should be (a binary block of the wrong length?)"));
     }
   }
   if (!grid) read_error(file, "no DATASET UNSTRUCTURED_GRID");
@@ -245,10 +275,13 @@ inline ReadMesh read_legacy_vtk(const std::string& file, const std::string& text
   for (std::size_t e = 0; e < connectivity.size(); ++e) {
     const auto info = vtk_cell_type_info(types[e]);
     if (!info) read_error(file, "cell " + std::to_string(e) + " has VTK type " + std::to_string(types[e]) + ", which VTK does not define");
-    cells.push_back({static_cast<std::int64_t>(e), info->dimension, types[e] == 9 || types[e] == 12, std::string("VTK ") + info->name + " (type " + std::to_string(types[e]) + ")",
-                     connectivity[e]});
+    const int t = types[e];
+    cells.push_back({static_cast<std::int64_t>(e), info->dimension, t == 9 || t == 12 || t == 8 || t == 11, std::string("VTK ") + info->name + " (type " + std::to_string(t) + ")", connectivity[e],
+                     t == 8 || t == 11});
   }
-  return finish_read(file, std::move(points), {}, cells, cell_data, corners_2d(VertexOrder::Vtk), corners_3d(VertexOrder::Vtk));
+  ReadMesh m = finish_read(file, std::move(points), {}, cells, cell_data, corners_2d(VertexOrder::Vtk), corners_3d(VertexOrder::Vtk));
+  m.single_precision_points = single;
+  return m;
 }
 
 }  // namespace pillow::io

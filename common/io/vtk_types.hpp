@@ -54,7 +54,8 @@ inline std::optional<NumberType> vtk_legacy_type(const std::string& s) {
   if (s == "unsigned_int") return NumberType{4, NumberType::Unsigned};
   if (s == "int") return NumberType{4, NumberType::Signed};
   if (s == "unsigned_long" || s == "vtktypeuint64") return NumberType{8, NumberType::Unsigned};
-  if (s == "long" || s == "vtktypeint64" || s == "vtkIdType") return NumberType{8, NumberType::Signed};
+  if (s == "long" || s == "vtktypeint64") return NumberType{8, NumberType::Signed};
+  if (s == "vtkIdType") return NumberType{4, NumberType::Signed};  // the legacy writer stores ids as 32-bit ints
   if (s == "float") return NumberType{4, NumberType::Real};
   if (s == "double") return NumberType{8, NumberType::Real};
   return std::nullopt;

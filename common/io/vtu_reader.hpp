@@ -76,6 +76,17 @@ struct VtuContext {
   std::vector<std::size_t> offsets;          ///< every appended array's offset, sorted (base64 block ends)
 };
 
+/// A non-negative decimal offset, or nullopt.
+inline std::optional<std::size_t> parse_offset(const std::string& s) {
+  if (s.empty() || s.size() > 18) return std::nullopt;
+  std::size_t v = 0;
+  for (char ch : s) {
+    if (!std::isdigit(static_cast<unsigned char>(ch))) return std::nullopt;
+    v = v * 10 + static_cast<std::size_t>(ch - '0');
+  }
+  return v;
+}
+
 /// Size header then data, as the binary encodings lay them out; returns the (inflated) data bytes.
 inline Bytes unpack_binary(const VtuContext& c, const unsigned char* p, std::size_t n, const std::string& what) {
   const auto h = static_cast<std::size_t>(c.header.size);
@@ -96,7 +107,9 @@ inline Bytes unpack_binary(const VtuContext& c, const unsigned char* p, std::siz
   for (std::size_t b = 0; b < blocks; ++b) {
     const std::size_t size = header_value(3 + b);
     const std::size_t full = b + 1 == blocks && last ? last : block;
-    if (size > n - at || full > (std::size_t{1} << 34)) read_error(c.file, what + ": compressed block " + std::to_string(b) + " runs past the data");
+    if (size > n - at) read_error(c.file, what + ": compressed block " + std::to_string(b) + " runs past the data");
+    if (full > 1032 * size + 64)  // zlib's deflate expands at most 1032:1
+      read_error(c.file, what + ": compressed block " + std::to_string(b) + " announces " + std::to_string(full) + " bytes from " + std::to_string(size) + ", more than zlib can");
     try {
       const Bytes part = zlib_uncompress(p + at, size, full);
       out.insert(out.end(), part.begin(), part.end());
@@ -147,12 +160,9 @@ inline std::vector<double> read_data_array(const VtuContext& c, const XmlTag& ta
     }
   } else if (format == "appended") {
     if (c.appended == std::string::npos) read_error(c.file, what + ": format=\"appended\" but no <AppendedData>");
-    std::size_t off = 0;
-    try {
-      off = std::stoull(tag.attribute("offset"));
-    } catch (const std::exception&) {
-      read_error(c.file, what + ": appended DataArray without a valid offset");
-    }
+    const auto parsed = parse_offset(tag.attribute("offset"));
+    if (!parsed) read_error(c.file, what + ": appended DataArray without a valid offset (found '" + tag.attribute("offset") + "')");
+    const std::size_t off = *parsed;
     if (off > text.size() - c.appended) read_error(c.file, what + ": offset " + std::to_string(off) + " is past the appended data");
     const std::size_t start = c.appended + off;
     if (c.appended_base64) {
@@ -201,7 +211,11 @@ inline ReadMesh read_vtu(const std::string& file, const std::string& text) {
     c.appended = u + 1;
     c.appended_base64 = app->attribute("encoding") == "base64";
     for (auto t = find_tag(text, "DataArray", 0, xml_end); t; t = find_tag(text, "DataArray", t->end, xml_end))
-      if (t->attribute("format") == "appended") c.offsets.push_back(std::stoull(t->attribute("offset", "0")));
+      if (t->attribute("format") == "appended") {
+        const auto off = detail::parse_offset(t->attribute("offset"));
+        if (!off) read_error(file, "DataArray " + t->attribute("Name") + ": appended without a valid offset (found '" + t->attribute("offset") + "')");
+        c.offsets.push_back(*off);
+      }
     std::sort(c.offsets.begin(), c.offsets.end());
   }
   const auto piece = find_tag(text, "Piece", 0, xml_end);
@@ -231,14 +245,17 @@ inline ReadMesh read_vtu(const std::string& file, const std::string& text) {
   std::vector<FileCell> cells;
   std::size_t previous = 0;
   for (std::size_t e = 0; e < off.size(); ++e) {
-    const auto o = static_cast<std::size_t>(std::max(0.0, off[e]));
-    if (o < previous || o > con.size()) read_error(file, "offsets: offset " + std::to_string(o) + " of cell " + std::to_string(e) + " out of order or past the connectivity");
-    const int t = static_cast<int>(types[e]);
+    const std::int64_t oi = integer_value(off[e], file, "offsets: offset of cell " + std::to_string(e));
+    if (oi < static_cast<std::int64_t>(previous) || oi > static_cast<std::int64_t>(con.size()))
+      read_error(file, "offsets: offset " + std::to_string(oi) + " of cell " + std::to_string(e) + " out of order or past the connectivity");
+    const auto o = static_cast<std::size_t>(oi);
+    const auto t = static_cast<int>(std::clamp<std::int64_t>(integer_value(types[e], file, "types: cell " + std::to_string(e)), -1, 1000));
     const auto info = vtk_cell_type_info(t);
     if (!info) read_error(file, "cell " + std::to_string(e) + " has VTK type " + std::to_string(t) + ", which VTK does not define");
     std::vector<std::int64_t> nodes;
-    for (std::size_t k = previous; k < o; ++k) nodes.push_back(static_cast<std::int64_t>(con[k]));
-    cells.push_back({static_cast<std::int64_t>(e), info->dimension, t == 9 || t == 12, std::string("VTK ") + info->name + " (type " + std::to_string(t) + ")", std::move(nodes)});
+    for (std::size_t k = previous; k < o; ++k) nodes.push_back(integer_value(con[k], file, "connectivity of cell " + std::to_string(e)));
+    cells.push_back({static_cast<std::int64_t>(e), info->dimension, t == 9 || t == 12 || t == 8 || t == 11, std::string("VTK ") + info->name + " (type " + std::to_string(t) + ")", std::move(nodes),
+                     t == 8 || t == 11});
     previous = o;
   }
   std::map<std::string, std::vector<double>> cell_data;
@@ -250,7 +267,9 @@ inline ReadMesh read_vtu(const std::string& file, const std::string& text) {
       cell_data[name] = detail::read_data_array(c, *t, name);
     }
   }
-  return finish_read(file, std::move(points), {}, cells, cell_data, corners_2d(VertexOrder::Vtk), corners_3d(VertexOrder::Vtk));
+  ReadMesh m = finish_read(file, std::move(points), {}, cells, cell_data, corners_2d(VertexOrder::Vtk), corners_3d(VertexOrder::Vtk));
+  m.single_precision_points = parr->attribute("type") == "Float32";
+  return m;
 }
 
 }  // namespace pillow::io

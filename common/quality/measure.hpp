@@ -28,8 +28,12 @@ Eigen::Matrix<double, D, D> multilinear_jacobian(const CornerPoints<D>& x, const
   return j;
 }
 
+/// @param x0  the corners; the measure is computed relative to corner 0, so
+///            that coordinates far from the origin lose no precision.
 template <int D>
-double element_measure(const CornerPoints<D>& x) {
+double element_measure(const CornerPoints<D>& x0) {
+  CornerPoints<D> x;
+  for (int c = 0; c < Cube<D>::corners; ++c) x[c] = x0[c] - x0[0];
   const double g[2] = {0.5 - 0.5 / std::sqrt(3.0), 0.5 + 0.5 / std::sqrt(3.0)};
   double v = 0;
   for (int q = 0; q < Cube<D>::corners; ++q) {  // the 2^D Gauss points, weight 1/2^D each

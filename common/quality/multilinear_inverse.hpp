@@ -27,18 +27,25 @@ Point<D> multilinear_point(const std::array<Point<D>, (1 << N)>& x, const Eigen:
 }
 
 /// Reference coordinates of p in the element x, when Newton's method finds
-/// them (to `tol` in physical distance); nullopt when it does not converge,
-/// e.g. far outside or in an inverted element.
+/// them (to `tol` in physical distance, or to a step below 1e-13 in reference
+/// coordinates); nullopt when it does not converge, e.g. far outside or in an
+/// inverted element. Computed relative to corner 0, so that coordinates far
+/// from the origin (1e6 and more) lose no precision.
 template <int D>
-std::optional<Point<D>> reference_coordinates(const CornerPoints<D>& x, const Point<D>& p, double tol) {
+std::optional<Point<D>> reference_coordinates(const CornerPoints<D>& x0, const Point<D>& p0, double tol) {
+  CornerPoints<D> x;
+  for (int c = 0; c < Cube<D>::corners; ++c) x[c] = x0[c] - x0[0];
+  const Point<D> p = p0 - x0[0];
   Point<D> u = Point<D>::Constant(0.5);
-  for (int it = 0; it < 30; ++it) {
+  for (int it = 0; it < 40; ++it) {
     const Point<D> r = multilinear_point<D, D>(x, u) - p;
     if (r.norm() <= tol) return u;
     const Eigen::Matrix<double, D, D> j = multilinear_jacobian<D>(x, u);
     if (!(std::abs(j.determinant()) > 0)) return std::nullopt;
-    u -= j.lu().solve(r);
+    const Point<D> step = j.lu().solve(r);
+    u -= step;
     if (!u.allFinite() || u.cwiseAbs().maxCoeff() > 10) return std::nullopt;
+    if (step.norm() < 1e-13) return u;
   }
   return std::nullopt;
 }

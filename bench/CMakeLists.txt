@@ -1,0 +1,4 @@
+# Benchmarks: a separate target that prints figures (never run by the tests).
+find_package(benchmark REQUIRED)
+add_executable(check_benchmark check_benchmark.cpp)
+target_link_libraries(check_benchmark PRIVATE pillow_front_ends benchmark::benchmark)

@@ -1,0 +1,74 @@
+// Benchmarks (Google Benchmark; a separate target, not a test): how long
+// `pillowref check`'s library takes on meshes our refinement makes, and how
+// long the readers take on them, as the mesh grows. Prints elements per
+// second; run build/bench/check_benchmark.
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+
+#include "common/check/external/mesh_check.hpp"
+#include "common/io/mesh_writer.hpp"
+#include "common/two_refinement.hpp"
+
+using namespace pillow;
+
+namespace {
+
+/// A refinement of an n^3 grid on a centred ball of radius n/3 and its read form.
+struct Case {
+  StructuredGrid<3> grid;
+  UniformRefinementZone<3> zone;
+  io::ReadMesh read;
+  std::string vtu, vtk_binary, msh;
+  explicit Case(int n) : grid({n, n, n}), zone(grid.extents()) {
+    for (std::int64_t c = 0; c < grid.cell_count(); ++c) {
+      const Index<3> i = grid.cell_index(c);
+      const Point<3> centre(i[0] + 0.5 - n / 2.0, i[1] + 0.5 - n / 2.0, i[2] + 0.5 - n / 2.0);
+      if (centre.norm() < n / 3.0) zone.set(c, true);
+    }
+    const auto r = two_refine(grid, zone, RefinementOptions{});
+    const auto dir = std::filesystem::temp_directory_path();
+    vtu = (dir / ("pillowref-bench-" + std::to_string(n) + ".vtu")).string();
+    vtk_binary = (dir / ("pillowref-bench-" + std::to_string(n) + ".vtk")).string();
+    msh = (dir / ("pillowref-bench-" + std::to_string(n) + ".msh")).string();
+    const io::CellFields f = io::cell_fields(r.mesh, zone);
+    io::write_mesh<3>(vtu, r.mesh, f);
+    io::write_mesh<3>(vtk_binary, r.mesh, f, io::Encoding::Binary);
+    io::write_mesh<3>(msh, r.mesh, f);
+    read = io::read_mesh(vtu);
+  }
+};
+
+Case& case_of(int n) {
+  static std::map<int, std::unique_ptr<Case>> cases;
+  auto& c = cases[n];
+  if (!c) c = std::make_unique<Case>(n);
+  return *c;
+}
+
+void BM_check(benchmark::State& state) {
+  Case& c = case_of(static_cast<int>(state.range(0)));
+  const auto domain = check::original_from_grid<3>(c.grid, &c.zone);
+  for (auto _ : state) {
+    const auto r = check::check_mesh<3>(c.read, "bench", domain, check::MeshCheckOptions{});
+    if (!r.ok()) state.SkipWithError("the refinement failed the check");
+    benchmark::DoNotOptimize(r.violations.size());
+  }
+  state.counters["elements"] = static_cast<double>(c.read.cells.size());
+  state.counters["elements/s"] = benchmark::Counter(static_cast<double>(c.read.cells.size()), benchmark::Counter::kIsIterationInvariantRate);
+}
+
+void BM_read(benchmark::State& state, int which) {
+  Case& c = case_of(static_cast<int>(state.range(0)));
+  const std::string& path = which == 0 ? c.vtu : which == 1 ? c.vtk_binary : c.msh;
+  for (auto _ : state) benchmark::DoNotOptimize(io::read_mesh(path).cells.size());
+  state.counters["elements/s"] = benchmark::Counter(static_cast<double>(c.read.cells.size()), benchmark::Counter::kIsIterationInvariantRate);
+}
+
+}  // namespace
+
+BENCHMARK(BM_check)->Arg(12)->Arg(24)->Arg(36)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_read, vtu_ascii, 0)->Arg(24)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_read, vtk_binary, 1)->Arg(24)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_read, msh_ascii, 2)->Arg(24)->Unit(benchmark::kMillisecond);
+BENCHMARK_MAIN();
