@@ -16,13 +16,7 @@ Report positively_oriented(const StructuredGrid<D>& grid) {
   Report r;
   r.claim = "input-grid-oriented";
   for (std::int64_t id = 0; id < grid.cell_count(); ++id) {
-    const Index<D> c = grid.cell_index(id);
-    CornerPoints<D> x;
-    for (int k = 0; k < Cube<D>::corners; ++k) {
-      Index<D> n = c;
-      for (int d = 0; d < D; ++d) n[d] += Cube<D>::coordinate(k, d);
-      x[k] = grid.node(grid.node_id(n));
-    }
+    const CornerPoints<D> x = grid_cell_corners(grid, id);
     for (int k = 0; k < Cube<D>::corners; ++k)
       if (!(corner_determinant<D>(x, k) > 0)) {
         r.fail(cell_name(grid, id) + " is inverted or degenerate at its corner " + std::to_string(k));

@@ -83,13 +83,7 @@ Report smoothing_preserved(const std::vector<Point<D>>& before, const Mesh<D>& m
     if ((mesh.x(a) - mesh.x(b)).norm() < floor) r.fail("the edge from node " + std::to_string(a) + " to node " + std::to_string(b) + " of element " + std::to_string(e) + " collapsed below half the shortest edge its nodes had");
   });
   for (ElementId e = 0; e < mesh.element_count(); ++e) {
-    const Index<D> ci = grid.cell_index(mesh.info(e).cell);
-    CornerPoints<D> cell;
-    for (int k = 0; k < Cube<D>::corners; ++k) {
-      Index<D> v = ci;
-      for (int d = 0; d < D; ++d) v[d] += Cube<D>::coordinate(k, d);
-      cell[k] = grid.nodes()[static_cast<std::size_t>(grid.node_id(v))];
-    }
+    const CornerPoints<D> cell = grid_cell_corners(grid, mesh.info(e).cell);
     auto centroid = [&](const CornerPoints<D>& x) {
       Point<D> m = Point<D>::Zero();
       for (const auto& q : x) m += q / static_cast<double>(Cube<D>::corners);

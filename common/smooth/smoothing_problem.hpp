@@ -47,17 +47,7 @@ struct SmoothingProblem {
   std::vector<char> keep_in_cell;
 
   /// The original cell of element e, as the grid places it.
-  CornerPoints<D> cell_corners(ElementId e) const {
-    const auto& grid = mesh->grid();
-    const Index<D> c = grid.cell_index(mesh->info(e).cell);
-    CornerPoints<D> x;
-    for (int k = 0; k < Cube<D>::corners; ++k) {
-      Index<D> v = c;
-      for (int d = 0; d < D; ++d) v[d] += Cube<D>::coordinate(k, d);
-      x[k] = grid.nodes()[static_cast<std::size_t>(grid.node_id(v))];
-    }
-    return x;
-  }
+  CornerPoints<D> cell_corners(ElementId e) const { return grid_cell_corners(mesh->grid(), mesh->info(e).cell); }
   /// True when element e's centroid (at positions x) lies strictly inside its original cell.
   bool centroid_in_cell(ElementId e) const {
     Point<D> m = Point<D>::Zero();
