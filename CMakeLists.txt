@@ -9,6 +9,14 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(PILLOW_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(PILLOW_FUZZ "Build only the libFuzzer harnesses of tests/fuzz (clang; scripts/fuzz.sh)" OFF)
+if(PILLOW_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "PILLOW_FUZZ needs clang (CXX=clang++), found ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 if(PILLOW_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
@@ -37,14 +45,24 @@ target_include_directories(pillow_kernel INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pillow_kernel INTERFACE Eigen3::Eigen nlohmann_json::nlohmann_json ZLIB::ZLIB)
 target_compile_options(pillow_kernel INTERFACE -Wall -Wextra)
 
-# The Exodus II writer, or its stand-in that says the build lacks it.
+# Files: whole-or-absent outputs, and the Exodus II writer or its stand-in
+# that says the build lacks it.
 if(PILLOW_EXODUS)
-  add_library(pillow_exodus STATIC common/io/exodus_writer.cpp)
-  target_include_directories(pillow_exodus PRIVATE ${EXODUS_INCLUDE_DIR})
-  target_link_libraries(pillow_exodus PUBLIC pillow_kernel PRIVATE ${EXODUS_LIBRARY} ${NETCDF_LIBRARY})
+  add_library(pillow_io STATIC common/io/output_file.cpp common/io/exodus_writer.cpp)
+  target_include_directories(pillow_io PRIVATE ${EXODUS_INCLUDE_DIR})
+  target_link_libraries(pillow_io PUBLIC pillow_kernel PRIVATE ${EXODUS_LIBRARY} ${NETCDF_LIBRARY})
 else()
-  add_library(pillow_exodus STATIC common/io/exodus_unavailable.cpp)
-  target_link_libraries(pillow_exodus PUBLIC pillow_kernel)
+  add_library(pillow_io STATIC common/io/output_file.cpp common/io/exodus_unavailable.cpp)
+  target_link_libraries(pillow_io PUBLIC pillow_kernel)
+endif()
+
+# The command line's own code.
+add_library(pillow_app STATIC common/app/memory_budget.cpp)
+target_link_libraries(pillow_app PUBLIC pillow_kernel)
+
+if(PILLOW_FUZZ)
+  add_subdirectory(tests/fuzz)
+  return()
 endif()
 
 # The quad and hex front ends.
@@ -53,9 +71,14 @@ add_library(pillow_front_ends STATIC
   src2d/demo2d.cpp
   src3d/front_end_3d.cpp
   src3d/table_3_1.cpp)
-target_link_libraries(pillow_front_ends PUBLIC pillow_kernel pillow_exodus)
+target_link_libraries(pillow_front_ends PUBLIC pillow_kernel pillow_io pillow_app)
 
 add_executable(pillowref common/app/main.cpp)
+set(PILLOW_BUILD_DESCRIPTION "${CMAKE_BUILD_TYPE}")
+if(PILLOW_SANITIZE)
+  string(APPEND PILLOW_BUILD_DESCRIPTION ", sanitize=address,undefined")
+endif()
+target_compile_definitions(pillowref PRIVATE PILLOW_VERSION="${PROJECT_VERSION}" PILLOW_BUILD="${PILLOW_BUILD_DESCRIPTION}")
 target_link_libraries(pillowref PRIVATE pillow_front_ends CLI11::CLI11)
 
 option(PILLOW_BENCHMARKS "Build the benchmarks (bench/, Google Benchmark)" ON)

@@ -33,6 +33,11 @@ using Index = std::array<int, D>;
 /// instead of exhausting memory; refinement adds nodes on top of this.
 inline constexpr std::int64_t kMaxNodes = std::int64_t{1} << 25;
 
+/// Largest coordinate magnitude accepted in a node: beyond it a corner
+/// Jacobian (a product of D edge vectors) or a metric's squared norms could
+/// overflow a double.
+inline constexpr double kMaxCoordinate = 1e100;
+
 template <int D>
 class StructuredGrid {
  public:

@@ -9,7 +9,7 @@
 #include <iomanip>
 #include <sstream>
 
-#include "../common/io/atomic_file.hpp"
+#include "../common/io/output_file.hpp"
 #include "step_page.hpp"
 #include "step_pictures.hpp"
 

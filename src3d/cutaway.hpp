@@ -30,11 +30,12 @@ struct CutPlane {
 
 /// Parse "x<6", "y>2.5", "z<=1" (<= and >= mean the same as < and > for centroids).
 inline CutPlane parse_cut(const std::string& text) {
+  const std::string shown = io::printable(text, 80);  // for messages
   CutPlane c;
   if (text.size() < 3 || (text[0] != 'x' && text[0] != 'y' && text[0] != 'z'))
-    throw std::invalid_argument("--cut " + text + ": expected AXIS<VALUE or AXIS>VALUE, e.g. x<6");
+    throw std::invalid_argument("--cut " + shown + ": expected AXIS<VALUE or AXIS>VALUE, e.g. x<6");
   c.axis = text[0] - 'x';
-  if (text[1] != '<' && text[1] != '>') throw std::invalid_argument("--cut " + text + ": expected < or > after the axis");
+  if (text[1] != '<' && text[1] != '>') throw std::invalid_argument("--cut " + shown + ": expected < or > after the axis");
   c.below = text[1] == '<';
   std::size_t at = 2 + (text[2] == '=');
   try {
@@ -42,7 +43,7 @@ inline CutPlane parse_cut(const std::string& text) {
     c.value = std::stod(text.substr(at), &used);
     if (at + used != text.size()) throw std::invalid_argument("trailing");
   } catch (const std::exception&) {
-    throw std::invalid_argument("--cut " + text + ": '" + text.substr(at) + "' is not a number");
+    throw std::invalid_argument("--cut " + shown + ": " + io::excerpt(text.substr(at)) + " is not a number");
   }
   return c;
 }

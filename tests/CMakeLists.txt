@@ -15,7 +15,8 @@ add_executable(unit_tests
   test_smoothing.cpp
   test_pictures.cpp
   test_mesh_io.cpp
-  test_mesh_check.cpp)
+  test_mesh_check.cpp
+  test_reliability.cpp)
 target_include_directories(unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(unit_tests PRIVATE PILLOW_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_link_libraries(unit_tests PRIVATE pillow_front_ends doctest::doctest)
@@ -28,7 +29,7 @@ find_package(rapidcheck REQUIRED)
 set(PILLOW_RC_PARAMS "seed=20261214 max_success=200" CACHE STRING "RC_PARAMS for the property tests under ctest")
 add_executable(property_tests doctest_main.cpp property_claims.cpp property_smoothing.cpp property_external_check.cpp)
 target_include_directories(property_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(property_tests PRIVATE pillow_kernel doctest::doctest rapidcheck)
+target_link_libraries(property_tests PRIVATE pillow_io doctest::doctest rapidcheck)
 doctest_discover_tests(property_tests PROPERTIES LABELS property ENVIRONMENT "RC_PARAMS=${PILLOW_RC_PARAMS}")
 
 # Exhaustive small-scope checks: every region of a 4x4 quad grid (all four
@@ -36,7 +37,7 @@ doctest_discover_tests(property_tests PROPERTIES LABELS property ENVIRONMENT "RC
 # every claim on each. The 3x3x2 grids are split into shards for ctest -j.
 add_executable(exhaustive_regions exhaustive_regions.cpp)
 target_include_directories(exhaustive_regions PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(exhaustive_regions PRIVATE pillow_kernel CLI11::CLI11)
+target_link_libraries(exhaustive_regions PRIVATE pillow_io CLI11::CLI11)
 # The whole 3x3x2 grids (about 1 200 CPU-s) carry the label proof-long, run by
 # `scripts/test.sh --long` and by CI after the default run; the default run
 # (label proof) has an eighth of each, besides the 4x4 and 2x2x4 grids whole.
@@ -192,3 +193,27 @@ add_test(NAME cli.error_check_empty_selection COMMAND ${PR} check ${OUT}/box.vtu
 set_tests_properties(cli.error_check_empty_selection PROPERTIES PASS_REGULAR_EXPRESSION "check: the selection is empty" DEPENDS cli.refine_box_3d LABELS cli)
 add_test(NAME cli.error_check_tolerance COMMAND ${PR} check ${OUT}/box.vtu --tolerance inf)
 set_tests_properties(cli.error_check_tolerance PROPERTIES PASS_REGULAR_EXPRESSION "must be positive and at most 0.1" DEPENDS cli.refine_box_3d LABELS cli)
+
+# Fault tests (issue 12): a write that fails part-way (an LD_PRELOAD shim
+# that makes write(2) return ENOSPC; test-only, never linked into
+# pillowref), a full tmpfs (skipped where it cannot be mounted), kill -9
+# during a write, two concurrent writers, a memory limit, special paths.
+add_library(failing_write SHARED fault/failing_write.cpp)
+target_link_libraries(failing_write PRIVATE ${CMAKE_DL_LIBS})
+set_target_properties(failing_write PROPERTIES CXX_VISIBILITY_PRESET default)
+foreach(case write_failure full_tmpfs kill_during_write concurrent_writers memory_limit paths)
+  add_test(NAME fault.${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fault/fault_tests.sh ${PR} $<TARGET_FILE:failing_write> ${CMAKE_CURRENT_BINARY_DIR}/fault ${case})
+  set_tests_properties(fault.${case} PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION "PASS: " FAIL_REGULAR_EXPRESSION "FAIL: |${PILLOW_SANITIZER_REPORTS}" SKIP_RETURN_CODE 77)
+endforeach()
+set_tests_properties(fault.kill_during_write fault.memory_limit PROPERTIES RUN_SERIAL TRUE)
+
+# Non-finite coordinates (issue 12): quality and render refuse the mesh naming
+# the node; check reports it as bad_coordinate.
+add_test(NAME cli.error_quality_nan COMMAND ${PR} quality ${CMAKE_CURRENT_SOURCE_DIR}/data/nan_node.vtk)
+set_tests_properties(cli.error_quality_nan PROPERTIES PASS_REGULAR_EXPRESSION "nan_node.vtk: node 5 has coordinate nan, not a finite number" LABELS cli)
+add_test(NAME cli.error_render_nan COMMAND ${PR} render ${CMAKE_CURRENT_SOURCE_DIR}/data/nan_node.vtk -o ${OUT}/never.svg)
+set_tests_properties(cli.error_render_nan PROPERTIES PASS_REGULAR_EXPRESSION "nan_node.vtk: node 5 has coordinate nan, not a finite number" LABELS cli)
+add_test(NAME cli.check_nan COMMAND ${PR} check ${CMAKE_CURRENT_SOURCE_DIR}/data/nan_node.vtk)
+set_tests_properties(cli.check_nan PROPERTIES PASS_REGULAR_EXPRESSION "bad_coordinate: node 5 has a coordinate that is not a finite number" LABELS cli)
+add_test(NAME cli.check_nan_status COMMAND bash -c "$<TARGET_FILE:pillowref> check ${CMAKE_CURRENT_SOURCE_DIR}/data/nan_node.vtk > /dev/null; test $? -eq 3")
+set_tests_properties(cli.check_nan_status PROPERTIES LABELS cli)

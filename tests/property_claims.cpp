@@ -7,6 +7,7 @@
 #include <numeric>
 
 #include "common/check/claims.hpp"
+#include "common/memory_estimate.hpp"
 #include "support/rapidcheck_doctest.hpp"
 #include "support/region_generators.hpp"
 
@@ -52,6 +53,10 @@ void every_claim_holds(const RegionCase<D>& region, Alternative alt) {
   for (const PairRecord& p : checked.result.pairs) residual += p.residual_saddles;
   RC_CLASSIFY(residual > 0, "a saddle the repair could not remove");
   assert_claims(checked, true);
+  // The memory estimate (memory_estimate.hpp) rests on an upper estimate of the elements made.
+  const std::int64_t estimate = element_estimate(grid, region.zone());
+  if (estimate < checked.result.mesh.element_count())
+    RC_FAIL("element_estimate " + std::to_string(estimate) + " is below the " + std::to_string(checked.result.mesh.element_count()) + " elements made");
 }
 
 }  // namespace

@@ -62,7 +62,7 @@ void round_trip(const std::string& name, io::Encoding enc) {
   }
 }
 
-std::string slurp(const std::string& p) { return io::read_file(p); }
+std::string slurp(const std::string& p) { return io::read_whole_file(p, "a test file"); }
 void spit(const std::string& p, const std::string& s) {
   std::ofstream o(p, std::ios::binary);
   o << s;

@@ -8,13 +8,15 @@
 
 #include <algorithm>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "../check/external/mesh_check.hpp"
-#include "../io/atomic_file.hpp"
+#include "../io/output_file.hpp"
 #include "../io/mesh_reader.hpp"
+#include "input_mesh.hpp"
 #include "refine_command.hpp"
 
 namespace pillow::app {
@@ -27,6 +29,8 @@ struct CheckRequest {
   std::string json;
   check::MeshCheckOptions options;
   std::size_t listed = 20;
+  std::string max_memory;  ///< --max-memory; empty: the memory available
+  bool allow_special_files = false;
 };
 
 /// With --original, --select takes cells:LIST (file positions, 0-based,
@@ -42,34 +46,34 @@ std::vector<char> original_selection(const CheckRequest& q, const io::ReadMesh& 
     sel[static_cast<std::size_t>(k)] = on;
   };
   auto apply = [&](const std::string& spec, bool on) {
-    const std::string flag = on ? "--select " : "--unselect ";
+    const std::string where = (on ? "--select " : "--unselect ") + io::printable(spec, 80);  // for messages
     any = true;
     if (spec.rfind("cells:", 0) == 0) {
       for (const auto& part : split(spec.substr(6), ',')) {
         const auto r = split(part, '-');
-        if (r.size() == 1) set(parse_integer(r[0], flag + spec), on, flag + spec);
+        if (r.size() == 1) set(parse_integer(r[0], where), on, where);
         else if (r.size() == 2) {
-          const long a = parse_integer(r[0], flag + spec), e = parse_integer(r[1], flag + spec);
-          if (a > e) throw std::invalid_argument(flag + spec + ": range " + part + " runs backwards");
-          set(a, on, flag + spec);
-          set(e, on, flag + spec);
-          for (long k = a; k <= e; ++k) set(k, on, flag + spec);
+          const long a = parse_integer(r[0], where), e = parse_integer(r[1], where);
+          if (a > e) throw std::invalid_argument(where + ": range " + io::printable(part, 40) + " runs backwards");
+          set(a, on, where);
+          set(e, on, where);
+          for (long k = a; k <= e; ++k) set(k, on, where);
         }
-        else throw std::invalid_argument(flag + spec + ": '" + part + "' is not a cell or a range a-b");
+        else throw std::invalid_argument(where + ": " + io::excerpt(part) + " is not a cell or a range a-b");
       }
     } else if (spec.rfind("sphere:", 0) == 0) {
       const auto v = split(spec.substr(7), ',');
-      if (static_cast<int>(v.size()) != D + 1) throw std::invalid_argument(flag + spec + ": a " + std::to_string(D) + "D sphere needs " + std::to_string(D) + " centre coordinates and a radius");
+      if (static_cast<int>(v.size()) != D + 1) throw std::invalid_argument(where + ": a " + std::to_string(D) + "D sphere needs " + std::to_string(D) + " centre coordinates and a radius");
       Point<D> c;
-      for (int d = 0; d < D; ++d) c[d] = parse_real(v[d], flag + spec);
-      const double rad = parse_real(v[D], flag + spec);
+      for (int d = 0; d < D; ++d) c[d] = parse_real(v[d], where);
+      const double rad = parse_real(v[D], where);
       for (std::size_t k = 0; k < n; ++k) {
         Point<D> m = Point<D>::Zero();
         for (const auto& p : om.corners(k)) m += p / static_cast<double>(Cube<D>::corners);
         if ((m - c).norm() < rad) sel[k] = on;
       }
     } else {
-      throw std::invalid_argument(flag + spec + ": with --original, select cells:LIST or sphere:...");
+      throw std::invalid_argument(where + ": with --original, select cells:LIST or sphere:...");
     }
   };
   for (const auto& s : q.region.select) apply(s, true);
@@ -95,7 +99,7 @@ int run_check_d(const CheckRequest& q, const io::ReadMesh& m, std::ostream& out)
   std::optional<check::OriginalDomain<D>> domain;
   if (!q.original.empty()) {
     if (!q.region.grid.empty() || !q.region.shape.empty()) throw std::invalid_argument("check: give --original or --grid/--shape, not both");
-    const io::ReadMesh o = io::read_mesh(q.original);
+    const io::ReadMesh o = read_input_mesh(q.original, q.max_memory, q.allow_special_files);
     io::require_only_cubes(o, q.original);
     if (o.dimension != D) throw std::invalid_argument(q.original + ": the original is " + std::to_string(o.dimension) + "D, the mesh " + std::to_string(D) + "D");
     const auto om = check::cube_mesh<D>(o);
@@ -111,8 +115,12 @@ int run_check_d(const CheckRequest& q, const io::ReadMesh& m, std::ostream& out)
   }
   check::MeshCheckOptions opt = q.options;
   opt.expect = q.expect;
-  const check::MeshCheckReport r = check::check_mesh<D>(m, q.mesh, domain, opt);
-  if (!q.json.empty()) io::write_file_atomically(q.json, check::to_json(r).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+  std::unique_ptr<io::OutputFile> json_file = q.json.empty() ? nullptr : std::make_unique<io::OutputFile>(q.json);
+  const check::MeshCheckReport r = in_phase("checking " + q.mesh, [&] { return check::check_mesh<D>(m, q.mesh, domain, opt); });
+  if (json_file) {
+    json_file->stream() << check::to_json(r).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+    io::commit_together({json_file.get()});
+  }
   out << check::to_text(r, q.listed);
   return r.ok() ? 0 : 3;
 }
@@ -121,7 +129,7 @@ inline int run_check(const CheckRequest& q, std::ostream& out) {
   if (q.expect != 2 && q.expect != 3) throw std::invalid_argument("--expect " + std::to_string(q.expect) + ": expected 2 (two-refinement) or 3 (three-refinement)");
   if (!(q.options.tolerance > 0 && q.options.tolerance <= 0.1) || !(q.options.volume_tolerance > 0 && q.options.volume_tolerance <= 0.1))
     throw std::invalid_argument("--tolerance and --volume-tolerance must be positive and at most 0.1 (they are relative)");
-  const io::ReadMesh m = io::read_mesh(q.mesh);
+  const io::ReadMesh m = read_input_mesh(q.mesh, q.max_memory, q.allow_special_files);
   return m.dimension == 2 ? run_check_d<2>(q, m, out) : run_check_d<3>(q, m, out);
 }
 

@@ -15,6 +15,7 @@
 #include "../../src3d/table_3_1.hpp"
 #include "../../src3d/table_3_1_shapes.hpp"
 #include "../../src3d/render_command.hpp"
+#include "../io/printable.hpp"
 #include "check_command.hpp"
 #include "quality_command.hpp"
 #include "refine_command.hpp"
@@ -85,6 +86,7 @@ void add_region_options(CLI::App* cmd, RefineRequest& q, std::string& grid) {
 
 int main(int argc, char** argv) {
   CLI::App app{"pillowref: conformal two-refinement by pillowing of structured quad and hex grids (Malone, BYU)"};
+  app.set_version_flag("--version", std::string("pillowref ") + PILLOW_VERSION + " (" + PILLOW_BUILD + " build)");
   app.require_subcommand(1);
 
   RefineRequest q;
@@ -113,12 +115,15 @@ int main(int argc, char** argv) {
   refine_cmd->add_flag("--binary", q.binary, "binary VTK data (.vtk: big-endian blocks; .vtu: inline base64)");
   refine_cmd->add_option("--summary", q.summary, "write the summary as JSON");
   refine_cmd->add_flag("-q,--quiet", q.quiet, "do not print the summary table");
+  refine_cmd->add_option("--max-memory", q.max_memory, "refuse a run estimated to need more, e.g. 4G (default: the memory available; README \"Memory\")");
 
   pillow::app::QualityRequest qq;
   auto* quality_cmd = app.add_subcommand("quality", "every quality metric of a quad or hex mesh (.vtk, .vtu or .msh)");
   quality_cmd->add_option("MESH", qq.mesh, "the mesh to measure")->required();
   quality_cmd->add_option("-o,--output", qq.output, "write the mesh back with the metrics as cell data (.vtu, .vtk, .msh, .inp, .exo)");
   quality_cmd->add_option("--json", qq.json, "write the report as JSON");
+  quality_cmd->add_option("--max-memory", qq.max_memory, "refuse a file estimated to need more, e.g. 4G (default: the memory available)");
+  quality_cmd->add_flag("--allow-special-files", qq.allow_special_files, "also read a FIFO or device (normally refused: it may never end)");
 
   pillow::app::CheckRequest cq;
   std::string cgrid;
@@ -136,6 +141,8 @@ int main(int argc, char** argv) {
   check_cmd->add_option("--volume-tolerance", cq.options.volume_tolerance, "relative tolerance of the total volume")->capture_default_str();
   check_cmd->add_option("--list", cq.listed, "violations printed (the JSON report has all)")->capture_default_str();
   check_cmd->add_option("--json", cq.json, "write the report as JSON, one entry per violation");
+  check_cmd->add_option("--max-memory", cq.max_memory, "refuse a file estimated to need more, e.g. 4G (default: the memory available)");
+  check_cmd->add_flag("--allow-special-files", cq.allow_special_files, "also read a FIFO or device (normally refused: it may never end)");
 
   app.add_subcommand("table", "thesis Table 3-1 beside our counts and minimum scaled Jacobians before and after smoothing");
   RefineRequest dq;
@@ -153,6 +160,8 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"quality", "zone"}))
       ->capture_default_str();
   render_cmd->add_option("--png", rq.png, "also write a PNG through rsvg-convert, when it is installed");
+  render_cmd->add_option("--max-memory", rq.max_memory, "refuse a file estimated to need more, e.g. 4G (default: the memory available)");
+  render_cmd->add_flag("--allow-special-files", rq.allow_special_files, "also read a FIFO or device (normally refused: it may never end)");
 
   std::string demo_dir = "pillowref-demo";
   auto* demo_cmd = app.add_subcommand("demo", "refine the thesis's 2D figures and 3D shapes into a folder, printing the summaries");
@@ -191,8 +200,11 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (app.got_subcommand("demo")) return demo(demo_dir);
+  } catch (const std::bad_alloc&) {
+    std::cerr << "pillowref: error: out of memory (see --max-memory and README \"Memory\")\n";
+    return 1;
   } catch (const std::exception& e) {
-    std::cerr << "pillowref: error: " << e.what() << "\n";
+    std::cerr << "pillowref: error: " << pillow::io::printable(e.what()) << "\n";
     return 1;
   }
   return 0;

@@ -6,10 +6,13 @@
 /// the metrics as cell data.
 
 #include <iostream>
+#include <memory>
 #include <string>
 #include <vector>
 
-#include "../io/atomic_file.hpp"
+#include "../io/output_file.hpp"
+#include "input_mesh.hpp"
+#include "memory_budget.hpp"
 #include "../io/mesh_reader.hpp"
 #include "../io/mesh_writer.hpp"
 #include "../quality/quality_report.hpp"
@@ -20,6 +23,8 @@ struct QualityRequest {
   std::string mesh;
   std::string output;  ///< .vtu or .vtk with the metrics as cell data
   std::string json;
+  std::string max_memory;  ///< --max-memory; empty: the memory available
+  bool allow_special_files = false;
 };
 
 template <int D>
@@ -38,20 +43,29 @@ int run_quality_d(const QualityRequest& q, const io::ReadMesh& m, std::ostream& 
     cells.push_back(v);
     corners.push_back(x);
   }
-  const QualityReport r = quality_report<D>(corners);
-  out << q.mesh << ": " << cells.size() << (D == 2 ? " quads" : " hexes") << ", " << points.size() << " nodes\n" << to_table(r);
-  if (!q.output.empty()) {
+  std::unique_ptr<io::OutputFile> mesh_file = q.output.empty() ? nullptr : io::open_mesh_output(q.output);
+  std::unique_ptr<io::OutputFile> json_file = q.json.empty() ? nullptr : std::make_unique<io::OutputFile>(q.json);
+  const QualityReport r = in_phase("measuring quality", [&] { return quality_report<D>(corners); });
+  std::vector<io::OutputFile*> outputs;
+  if (mesh_file) {
     io::CellFields fields;
     for (std::size_t k = 0; k < all_metrics.size(); ++k) fields.push_back({std::string(metric_name(all_metrics[k])), false, r.values[k]});
-    io::write_mesh<D>(q.output, io::MeshArrays<D>{points, cells}, fields);
+    in_phase("writing " + q.output, [&] { io::write_mesh<D>(*mesh_file, io::MeshArrays<D>{points, cells}, fields); });
+    outputs.push_back(mesh_file.get());
   }
-  if (!q.json.empty()) io::write_file_atomically(q.json, to_json(r).dump(2) + "\n");
+  if (json_file) {
+    json_file->stream() << to_json(r).dump(2) << "\n";
+    outputs.push_back(json_file.get());
+  }
+  io::commit_together(outputs);
+  out << q.mesh << ": " << cells.size() << (D == 2 ? " quads" : " hexes") << ", " << points.size() << " nodes\n" << to_table(r);
   return 0;
 }
 
 inline int run_quality(const QualityRequest& q, std::ostream& out) {
-  const io::ReadMesh m = io::read_mesh(q.mesh);
+  const io::ReadMesh m = read_input_mesh(q.mesh, q.max_memory, q.allow_special_files);
   io::require_only_cubes(m, q.mesh);
+  io::require_finite_points(m, q.mesh);
   return m.dimension == 2 ? run_quality_d<2>(q, m, out) : run_quality_d<3>(q, m, out);
 }
 

@@ -5,6 +5,7 @@
 /// instantiate it.
 
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -13,7 +14,9 @@
 #include "../check/input_grid.hpp"
 #include "../check/jacobian.hpp"
 #include "../check/smoothing.hpp"
-#include "../io/atomic_file.hpp"
+#include "../io/output_file.hpp"
+#include "../memory_estimate.hpp"
+#include "memory_budget.hpp"
 #include "../io/mesh_writer.hpp"
 #include "../quality/quality_report.hpp"
 #include "../smooth/smooth.hpp"
@@ -45,6 +48,7 @@ struct RefineRequest {
   bool binary = false;  ///< binary VTK (.vtk big-endian blocks, .vtu base64)
   std::string summary;
   bool quiet = false;
+  std::string max_memory;  ///< --max-memory; empty: the memory available
 };
 
 /// Smoothing options of a request. The default scope is the one the issue
@@ -127,40 +131,60 @@ RefinementOptions refinement_options(const RefineRequest& q) {
   return o;
 }
 
-/// Run `refine` for dimension D. Writes nothing unless everything succeeded.
+/// Run `refine` for dimension D. Writes nothing unless everything succeeded:
+/// the mesh and the summary are committed together (output_file.hpp).
 /// @return process exit status: 0 when every claim of the register holds
 ///         (check/claims.hpp), 3 otherwise.
 template <int D>
 int run_refine(const RefineRequest& q, std::ostream& out) {
-  auto [grid, zone] = build_problem<D>(q);
+  const MemoryLimit limit = memory_limit(q.max_memory);
+  auto [grid, zone] = in_phase("reading the grid and the selection", [&] { return build_problem<D>(q); });
   const RefinementOptions opt = refinement_options<D>(q);
   const SmoothOptions sopt = smooth_options(q);
-  check::CheckedRefinement<D> checked = check::refine_and_check(grid, zone, opt);
+  require_memory("refine of " + std::to_string(grid.cell_count()) + " cells (" + std::to_string(zone.size()) + " selected)",
+                 refinement_memory_estimate(grid, zone, sopt.method != SmoothMethod::None), limit);
+  // Open the outputs first: a path that cannot be written fails before the work.
+  std::unique_ptr<io::OutputFile> mesh_file = q.output.empty() ? nullptr : io::open_mesh_output(q.output);
+  std::unique_ptr<io::OutputFile> summary_file = q.summary.empty() ? nullptr : std::make_unique<io::OutputFile>(q.summary);
+
+  check::CheckedRefinement<D> checked = in_phase("refining", [&] { return check::refine_and_check(grid, zone, opt); });
   Mesh<D>& mesh = checked.result.mesh;
-  Summary s = summarize(checked.result, zone, opt.alternative);
+  Summary s = in_phase("summarising", [&] { return summarize(checked.result, zone, opt.alternative); });
   s.claims = checked.reports;
   bool ok = checked.ok();
   if (sopt.method != SmoothMethod::None) {
-    const std::vector<Point<D>> before = mesh.points();
-    s.smoothing = smooth(mesh, sopt);
-    for (check::Report rep : {check::smoothing_preserved(before, mesh), check::positive_jacobians(mesh)}) {
-      if (rep.claim.rfind("C5", 0) == 0) rep.claim += "-after-smoothing";
-      ok = ok && rep.ok;
-      s.claims.push_back(rep);
-    }
+    in_phase("smoothing", [&] {
+      const std::vector<Point<D>> before = mesh.points();
+      s.smoothing = smooth(mesh, sopt);
+      for (check::Report rep : {check::smoothing_preserved(before, mesh), check::positive_jacobians(mesh)}) {
+        if (rep.claim.rfind("C5", 0) == 0) rep.claim += "-after-smoothing";
+        ok = ok && rep.ok;
+        s.claims.push_back(rep);
+      }
+    });
   }
-  io::CellFields fields = io::cell_fields(mesh, zone);
+  io::CellFields fields = in_phase("computing the cell data", [&] { return io::cell_fields(mesh, zone); });
   if (q.metrics) {
-    std::vector<CornerPoints<D>> corners;
-    for (ElementId e = 0; e < mesh.element_count(); ++e) corners.push_back(corner_points(mesh, e));
-    QualityReport qr = quality_report<D>(corners);
-    for (std::size_t k = 0; k < all_metrics.size(); ++k)
-      if (all_metrics[k] != Metric::ScaledJacobian) fields.push_back({std::string(metric_name(all_metrics[k])), false, qr.values[k]});
-    qr.values.clear();
-    s.quality = std::move(qr);
+    in_phase("measuring quality", [&] {
+      std::vector<CornerPoints<D>> corners;
+      for (ElementId e = 0; e < mesh.element_count(); ++e) corners.push_back(corner_points(mesh, e));
+      QualityReport qr = quality_report<D>(corners);
+      for (std::size_t k = 0; k < all_metrics.size(); ++k)
+        if (all_metrics[k] != Metric::ScaledJacobian) fields.push_back({std::string(metric_name(all_metrics[k])), false, qr.values[k]});
+      qr.values.clear();
+      s.quality = std::move(qr);
+    });
   }
-  if (!q.output.empty()) io::write_mesh(q.output, mesh, fields, q.binary ? io::Encoding::Binary : io::Encoding::Ascii);
-  if (!q.summary.empty()) io::write_file_atomically(q.summary, to_json(s).dump(2) + "\n");
+  std::vector<io::OutputFile*> outputs;
+  if (mesh_file) {
+    in_phase("writing " + q.output, [&] { io::write_mesh<D>(*mesh_file, io::MeshArrays<D>{mesh.points(), mesh.elements()}, fields, q.binary ? io::Encoding::Binary : io::Encoding::Ascii); });
+    outputs.push_back(mesh_file.get());
+  }
+  if (summary_file) {
+    in_phase("writing " + q.summary, [&] { summary_file->stream() << to_json(s).dump(2) << "\n"; });
+    outputs.push_back(summary_file.get());
+  }
+  io::commit_together(outputs);
   if (!q.quiet) out << to_table(s);
   return ok ? 0 : 3;
 }

@@ -7,6 +7,8 @@
 /// holds in_urz. Abaqus has no other cell data, so other fields are left out.
 
 #include <algorithm>
+#include <ostream>
+#include <sstream>
 #include <string>
 
 #include "mesh_arrays.hpp"
@@ -14,9 +16,10 @@
 
 namespace pillow::io {
 
+/// Write a D-cube mesh as an Abaqus input file to `o`.
 template <int D>
-std::string to_abaqus(const MeshArrays<D>& mesh, const CellFields& f) {
-  auto o = number_stream();
+void write_abaqus(std::ostream& o, const MeshArrays<D>& mesh, const CellFields& f) {
+  use_exact_numbers(o);
   const auto perm = corner_of_format_vertex<D>(VertexOrder::Abaqus);
   o << "*HEADING\npillowref two-refinement by pillowing\n*NODE\n";
   for (std::size_t k = 0; k < mesh.points.size(); ++k) {
@@ -43,6 +46,12 @@ std::string to_abaqus(const MeshArrays<D>& mesh, const CellFields& f) {
       }
     if (on_line) o << "\n";
   }
+}
+
+template <int D>
+std::string to_abaqus(const MeshArrays<D>& mesh, const CellFields& f) {
+  std::ostringstream o;
+  write_abaqus<D>(o, mesh, f);
   return o.str();
 }
 

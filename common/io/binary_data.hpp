@@ -10,6 +10,8 @@
 #include <bit>
 #include <cstdint>
 #include <cstring>
+#include <ostream>
+#include <utility>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -32,6 +34,52 @@ inline std::string base64_encode(const unsigned char* data, std::size_t n) {
   return out;
 }
 inline std::string base64_encode(const Bytes& b) { return base64_encode(b.data(), b.size()); }
+
+/// Base64 written to a stream as the bytes arrive (RFC 4648), so that a
+/// large array is never held twice in memory; finish() writes the padding.
+class Base64Writer {
+ public:
+  explicit Base64Writer(std::ostream& out) : out_(out) {}
+  void put(const unsigned char* p, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) {
+      pending_[have_++] = p[i];
+      if (have_ == 3) emit();
+    }
+  }
+  template <class T>
+  void put_little_endian(T value) {
+    unsigned char b[sizeof(T)];
+    std::memcpy(b, &value, sizeof(T));
+    if constexpr (std::endian::native != std::endian::little)
+      for (std::size_t i = 0; i < sizeof(T) / 2; ++i) std::swap(b[i], b[sizeof(T) - 1 - i]);
+    put(b, sizeof(T));
+  }
+  void finish() {
+    if (have_) emit();
+  }
+
+ private:
+  void emit() {
+    static constexpr char alphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    const std::uint32_t b = (std::uint32_t{pending_[0]} << 16) | (have_ > 1 ? std::uint32_t{pending_[1]} << 8 : 0) | (have_ > 2 ? pending_[2] : 0);
+    const char c[4] = {alphabet[(b >> 18) & 63], alphabet[(b >> 12) & 63], have_ > 1 ? alphabet[(b >> 6) & 63] : '=', have_ > 2 ? alphabet[b & 63] : '='};
+    out_.write(c, 4);
+    have_ = 0;
+  }
+  std::ostream& out_;
+  unsigned char pending_[3] = {0, 0, 0};
+  int have_ = 0;
+};
+
+/// Write the bytes of a value in big-endian order (VTK legacy binary).
+template <class T>
+void write_big_endian(std::ostream& out, T value) {
+  unsigned char b[sizeof(T)];
+  std::memcpy(b, &value, sizeof(T));
+  if constexpr (std::endian::native != std::endian::big)
+    for (std::size_t i = 0; i < sizeof(T) / 2; ++i) std::swap(b[i], b[sizeof(T) - 1 - i]);
+  out.write(reinterpret_cast<const char*>(b), sizeof(T));
+}
 
 /// Decode base64, skipping whitespace. Padding may occur inside the text
 /// (VTK encodes a header and its data as two streams one after the other).
@@ -130,6 +178,15 @@ inline double decode_number(const unsigned char* p, NumberType t, bool big_endia
       }
   }
   return 0;
+}
+
+/// An unsigned integer of `size` bytes (a size header), exactly: no detour
+/// through double, so a header of 2^64 - 1 is read as such, not by an
+/// undefined conversion.
+inline std::uint64_t decode_unsigned(const unsigned char* p, int size, bool big_endian) {
+  std::uint64_t v = 0;
+  for (int i = 0; i < size; ++i) v |= std::uint64_t{p[big_endian ? size - 1 - i : i]} << (8 * i);
+  return v;
 }
 
 /// Decode n values of type t from bytes; @throws when there are too few.

@@ -2,30 +2,28 @@
 /// The Exodus II writer of exodus_writer.hpp, on Debian's libexodusii
 /// (Exodus II API 6: ex_create, ex_put_init, ex_put_coord, ex_put_elem_block,
 /// ex_put_elem_conn, ex_put_variable_param/names, ex_put_time, ex_put_var).
-/// The file is written beside the target and renamed into place only when
-/// complete.
+/// The file is written to the temporary the caller names (OutputFile's named
+/// temporary beside the target), which the caller renames into place.
 
 #include "exodus_writer.hpp"
 
 #include <exodusII.h>
 
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
 
 namespace pillow::io {
 
 bool exodus_available() { return true; }
 
-void write_exodus_file(const std::string& path, int dimension, const std::vector<double>& xyz, const std::vector<int>& connectivity, const CellFields& fields) {
-  const std::string tmp = path + ".tmp-pillowref";
+void write_exodus_file(const std::string& path, const std::string& tmp, int dimension, const std::vector<double>& xyz, const std::vector<int>& connectivity,
+                       const CellFields& fields) {
   int cpu = sizeof(double), io = sizeof(double);
   const int id = ex_create(tmp.c_str(), EX_CLOBBER, &cpu, &io);
   if (id < 0) throw std::runtime_error(path + ": Exodus II cannot create the file");
   auto check = [&](int rc, const char* what) {
     if (rc < 0) {
       ex_close(id);
-      std::remove(tmp.c_str());
       throw std::runtime_error(path + ": Exodus II " + what + " failed");
     }
   };
@@ -58,14 +56,7 @@ void write_exodus_file(const std::string& path, int dimension, const std::vector
       check(ex_put_var(id, 1, EX_ELEM_BLOCK, static_cast<int>(k) + 1, 1, elements, v.data()), "ex_put_var");
     }
   }
-  if (ex_close(id) < 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error(path + ": Exodus II could not finish the file");
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error(path + ": cannot move the finished file into place");
-  }
+  if (ex_close(id) < 0) throw std::runtime_error(path + ": Exodus II could not finish the file");
 }
 
 }  // namespace pillow::io

@@ -17,14 +17,17 @@ namespace pillow::io {
 /// True when this build can write Exodus II.
 bool exodus_available();
 
+/// Write the Exodus II file `file` (the caller's temporary; it renames it).
+/// @param path        the output as the user named it, for messages
 /// @param dimension   2 or 3
 /// @param xyz         3 coordinates per node
 /// @param connectivity 2^dimension 1-based node numbers per element, Exodus order
 /// @throws std::runtime_error naming the path when the library fails or is absent.
-void write_exodus_file(const std::string& path, int dimension, const std::vector<double>& xyz, const std::vector<int>& connectivity, const CellFields& fields);
+void write_exodus_file(const std::string& path, const std::string& file, int dimension, const std::vector<double>& xyz, const std::vector<int>& connectivity,
+                       const CellFields& fields);
 
 template <int D>
-void write_exodus(const std::string& path, const MeshArrays<D>& mesh, const CellFields& f) {
+void write_exodus(const std::string& path, const std::string& file, const MeshArrays<D>& mesh, const CellFields& f) {
   const auto perm = corner_of_format_vertex<D>(VertexOrder::Exodus);
   std::vector<double> xyz;
   for (const auto& x : mesh.points)
@@ -32,7 +35,7 @@ void write_exodus(const std::string& path, const MeshArrays<D>& mesh, const Cell
   std::vector<int> con;
   for (const auto& c : mesh.cells)
     for (int v = 0; v < Cube<D>::corners; ++v) con.push_back(c[perm[v]] + 1);
-  write_exodus_file(path, D, xyz, con, f);
+  write_exodus_file(path, file, D, xyz, con, f);
 }
 
 }  // namespace pillow::io

@@ -6,6 +6,9 @@
 /// through vertex_order.hpp), node and element tags 1-based, and each cell
 /// field as an $ElementData view named by its string tag.
 
+#include <cmath>
+#include <ostream>
+#include <sstream>
 #include <string>
 
 #include "mesh_arrays.hpp"
@@ -13,9 +16,10 @@
 
 namespace pillow::io {
 
+/// Write a D-cube mesh as MSH 4.1 ASCII to `o`.
 template <int D>
-std::string to_gmsh(const MeshArrays<D>& mesh, const CellFields& f) {
-  auto o = number_stream();
+void write_gmsh(std::ostream& o, const MeshArrays<D>& mesh, const CellFields& f) {
+  use_exact_numbers(o);
   const auto perm = corner_of_format_vertex<D>(VertexOrder::Gmsh);
   const auto nn = static_cast<std::int64_t>(mesh.points.size()), ne = static_cast<std::int64_t>(mesh.cells.size());
   Eigen::Vector3d lo = Eigen::Vector3d::Zero(), hi = Eigen::Vector3d::Zero();
@@ -50,6 +54,12 @@ std::string to_gmsh(const MeshArrays<D>& mesh, const CellFields& f) {
     }
     o << "$EndElementData\n";
   }
+}
+
+template <int D>
+std::string to_gmsh(const MeshArrays<D>& mesh, const CellFields& f) {
+  std::ostringstream o;
+  write_gmsh<D>(o, mesh, f);
   return o.str();
 }
 

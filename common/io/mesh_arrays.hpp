@@ -6,7 +6,7 @@
 #include <array>
 #include <iomanip>
 #include <limits>
-#include <sstream>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -34,14 +34,10 @@ struct MeshArrays {
 /// ASCII or binary data, for the formats that have both.
 enum class Encoding { Ascii, Binary };
 
-/// A stream that prints doubles with enough digits to read back exactly.
-inline std::ostringstream number_stream() {
-  std::ostringstream o;
-  o << std::setprecision(std::numeric_limits<double>::max_digits10);
-  return o;
-}
+/// Make `o` print doubles with enough digits to read back exactly.
+inline void use_exact_numbers(std::ostream& o) { o << std::setprecision(std::numeric_limits<double>::max_digits10); }
 template <int D>
-void write_point(std::ostringstream& o, const Point<D>& x, const char* sep = " ") {
+void write_point(std::ostream& o, const Point<D>& x, const char* sep = " ") {
   for (int d = 0; d < 3; ++d) o << (d ? sep : "") << (d < D ? x[d] : 0.0);
   o << "\n";
 }

@@ -20,6 +20,8 @@
 #include <vector>
 
 #include "../cube.hpp"
+#include "../structured_grid.hpp"
+#include "printable.hpp"
 #include "vertex_order.hpp"
 
 namespace pillow::io {
@@ -42,13 +44,29 @@ struct ReadMesh {
   std::map<std::string, std::vector<double>> cell_data;  ///< one value per entry of cells, by name
 };
 
-[[noreturn]] inline void read_error(const std::string& file, const std::string& what) { throw std::runtime_error(file + ": " + what); }
+/// Every reader error: one printable line naming the file (printable.hpp).
+[[noreturn]] inline void read_error(const std::string& file, const std::string& what) { throw std::runtime_error(printable(file + ": " + what)); }
 
 /// A node id, offset or cell type read as a number: an integer in
 /// [-2^53, 2^53], else an error naming the file and `what`.
 inline std::int64_t integer_value(double v, const std::string& file, const std::string& what) {
   if (!(std::abs(v) <= 9007199254740992.0) || v != std::floor(v)) read_error(file, what + ": " + std::to_string(v) + " is not an integer in range");
   return static_cast<std::int64_t>(v);
+}
+
+/// @throws naming the first node whose coordinates are not finite numbers
+///         within +-kMaxCoordinate (structured_grid.hpp): the commands that
+///         measure elements refuse such a mesh; `pillowref check` reports
+///         every such node as bad_coordinate instead.
+inline void require_finite_points(const ReadMesh& m, const std::string& file) {
+  for (std::size_t n = 0; n < m.points.size(); ++n)
+    for (int d = 0; d < 3; ++d)
+      if (!(std::abs(m.points[n][d]) <= kMaxCoordinate)) {
+        char v[32];
+        std::snprintf(v, sizeof v, "%.6g", m.points[n][d]);
+        read_error(file, "node " + std::to_string(m.node_ids[n]) + " has coordinate " + v + (std::isfinite(m.points[n][d]) ? ", beyond +-1e100" : ", not a finite number") +
+                             " (bad_coordinate; pillowref check lists every such node)");
+      }
 }
 
 /// @throws naming the file when the mesh holds anything but quads or hexes.

@@ -32,13 +32,13 @@ struct Tokens {
   void expect(const std::string& word) {
     const int l = line();
     const std::string s = next(word);
-    if (s != word) read_error(file, "line " + std::to_string(l) + ": expected " + word + ", found '" + s + "'");
+    if (s != word) read_error(file, "line " + std::to_string(l) + ": expected " + word + ", found " + excerpt(s));
   }
   template <class T>
   T number(const std::string& what) {
     const int l = line();
     const std::string s = next(what);
-    auto bad = [&] { read_error(file, "line " + std::to_string(l) + ": expected " + what + ", found '" + s + "'"); };
+    auto bad = [&] { read_error(file, "line " + std::to_string(l) + ": expected " + what + ", found " + excerpt(s)); };
     if constexpr (std::is_floating_point_v<T>) {
       char* end = nullptr;
       const double v = std::strtod(s.c_str(), &end);  // also reads inf and nan

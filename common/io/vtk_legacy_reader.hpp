@@ -62,7 +62,7 @@ class LegacyCursor {
     } catch (const std::exception&) {
       used = 0;
     }
-    if (used == 0 || used != s.size()) fail("expected " + what + ", found '" + s + "'");
+    if (used == 0 || used != s.size()) fail("expected " + what + ", found " + excerpt(s));
     return v;
   }
   /// True when the next word starts with a digit (an optional count).
@@ -89,7 +89,7 @@ class LegacyCursor {
         const std::string s = word("the values of " + what);
         char* end = nullptr;
         v[k] = std::strtod(s.c_str(), &end);
-        if (end != s.c_str() + s.size()) fail("expected a value of " + what + ", found '" + s + "'");
+        if (end != s.c_str() + s.size()) fail("expected a value of " + what + ", found " + excerpt(s));
       }
       return v;
     }
@@ -195,7 +195,7 @@ inline ReadMesh read_legacy_vtk(const std::string& file, const std::string& text
   if (c.at_end()) read_error(file, "ends after its title");
   const std::string format = c.word("ASCII or BINARY");
   if (format == "BINARY") c.binary = true;
-  else if (format != "ASCII") c.fail("expected ASCII or BINARY, found '" + format + "'");
+  else if (format != "ASCII") c.fail("expected ASCII or BINARY, found " + excerpt(format));
   std::vector<Eigen::Vector3d> points;
   std::vector<FileCell> cells;
   std::vector<std::vector<std::int64_t>> connectivity;

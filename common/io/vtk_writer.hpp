@@ -41,134 +41,149 @@ namespace detail {
 /// parses them.
 inline double finite_value(double v) { return std::isinf(v) ? (v > 0 ? 1e30 : -1e30) : v; }
 
-inline void write_value(std::ostringstream& o, const CellField& f, double v) {
+inline void write_value(std::ostream& o, const CellField& f, double v) {
   if (f.integer) o << static_cast<std::int64_t>(v);
   else o << finite_value(v);
   o << "\n";
 }
 
-/// Base64 of a UInt64 byte count and then of the data (two streams, as VTK writes them).
-inline std::string vtu_binary(const Bytes& data) {
-  Bytes header;
-  append_little_endian<std::uint64_t>(header, data.size());
-  return base64_encode(header) + base64_encode(data);
+/// One inline-binary VTU array: base64 of its UInt64 byte count, then base64
+/// of the data as `fill` puts it (two streams, as VTK writes them).
+template <class Fill>
+void vtu_binary(std::ostream& o, std::uint64_t bytes, Fill&& fill) {
+  Base64Writer header(o);
+  header.put_little_endian<std::uint64_t>(bytes);
+  header.finish();
+  Base64Writer data(o);
+  fill(data);
+  data.finish();
+  o << "\n";
 }
 }  // namespace detail
 
-/// A D-cube mesh as a VTK XML UnstructuredGrid document.
+/// Write a D-cube mesh as a VTK XML UnstructuredGrid document to `o`.
 template <int D>
-std::string to_vtu(const MeshArrays<D>& mesh, const CellFields& f, Encoding enc = Encoding::Ascii) {
-  auto o = number_stream();
+void write_vtu(std::ostream& o, const MeshArrays<D>& mesh, const CellFields& f, Encoding enc = Encoding::Ascii) {
+  use_exact_numbers(o);
   const auto perm = corner_of_format_vertex<D>(VertexOrder::Vtk);
   const bool bin = enc == Encoding::Binary;
   const char* format = bin ? "binary" : "ascii";
+  const auto np = static_cast<std::uint64_t>(mesh.points.size()), ne = static_cast<std::uint64_t>(mesh.cells.size());
   o << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
-    << "<UnstructuredGrid>\n<Piece NumberOfPoints=\"" << static_cast<std::int64_t>(mesh.points.size()) << "\" NumberOfCells=\"" << static_cast<std::int64_t>(mesh.cells.size()) << "\">\n";
+    << "<UnstructuredGrid>\n<Piece NumberOfPoints=\"" << np << "\" NumberOfCells=\"" << ne << "\">\n";
   o << "<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"" << format << "\">\n";
   if (bin) {
-    Bytes b;
-    for (const Point<D>& x : mesh.points)
-      for (int d = 0; d < 3; ++d) append_little_endian<double>(b, d < D ? x[d] : 0.0);
-    o << detail::vtu_binary(b) << "\n";
+    detail::vtu_binary(o, np * 3 * 8, [&](Base64Writer& b) {
+      for (const Point<D>& x : mesh.points)
+        for (int d = 0; d < 3; ++d) b.put_little_endian<double>(d < D ? x[d] : 0.0);
+    });
   } else {
     for (const Point<D>& x : mesh.points) write_point<D>(o, x);
   }
   o << "</DataArray>\n</Points>\n<Cells>\n<DataArray type=\"Int64\" Name=\"connectivity\" format=\"" << format << "\">\n";
   if (bin) {
-    Bytes con, off, types;
-    for (std::size_t e = 0; e < mesh.cells.size(); ++e) {
-      for (int v = 0; v < Cube<D>::corners; ++v) append_little_endian<std::int64_t>(con, mesh.cells[e][perm[v]]);
-      append_little_endian<std::int64_t>(off, static_cast<std::int64_t>(e + 1) * Cube<D>::corners);
-      types.push_back(static_cast<unsigned char>(vtk_cell_type<D>()));
-    }
-    o << detail::vtu_binary(con) << "\n</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"binary\">\n" << detail::vtu_binary(off)
-      << "\n</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"binary\">\n" << detail::vtu_binary(types) << "\n";
+    detail::vtu_binary(o, ne * Cube<D>::corners * 8, [&](Base64Writer& b) {
+      for (const auto& cell : mesh.cells)
+        for (int v = 0; v < Cube<D>::corners; ++v) b.put_little_endian<std::int64_t>(cell[perm[v]]);
+    });
+    o << "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"binary\">\n";
+    detail::vtu_binary(o, ne * 8, [&](Base64Writer& b) {
+      for (std::uint64_t e = 0; e < ne; ++e) b.put_little_endian<std::int64_t>(static_cast<std::int64_t>(e + 1) * Cube<D>::corners);
+    });
+    o << "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"binary\">\n";
+    detail::vtu_binary(o, ne, [&](Base64Writer& b) {
+      for (std::uint64_t e = 0; e < ne; ++e) b.put_little_endian<std::uint8_t>(static_cast<std::uint8_t>(vtk_cell_type<D>()));
+    });
   } else {
     for (const auto& cell : mesh.cells) {
       for (int v = 0; v < Cube<D>::corners; ++v) o << (v ? " " : "") << cell[perm[v]];
       o << "\n";
     }
     o << "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
-    for (std::size_t e = 0; e < mesh.cells.size(); ++e) o << (static_cast<std::int64_t>(e) + 1) * Cube<D>::corners << "\n";
+    for (std::uint64_t e = 0; e < ne; ++e) o << (e + 1) * Cube<D>::corners << "\n";
     o << "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
-    for (std::size_t e = 0; e < mesh.cells.size(); ++e) o << vtk_cell_type<D>() << "\n";
+    for (std::uint64_t e = 0; e < ne; ++e) o << vtk_cell_type<D>() << "\n";
   }
   o << "</DataArray>\n</Cells>\n<CellData" << (f.empty() ? "" : " Scalars=\"" + f.back().name + "\"") << ">\n";
   for (const CellField& a : f) {
     o << "<DataArray type=\"" << (a.integer ? "Int64" : "Float64") << "\" Name=\"" << a.name << "\" format=\"" << format << "\">\n";
     if (bin) {
-      Bytes b;
-      for (double v : a.values) {
-        if (a.integer) append_little_endian<std::int64_t>(b, static_cast<std::int64_t>(v));
-        else append_little_endian<double>(b, detail::finite_value(v));
-      }
-      o << detail::vtu_binary(b) << "\n";
+      detail::vtu_binary(o, static_cast<std::uint64_t>(a.values.size()) * 8, [&](Base64Writer& b) {
+        for (double v : a.values) {
+          if (a.integer) b.put_little_endian<std::int64_t>(static_cast<std::int64_t>(v));
+          else b.put_little_endian<double>(detail::finite_value(v));
+        }
+      });
     } else {
       for (double v : a.values) detail::write_value(o, a, v);
     }
     o << "</DataArray>\n";
   }
   o << "</CellData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
-  return o.str();
 }
 
-/// A D-cube mesh as a legacy VTK file (version 4.2, DATASET UNSTRUCTURED_GRID).
+/// Write a D-cube mesh as a legacy VTK file (version 4.2, DATASET UNSTRUCTURED_GRID) to `o`.
 template <int D>
-std::string to_legacy_vtk(const MeshArrays<D>& mesh, const CellFields& f, Encoding enc = Encoding::Ascii) {
-  auto o = number_stream();
+void write_legacy_vtk(std::ostream& o, const MeshArrays<D>& mesh, const CellFields& f, Encoding enc = Encoding::Ascii) {
+  use_exact_numbers(o);
   const auto perm = corner_of_format_vertex<D>(VertexOrder::Vtk);
   const bool bin = enc == Encoding::Binary;
-  auto block = [&](const Bytes& b) {  // a binary block and the newline after it
-    o.write(reinterpret_cast<const char*>(b.data()), static_cast<std::streamsize>(b.size()));
-    o << "\n";
-  };
+  const auto np = static_cast<std::int64_t>(mesh.points.size()), ne = static_cast<std::int64_t>(mesh.cells.size());
   o << "# vtk DataFile Version 4.2\npillowref two-refinement by pillowing\n" << (bin ? "BINARY" : "ASCII") << "\nDATASET UNSTRUCTURED_GRID\n";
-  o << "POINTS " << static_cast<std::int64_t>(mesh.points.size()) << " double\n";
+  o << "POINTS " << np << " double\n";
   if (bin) {
-    Bytes b;
     for (const Point<D>& x : mesh.points)
-      for (int d = 0; d < 3; ++d) append_big_endian<double>(b, d < D ? x[d] : 0.0);
-    block(b);
+      for (int d = 0; d < 3; ++d) write_big_endian<double>(o, d < D ? x[d] : 0.0);
+    o << "\n";
   } else {
     for (const Point<D>& x : mesh.points) write_point<D>(o, x);
   }
-  o << "CELLS " << static_cast<std::int64_t>(mesh.cells.size()) << " " << static_cast<std::int64_t>(mesh.cells.size()) * (Cube<D>::corners + 1) << "\n";
+  o << "CELLS " << ne << " " << ne * (Cube<D>::corners + 1) << "\n";
   if (bin) {
-    Bytes b, t;
     for (const auto& cell : mesh.cells) {
-      append_big_endian<std::int32_t>(b, Cube<D>::corners);
-      for (int v = 0; v < Cube<D>::corners; ++v) append_big_endian<std::int32_t>(b, cell[perm[v]]);
-      append_big_endian<std::int32_t>(t, vtk_cell_type<D>());
+      write_big_endian<std::int32_t>(o, Cube<D>::corners);
+      for (int v = 0; v < Cube<D>::corners; ++v) write_big_endian<std::int32_t>(o, cell[perm[v]]);
     }
-    block(b);
-    o << "CELL_TYPES " << static_cast<std::int64_t>(mesh.cells.size()) << "\n";
-    block(t);
+    o << "\nCELL_TYPES " << ne << "\n";
+    for (std::int64_t e = 0; e < ne; ++e) write_big_endian<std::int32_t>(o, vtk_cell_type<D>());
+    o << "\n";
   } else {
     for (const auto& cell : mesh.cells) {
       o << Cube<D>::corners;
       for (int v = 0; v < Cube<D>::corners; ++v) o << " " << cell[perm[v]];
       o << "\n";
     }
-    o << "CELL_TYPES " << static_cast<std::int64_t>(mesh.cells.size()) << "\n";
-    for (std::size_t e = 0; e < mesh.cells.size(); ++e) o << vtk_cell_type<D>() << "\n";
+    o << "CELL_TYPES " << ne << "\n";
+    for (std::int64_t e = 0; e < ne; ++e) o << vtk_cell_type<D>() << "\n";
   }
-  if (!f.empty()) o << "CELL_DATA " << static_cast<std::int64_t>(mesh.cells.size()) << "\n";
+  if (!f.empty()) o << "CELL_DATA " << ne << "\n";
   for (const CellField& a : f) {
     o << "SCALARS " << a.name << " " << (a.integer ? (bin ? "int" : "long") : "double") << " 1\nLOOKUP_TABLE default\n";
     if (bin) {
-      Bytes b;
       for (double v : a.values) {
-        if (a.integer) append_big_endian<std::int32_t>(b, static_cast<std::int32_t>(v));
-        else append_big_endian<double>(b, detail::finite_value(v));
+        if (a.integer) write_big_endian<std::int32_t>(o, static_cast<std::int32_t>(v));
+        else write_big_endian<double>(o, detail::finite_value(v));
       }
-      block(b);
+      o << "\n";
     } else {
       for (double v : a.values) detail::write_value(o, a, v);
     }
   }
-  return o.str();
 }
 
+/// The same documents as strings (tests, small outputs).
+template <int D>
+std::string to_vtu(const MeshArrays<D>& mesh, const CellFields& f, Encoding enc = Encoding::Ascii) {
+  std::ostringstream o;
+  write_vtu<D>(o, mesh, f, enc);
+  return o.str();
+}
+template <int D>
+std::string to_legacy_vtk(const MeshArrays<D>& mesh, const CellFields& f, Encoding enc = Encoding::Ascii) {
+  std::ostringstream o;
+  write_legacy_vtk<D>(o, mesh, f, enc);
+  return o.str();
+}
 template <int D>
 std::string to_vtu(const Mesh<D>& mesh, const CellFields& f, Encoding enc = Encoding::Ascii) {
   return to_vtu<D>(MeshArrays<D>{mesh.points(), mesh.elements()}, f, enc);

@@ -8,6 +8,8 @@
 /// UInt64, either byte order. Errors name the file and the array.
 
 #include <algorithm>
+#include <cstdint>
+#include <limits>
 #include <map>
 #include <optional>
 #include <string>
@@ -74,6 +76,7 @@ struct VtuContext {
   std::size_t appended = std::string::npos;  ///< first byte after '_'
   bool appended_base64 = false;
   std::vector<std::size_t> offsets;          ///< every appended array's offset, sorted (base64 block ends)
+  std::uint64_t inflate_budget = std::numeric_limits<std::uint64_t>::max();  ///< bytes zlib blocks may still inflate to
 };
 
 /// A non-negative decimal offset, or nullopt.
@@ -88,11 +91,11 @@ inline std::optional<std::size_t> parse_offset(const std::string& s) {
 }
 
 /// Size header then data, as the binary encodings lay them out; returns the (inflated) data bytes.
-inline Bytes unpack_binary(const VtuContext& c, const unsigned char* p, std::size_t n, const std::string& what) {
+inline Bytes unpack_binary(VtuContext& c, const unsigned char* p, std::size_t n, const std::string& what) {
   const auto h = static_cast<std::size_t>(c.header.size);
   auto header_value = [&](std::size_t k) -> std::size_t {
     if ((k + 1) * h > n) read_error(c.file, what + ": the binary block is shorter than its header");
-    return static_cast<std::size_t>(decode_number(p + k * h, c.header, c.big_endian));
+    return static_cast<std::size_t>(decode_unsigned(p + k * h, c.header.size, c.big_endian));
   };
   if (!c.zlib) {
     const std::size_t bytes = header_value(0);
@@ -110,6 +113,8 @@ inline Bytes unpack_binary(const VtuContext& c, const unsigned char* p, std::siz
     if (size > n - at) read_error(c.file, what + ": compressed block " + std::to_string(b) + " runs past the data");
     if (full > 1032 * size + 64)  // zlib's deflate expands at most 1032:1
       read_error(c.file, what + ": compressed block " + std::to_string(b) + " announces " + std::to_string(full) + " bytes from " + std::to_string(size) + ", more than zlib can");
+    if (full > c.inflate_budget) read_error(c.file, what + ": the compressed data inflate to more than --max-memory allows to read");
+    c.inflate_budget -= full;
     try {
       const Bytes part = zlib_uncompress(p + at, size, full);
       out.insert(out.end(), part.begin(), part.end());
@@ -122,7 +127,7 @@ inline Bytes unpack_binary(const VtuContext& c, const unsigned char* p, std::siz
 }
 
 /// The values of one DataArray, whatever its format.
-inline std::vector<double> read_data_array(const VtuContext& c, const XmlTag& tag, const std::string& what) {
+inline std::vector<double> read_data_array(VtuContext& c, const XmlTag& tag, const std::string& what) {
   const std::string& text = *c.text;
   const auto type = vtk_xml_type(tag.attribute("type"));
   if (!type) read_error(c.file, what + ": DataArray type '" + tag.attribute("type") + "' is not read");
@@ -161,7 +166,7 @@ inline std::vector<double> read_data_array(const VtuContext& c, const XmlTag& ta
   } else if (format == "appended") {
     if (c.appended == std::string::npos) read_error(c.file, what + ": format=\"appended\" but no <AppendedData>");
     const auto parsed = parse_offset(tag.attribute("offset"));
-    if (!parsed) read_error(c.file, what + ": appended DataArray without a valid offset (found '" + tag.attribute("offset") + "')");
+    if (!parsed) read_error(c.file, what + ": appended DataArray without a valid offset (found " + excerpt(tag.attribute("offset")) + ")");
     const std::size_t off = *parsed;
     if (off > text.size() - c.appended) read_error(c.file, what + ": offset " + std::to_string(off) + " is past the appended data");
     const std::size_t start = c.appended + off;
@@ -188,13 +193,15 @@ inline std::vector<double> read_data_array(const VtuContext& c, const XmlTag& ta
 }  // namespace detail
 
 /// Read a VTK XML unstructured grid of quads or hexes (first Piece).
+/// @param max_inflated  bytes that compressed arrays may inflate to, in all
 /// @throws std::runtime_error with a one-line message naming the file.
-inline ReadMesh read_vtu(const std::string& file, const std::string& text) {
+inline ReadMesh read_vtu(const std::string& file, const std::string& text, std::uint64_t max_inflated = std::numeric_limits<std::uint64_t>::max()) {
   using detail::find_tag;
   const auto root = find_tag(text, "VTKFile", 0, text.size());
   if (!root || root->attribute("type") != "UnstructuredGrid") read_error(file, "not a VTK XML UnstructuredGrid file");
   detail::VtuContext c;
   c.file = file;
+  c.inflate_budget = max_inflated;
   c.text = &text;
   c.big_endian = root->attribute("byte_order", "LittleEndian") == "BigEndian";
   const std::string ht = root->attribute("header_type", "UInt32");
@@ -213,7 +220,7 @@ inline ReadMesh read_vtu(const std::string& file, const std::string& text) {
     for (auto t = find_tag(text, "DataArray", 0, xml_end); t; t = find_tag(text, "DataArray", t->end, xml_end))
       if (t->attribute("format") == "appended") {
         const auto off = detail::parse_offset(t->attribute("offset"));
-        if (!off) read_error(file, "DataArray " + t->attribute("Name") + ": appended without a valid offset (found '" + t->attribute("offset") + "')");
+        if (!off) read_error(file, "DataArray " + t->attribute("Name") + ": appended without a valid offset (found " + excerpt(t->attribute("offset")) + ")");
         c.offsets.push_back(*off);
       }
     std::sort(c.offsets.begin(), c.offsets.end());
