@@ -57,8 +57,8 @@ else()
 endif()
 
 # The command line's own code.
-add_library(pillow_app STATIC common/app/memory_budget.cpp)
-target_link_libraries(pillow_app PUBLIC pillow_kernel)
+add_library(pillow_app STATIC common/app/memory_budget.cpp common/app/demo_command.cpp)
+target_link_libraries(pillow_app PUBLIC pillow_kernel pillow_io)
 
 if(PILLOW_FUZZ)
   add_subdirectory(tests/fuzz)
@@ -70,7 +70,8 @@ add_library(pillow_front_ends STATIC
   src2d/front_end_2d.cpp
   src2d/demo2d.cpp
   src3d/front_end_3d.cpp
-  src3d/table_3_1.cpp)
+  src3d/table_3_1.cpp
+  src3d/render_command.cpp)
 target_link_libraries(pillow_front_ends PUBLIC pillow_kernel pillow_io pillow_app)
 
 add_executable(pillowref common/app/main.cpp)

@@ -8,7 +8,7 @@
 
 #include "common/check/external/mesh_check.hpp"
 #include "common/io/mesh_writer.hpp"
-#include "common/two_refinement.hpp"
+#include "common/kernel/two_refinement.hpp"
 
 using namespace pillow;
 

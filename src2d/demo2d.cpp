@@ -1,7 +1,7 @@
 /// @file demo2d.cpp
 /// `pillowref demo2d` (see demo2d.hpp).
 
-#include "demo2d.hpp"
+#include "../common/app/front_ends.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "../common/io/svg.hpp"
-#include "../common/mesh.hpp"
-#include "../common/uniform_refinement_zone.hpp"
+#include "../common/kernel/mesh.hpp"
+#include "../common/kernel/uniform_refinement_zone.hpp"
 
 namespace pillow {
 

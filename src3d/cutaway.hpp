@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "../common/cube.hpp"
+#include "../common/numerics/cube.hpp"
 #include "../common/io/svg.hpp"
 #include "../common/io/mesh_reader.hpp"
 #include "../common/quality/metrics.hpp"

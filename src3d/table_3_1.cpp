@@ -3,14 +3,16 @@
 
 #include "table_3_1.hpp"
 
+#include "../common/app/front_ends.hpp"
+
 #include <iomanip>
 #include <sstream>
 
 #include "../common/check/jacobian.hpp"
 #include "../common/check/smoothing.hpp"
 #include "../common/smooth/smooth.hpp"
-#include "../common/summary.hpp"
-#include "../common/two_refinement.hpp"
+#include "../common/app/summary.hpp"
+#include "../common/kernel/two_refinement.hpp"
 #include "table_3_1_shapes.hpp"
 
 namespace pillow {
@@ -127,3 +129,15 @@ std::string table_3_1_target(const Table31Row& r) {
 }
 
 }  // namespace pillow
+
+namespace pillow::app {
+
+int run_table(std::ostream& out) {
+  const auto rows = compute_table_3_1();
+  out << format_table_3_1(rows);
+  for (const auto& r : rows)
+    if (!r.conformal) return 3;
+  return 0;
+}
+
+}  // namespace pillow::app

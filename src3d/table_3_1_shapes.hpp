@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "../common/shape.hpp"
+#include "../common/kernel/shape.hpp"
 
 namespace pillow {
 

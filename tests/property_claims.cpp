@@ -7,7 +7,7 @@
 #include <numeric>
 
 #include "common/check/claims.hpp"
-#include "common/memory_estimate.hpp"
+#include "common/kernel/memory_estimate.hpp"
 #include "support/rapidcheck_doctest.hpp"
 #include "support/region_generators.hpp"
 

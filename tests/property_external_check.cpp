@@ -7,7 +7,7 @@
 
 #include "common/check/external/mesh_check.hpp"
 #include "common/smooth/smooth.hpp"
-#include "common/two_refinement.hpp"
+#include "common/kernel/two_refinement.hpp"
 #include "support/rapidcheck_doctest.hpp"
 #include "support/region_generators.hpp"
 

@@ -3,7 +3,7 @@
 #include <doctest/doctest.h>
 
 #include "common/check/conformity.hpp"
-#include "common/two_refinement.hpp"
+#include "common/kernel/two_refinement.hpp"
 
 using namespace pillow;
 

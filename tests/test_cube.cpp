@@ -7,9 +7,9 @@
 #include <array>
 #include <vector>
 
-#include "common/cube.hpp"
+#include "common/numerics/cube.hpp"
 #include "common/io/vertex_order.hpp"
-#include "common/quality/corner_jacobian.hpp"
+#include "common/numerics/corner_jacobian.hpp"
 
 using namespace pillow;
 

@@ -6,8 +6,8 @@
 
 #include <random>
 
-#include "common/quality/measure.hpp"
-#include "common/summary.hpp"
+#include "common/numerics/measure.hpp"
+#include "common/app/summary.hpp"
 
 using namespace pillow;
 

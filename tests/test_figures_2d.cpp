@@ -4,7 +4,7 @@
 // examples"; they are not outputs of this program.
 #include <doctest/doctest.h>
 
-#include "common/summary.hpp"
+#include "common/app/summary.hpp"
 #include "src2d/thesis_figures.hpp"
 
 using namespace pillow;

@@ -9,7 +9,7 @@
 #include <fstream>
 
 #include "common/io/mesh_writer.hpp"
-#include "common/two_refinement.hpp"
+#include "common/kernel/two_refinement.hpp"
 
 using namespace pillow;
 

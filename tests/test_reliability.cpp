@@ -19,8 +19,8 @@
 #include "common/io/mesh_writer.hpp"
 #include "common/io/output_file.hpp"
 #include "common/io/printable.hpp"
-#include "common/memory_estimate.hpp"
-#include "common/two_refinement.hpp"
+#include "common/kernel/memory_estimate.hpp"
+#include "common/kernel/two_refinement.hpp"
 
 using namespace pillow;
 namespace fs = std::filesystem;

@@ -1,6 +1,6 @@
 #include <doctest/doctest.h>
 
-#include "common/slice_pair.hpp"
+#include "common/kernel/slice_pair.hpp"
 
 using namespace pillow;
 

@@ -9,7 +9,7 @@
 #include "common/check/jacobian.hpp"
 #include "common/check/smoothing.hpp"
 #include "common/smooth/smooth.hpp"
-#include "common/two_refinement.hpp"
+#include "common/kernel/two_refinement.hpp"
 #include "src2d/thesis_figures.hpp"
 #include "src3d/table_3_1.hpp"
 #include "src3d/table_3_1_shapes.hpp"

@@ -4,7 +4,7 @@
 // src3d/table_3_1.cpp's reference table.
 #include <doctest/doctest.h>
 
-#include "common/summary.hpp"
+#include "common/app/summary.hpp"
 #include "src3d/table_3_1.hpp"
 #include "src3d/table_3_1_shapes.hpp"
 

@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "common/io/mesh_writer.hpp"
-#include "common/two_refinement.hpp"
+#include "common/kernel/two_refinement.hpp"
 
 using namespace pillow;
 

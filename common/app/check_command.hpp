@@ -95,7 +95,7 @@ std::vector<char> original_selection(const CheckRequest& q, const io::ReadMesh& 
 }
 
 template <int D>
-int run_check_d(const CheckRequest& q, const io::ReadMesh& m, std::ostream& out) {
+check::MeshCheckReport check_report_d(const CheckRequest& q, const io::ReadMesh& m) {
   std::optional<check::OriginalDomain<D>> domain;
   if (!q.original.empty()) {
     if (!q.region.grid.empty() || !q.region.shape.empty()) throw std::invalid_argument("check: give --original or --grid/--shape, not both");
@@ -121,16 +121,24 @@ int run_check_d(const CheckRequest& q, const io::ReadMesh& m, std::ostream& out)
     json_file->stream() << check::to_json(r).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     io::commit_together({json_file.get()});
   }
-  out << check::to_text(r, q.listed);
-  return r.ok() ? 0 : 3;
+  return r;
 }
 
-inline int run_check(const CheckRequest& q, std::ostream& out) {
+/// `pillowref check` without printing: the report (and the --json file, written).
+/// @throws std::runtime_error or std::invalid_argument with one line on bad input.
+inline check::MeshCheckReport check_report(const CheckRequest& q) {
   if (q.expect != 2 && q.expect != 3) throw std::invalid_argument("--expect " + std::to_string(q.expect) + ": expected 2 (two-refinement) or 3 (three-refinement)");
   if (!(q.options.tolerance > 0 && q.options.tolerance <= 0.1) || !(q.options.volume_tolerance > 0 && q.options.volume_tolerance <= 0.1))
     throw std::invalid_argument("--tolerance and --volume-tolerance must be positive and at most 0.1 (they are relative)");
   const io::ReadMesh m = read_input_mesh(q.mesh, q.max_memory, q.allow_special_files);
-  return m.dimension == 2 ? run_check_d<2>(q, m, out) : run_check_d<3>(q, m, out);
+  return m.dimension == 2 ? check_report_d<2>(q, m) : check_report_d<3>(q, m);
+}
+
+/// `pillowref check`: the report printed. @return 0 when every check passes, 3 otherwise.
+inline int run_check(const CheckRequest& q, std::ostream& out) {
+  const check::MeshCheckReport r = check_report(q);
+  out << check::to_text(r, q.listed);
+  return r.ok() ? 0 : 3;
 }
 
 }  // namespace pillow::app

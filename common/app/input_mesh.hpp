@@ -12,7 +12,7 @@
 #include <string>
 
 #include "../io/mesh_reader.hpp"
-#include "../structured_grid.hpp"
+#include "../kernel/structured_grid.hpp"
 #include "memory_budget.hpp"
 
 namespace pillow::app {

@@ -10,13 +10,10 @@
 #include <sstream>
 #include <string>
 
-#include "../../src2d/demo2d.hpp"
-#include "../../src2d/thesis_figures.hpp"
-#include "../../src3d/table_3_1.hpp"
-#include "../../src3d/table_3_1_shapes.hpp"
-#include "../../src3d/render_command.hpp"
 #include "../io/printable.hpp"
 #include "check_command.hpp"
+#include "demo_command.hpp"
+#include "front_ends.hpp"
 #include "quality_command.hpp"
 #include "refine_command.hpp"
 
@@ -27,50 +24,13 @@ using pillow::app::RefineRequest;
 /// Dimension of a request: from --grid, else from the shape's name.
 int dimension_of(const RefineRequest& q) {
   if (!q.grid.empty()) return static_cast<int>(q.grid.size());
-  for (const auto& s : pillow::thesis_figures_2d())
+  for (const auto& s : pillow::app::named_shapes<2>())
     if (s.name == q.shape) return 2;
   return 3;
 }
 
 int refine(const RefineRequest& q) {
   return dimension_of(q) == 2 ? pillow::app::run_refine<2>(q, std::cout) : pillow::app::run_refine<3>(q, std::cout);
-}
-
-/// The main job on the built-in default: the thesis's 3D shapes and 2D figures.
-int demo(const std::string& dir) {
-  std::filesystem::create_directories(dir);
-  int status = 0;
-  auto one = [&](const std::string& shape, const std::string& file) {
-    RefineRequest q;
-    q.shape = shape;
-    q.output = (std::filesystem::path(dir) / file).string();
-    q.summary = (std::filesystem::path(dir) / (shape + ".json")).string();
-    std::cout << "== " << shape << " (Alternative D) -> " << q.output << "\n";
-    status |= refine(q);
-  };
-  for (const auto& s : pillow::thesis_figures_2d()) one(s.name, s.name + ".vtu");
-  for (const auto& s : pillow::table_3_1_shapes()) one(s.name, s.name + ".vtu");
-  std::cout << "\n== pillowref check: each 3D mesh against its grid and selection, as someone else's mesh would be checked\n";
-  for (const auto& s : pillow::table_3_1_shapes()) {
-    pillow::app::CheckRequest c;
-    c.mesh = (std::filesystem::path(dir) / (s.name + ".vtu")).string();
-    c.region.shape = s.name;
-    c.json = (std::filesystem::path(dir) / (s.name + "-check.json")).string();
-    std::ostringstream report;
-    const int rc = pillow::app::run_check(c, report);
-    status |= rc;
-    std::string line, last;
-    std::istringstream lines(report.str());
-    while (std::getline(lines, line))
-      if (line.rfind("  elements per selected cell", 0) == 0 || line == "every check passes" || line.find(" violations") != std::string::npos) last += (last.empty() ? "" : ";") + line;
-    std::cout << c.mesh << ": " << last << "\n";
-  }
-  RefineRequest steps;
-  steps.shape = "example-2d";
-  std::cout << "== example-2d step by step -> " << dir << "/demo2d/\n";
-  status |= pillow::app::run_demo2d(steps, (std::filesystem::path(dir) / "demo2d").string(), std::cout);
-  std::cout << "\nwrote meshes, JSON summaries and check reports to " << dir << "/; open " << dir << "/demo2d/index.html to step through the 2D algorithm\n";
-  return status;
 }
 
 /// The options that say which grid and which cells: shared by refine and demo2d.
@@ -192,14 +152,8 @@ int main(int argc, char** argv) {
       if (!cgrid.empty()) cq.region.grid = pillow::app::parse_grid_extents(cgrid);
       return pillow::app::run_check(cq, std::cout);
     }
-    if (app.got_subcommand("table")) {
-      const auto rows = pillow::compute_table_3_1();
-      std::cout << pillow::format_table_3_1(rows);
-      for (const auto& r : rows)
-        if (!r.conformal) return 3;
-      return 0;
-    }
-    if (app.got_subcommand("demo")) return demo(demo_dir);
+    if (app.got_subcommand("table")) return pillow::app::run_table(std::cout);
+    if (app.got_subcommand("demo")) return pillow::app::run_demo(demo_dir, std::cout);
   } catch (const std::bad_alloc&) {
     std::cerr << "pillowref: error: out of memory (see --max-memory and README \"Memory\")\n";
     return 1;

@@ -5,7 +5,7 @@
 
 #include <vector>
 
-#include "../shape.hpp"
+#include "../kernel/shape.hpp"
 
 namespace pillow::app {
 

@@ -15,8 +15,8 @@
 #include "../check/report.hpp"
 #include "../io/printable.hpp"
 #include "../io/text_file.hpp"
-#include "../structured_grid.hpp"
-#include "../uniform_refinement_zone.hpp"
+#include "../kernel/structured_grid.hpp"
+#include "../kernel/uniform_refinement_zone.hpp"
 
 namespace pillow::app {
 

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "../two_refinement.hpp"
+#include "../kernel/two_refinement.hpp"
 #include "conformity.hpp"
 #include "determinism.hpp"
 #include "element_counts.hpp"

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "../mesh.hpp"
-#include "../pillow_surface.hpp"
+#include "../kernel/mesh.hpp"
+#include "../kernel/pillow_surface.hpp"
 #include "report.hpp"
 
 namespace pillow::check {

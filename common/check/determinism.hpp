@@ -7,7 +7,7 @@
 #include <cstring>
 #include <string>
 
-#include "../mesh.hpp"
+#include "../kernel/mesh.hpp"
 #include "report.hpp"
 
 namespace pillow::check {

@@ -10,7 +10,7 @@
 #include <cstdint>
 #include <string>
 
-#include "../two_refinement.hpp"
+#include "../kernel/two_refinement.hpp"
 #include "report.hpp"
 
 namespace pillow::check {

@@ -22,9 +22,9 @@
 #include <cstdint>
 #include <string>
 
-#include "../mesh.hpp"
-#include "../quality/measure.hpp"
-#include "../uniform_refinement_zone.hpp"
+#include "../kernel/mesh.hpp"
+#include "../numerics/measure.hpp"
+#include "../kernel/uniform_refinement_zone.hpp"
 #include "parametric.hpp"
 #include "report.hpp"
 

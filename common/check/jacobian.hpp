@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "../mesh.hpp"
+#include "../kernel/mesh.hpp"
 #include "../quality/element_quality.hpp"
 #include "report.hpp"
 

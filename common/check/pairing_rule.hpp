@@ -22,12 +22,12 @@
 #include <string>
 #include <vector>
 
-#include "../alternative.hpp"
-#include "../mesh.hpp"
-#include "../pillow_surface.hpp"
-#include "../shrink_set.hpp"
-#include "../slice_pair.hpp"
-#include "../uniform_refinement_zone.hpp"
+#include "../kernel/alternative.hpp"
+#include "../kernel/mesh.hpp"
+#include "../kernel/pillow_surface.hpp"
+#include "../kernel/shrink_set.hpp"
+#include "../kernel/slice_pair.hpp"
+#include "../kernel/uniform_refinement_zone.hpp"
 #include "parametric.hpp"
 #include "report.hpp"
 

@@ -6,8 +6,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "../mesh.hpp"
-#include "../quality/corner_jacobian.hpp"
+#include "../kernel/mesh.hpp"
+#include "../numerics/corner_jacobian.hpp"
 
 namespace pillow::check {
 

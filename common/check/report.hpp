@@ -8,7 +8,7 @@
 #include <cstdio>
 #include <string>
 
-#include "../structured_grid.hpp"
+#include "../kernel/structured_grid.hpp"
 
 namespace pillow::check {
 

@@ -25,9 +25,9 @@
 #include <string>
 #include <vector>
 
-#include "../mesh.hpp"
+#include "../kernel/mesh.hpp"
 #include "../quality/element_quality.hpp"
-#include "../quality/measure.hpp"
+#include "../numerics/measure.hpp"
 #include "../smooth/smoothing_problem.hpp"
 #include "report.hpp"
 

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "../cube.hpp"
-#include "../mesh.hpp"
+#include "../numerics/cube.hpp"
+#include "../kernel/mesh.hpp"
 
 namespace pillow::io {
 

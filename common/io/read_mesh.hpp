@@ -19,8 +19,8 @@
 #include <string>
 #include <vector>
 
-#include "../cube.hpp"
-#include "../structured_grid.hpp"
+#include "../numerics/cube.hpp"
+#include "../kernel/structured_grid.hpp"
 #include "printable.hpp"
 #include "vertex_order.hpp"
 

@@ -19,7 +19,7 @@
 
 #include <array>
 
-#include "../cube.hpp"
+#include "../numerics/cube.hpp"
 
 namespace pillow {
 

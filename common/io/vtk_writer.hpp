@@ -12,9 +12,9 @@
 #include <sstream>
 #include <string>
 
-#include "../mesh.hpp"
+#include "../kernel/mesh.hpp"
 #include "../quality/element_quality.hpp"
-#include "../uniform_refinement_zone.hpp"
+#include "../kernel/uniform_refinement_zone.hpp"
 #include "binary_data.hpp"
 #include "mesh_arrays.hpp"
 #include "vertex_order.hpp"

@@ -31,7 +31,7 @@
 #include <limits>
 #include <string_view>
 
-#include "corner_jacobian.hpp"
+#include "../numerics/corner_jacobian.hpp"
 
 namespace pillow {
 

@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "../quality/metrics.hpp"
-#include "local_minimizer.hpp"
+#include "../numerics/local_minimizer.hpp"
 #include "node_star.hpp"
 #include "smooth_options.hpp"
 

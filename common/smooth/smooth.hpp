@@ -8,7 +8,7 @@
 
 #include <string>
 
-#include "../mesh.hpp"
+#include "../kernel/mesh.hpp"
 #include "laplace.hpp"
 #include "optimize.hpp"
 #include "untangle.hpp"

@@ -15,8 +15,8 @@
 #include <limits>
 #include <vector>
 
-#include "../mesh.hpp"
-#include "../quality/multilinear_inverse.hpp"
+#include "../kernel/mesh.hpp"
+#include "../numerics/multilinear_inverse.hpp"
 #include "../quality/element_quality.hpp"
 
 namespace pillow {

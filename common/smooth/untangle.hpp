@@ -17,7 +17,7 @@
 #include <limits>
 #include <vector>
 
-#include "local_minimizer.hpp"
+#include "../numerics/local_minimizer.hpp"
 #include "node_star.hpp"
 #include "smooth_options.hpp"
 

@@ -15,8 +15,8 @@
 #include <vector>
 
 #include "common/check/input_grid.hpp"
-#include "common/structured_grid.hpp"
-#include "common/uniform_refinement_zone.hpp"
+#include "common/kernel/structured_grid.hpp"
+#include "common/kernel/uniform_refinement_zone.hpp"
 
 namespace pillow_test {
 

@@ -12,8 +12,8 @@
 
 #include <algorithm>
 
-#include "common/alternative.hpp"
-#include "common/shrink_set.hpp"
+#include "common/kernel/alternative.hpp"
+#include "common/kernel/shrink_set.hpp"
 #include "region_case.hpp"
 
 namespace pillow {

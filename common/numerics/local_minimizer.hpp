@@ -16,7 +16,7 @@
 #include <cmath>
 #include <limits>
 
-#include "../structured_grid.hpp"
+#include "point.hpp"
 
 namespace pillow {
 

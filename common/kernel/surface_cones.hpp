@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "direction_cone.hpp"
+#include "../numerics/direction_cone.hpp"
 #include "domain_boundary.hpp"
 #include "facet_normals.hpp"
 #include "mesh.hpp"

@@ -14,7 +14,7 @@
 #include <optional>
 #include <vector>
 
-#include "cube.hpp"
+#include "../numerics/cube.hpp"
 #include "structured_grid.hpp"
 
 namespace pillow {
@@ -165,5 +165,14 @@ class Mesh {
   std::vector<std::vector<ElementId>> node_elements_;
   std::vector<std::vector<ElementId>> cell_elements_;
 };
+
+/// The physical corner points of element e, in the internal Cube<D> order.
+template <int D>
+CornerPoints<D> corner_points(const Mesh<D>& mesh, ElementId e) {
+  CornerPoints<D> x;
+  const auto& v = mesh.element(e);
+  for (int c = 0; c < Cube<D>::corners; ++c) x[c] = mesh.x(v[c]);
+  return x;
+}
 
 }  // namespace pillow

@@ -11,7 +11,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "direction_cone.hpp"
+#include "../numerics/direction_cone.hpp"
 #include "domain_boundary.hpp"
 #include "element_marks.hpp"
 #include "mesh.hpp"

@@ -1,5 +1,4 @@
-#pragma once
-/// @file render_command.hpp
+/// @file render_command.cpp
 /// `pillowref render MESH -o OUT.svg [--cut x<6] [--color quality|zone]
 /// [--png OUT.png]`: a 3D cut-away (cutaway.hpp) of a hex mesh read from a
 /// .vtu or .vtk file; the PNG through rsvg-convert when it is installed.
@@ -12,25 +11,23 @@
 #include <iostream>
 #include <string>
 
+#include "../common/app/front_ends.hpp"
 #include "../common/app/input_mesh.hpp"
 #include "../common/io/output_file.hpp"
 #include "cutaway.hpp"
 
 namespace pillow::app {
 
-struct RenderRequest {
-  std::string mesh, output, cut, colour = "quality", png;
-  std::string max_memory;  ///< --max-memory; empty: the memory available
-  bool allow_special_files = false;
-};
-
-inline std::string shell_quote(const std::string& s) {
+namespace {
+std::string shell_quote(const std::string& s) {
   std::string o = "'";
   for (char c : s) o += c == '\'' ? std::string("'\\''") : std::string(1, c);
   return o + "'";
 }
 
-inline int run_render(const RenderRequest& q, std::ostream& out) {
+}  // namespace
+
+int run_render(const RenderRequest& q, std::ostream& out) {
   CutawayOptions opt;
   if (!q.cut.empty()) opt.cut = parse_cut(q.cut);
   if (q.colour != "quality" && q.colour != "zone") throw std::invalid_argument("--color " + q.colour + ": expected quality or zone");

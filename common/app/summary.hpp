@@ -14,11 +14,11 @@
 #include <string>
 #include <vector>
 
-#include "check/conformity.hpp"
-#include "quality/element_quality.hpp"
-#include "quality/quality_report.hpp"
-#include "smooth/smooth.hpp"
-#include "two_refinement.hpp"
+#include "../check/conformity.hpp"
+#include "../quality/element_quality.hpp"
+#include "../quality/quality_report.hpp"
+#include "../smooth/smooth.hpp"
+#include "../kernel/two_refinement.hpp"
 
 namespace pillow {
 

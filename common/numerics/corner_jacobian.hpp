@@ -11,26 +11,13 @@
 #include <cmath>
 #include <limits>
 
-#include "../cube.hpp"
-#include "../structured_grid.hpp"
+#include "cube.hpp"
+#include "point.hpp"
 
 namespace pillow {
 
 template <int D>
 using CornerPoints = std::array<Point<D>, Cube<D>::corners>;
-
-/// The corner points of cell `id` of a structured grid, in the internal order.
-template <int D>
-CornerPoints<D> grid_cell_corners(const StructuredGrid<D>& grid, std::int64_t id) {
-  const Index<D> c = grid.cell_index(id);
-  CornerPoints<D> x;
-  for (int k = 0; k < Cube<D>::corners; ++k) {
-    Index<D> n = c;
-    for (int d = 0; d < D; ++d) n[d] += Cube<D>::coordinate(k, d);
-    x[k] = grid.node(grid.node_id(n));
-  }
-  return x;
-}
 
 /// Jacobian matrix at corner c: column d is the edge from c toward
 /// c ^ (1 << d), oriented along +axis d of the reference cube.

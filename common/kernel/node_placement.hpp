@@ -28,13 +28,12 @@
 #include <limits>
 #include <vector>
 
-#include "direction_cone.hpp"
+#include "../numerics/direction_cone.hpp"
 #include "element_marks.hpp"
 #include "facet_normals.hpp"
 #include "mesh.hpp"
 #include "pillow_surface.hpp"
-#include "quality/element_quality.hpp"
-#include "smooth/local_minimizer.hpp"
+#include "../numerics/local_minimizer.hpp"
 #include "surface_cones.hpp"
 
 namespace pillow {

@@ -19,15 +19,11 @@
 #include <string>
 #include <vector>
 
-#include "cube.hpp"
+#include "../numerics/corner_jacobian.hpp"
+#include "../numerics/cube.hpp"
+#include "../numerics/point.hpp"
 
 namespace pillow {
-
-template <int D>
-using Point = Eigen::Matrix<double, D, 1>;
-
-template <int D>
-using Index = std::array<int, D>;
 
 /// Largest grid accepted (nodes), so that a mistyped extent fails at once
 /// instead of exhausting memory; refinement adds nodes on top of this.
@@ -147,5 +143,18 @@ class StructuredGrid {
   std::vector<Point<D>> nodes_;
   bool uniform_ = true;
 };
+
+/// The corner points of cell `id` of a structured grid, in the internal order.
+template <int D>
+CornerPoints<D> grid_cell_corners(const StructuredGrid<D>& grid, std::int64_t id) {
+  const Index<D> c = grid.cell_index(id);
+  CornerPoints<D> x;
+  for (int k = 0; k < Cube<D>::corners; ++k) {
+    Index<D> n = c;
+    for (int d = 0; d < D; ++d) n[d] += Cube<D>::coordinate(k, d);
+    x[k] = grid.node(grid.node_id(n));
+  }
+  return x;
+}
 
 }  // namespace pillow

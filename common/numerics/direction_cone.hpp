@@ -14,7 +14,7 @@
 #include <limits>
 #include <vector>
 
-#include "structured_grid.hpp"
+#include "point.hpp"
 
 namespace pillow {
 
