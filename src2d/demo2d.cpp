@@ -28,7 +28,9 @@ std::string pair_name(const SlicePair& p) {
 }  // namespace
 
 int run_demo2d(const RefineRequest& q, const std::string& dir, std::ostream& out) {
-  auto [grid, zone] = build_problem<2>(q);
+  auto [built_grid, zone] = build_problem<2>(q);
+  const auto shared_grid = std::make_shared<const StructuredGrid<2>>(std::move(built_grid));
+  const StructuredGrid<2>& grid = *shared_grid;
   const RefinementOptions opt = refinement_options<2>(q);
   namespace fs = std::filesystem;
   fs::create_directories(dir);
@@ -47,7 +49,7 @@ int run_demo2d(const RefineRequest& q, const std::string& dir, std::ostream& out
   };
   const std::string alt(1, to_char(opt.alternative));
   {
-    const Mesh<2> initial(grid);
+    const Mesh<2> initial(shared_grid);
     const std::string title = "The grid and Ω_URZ (Alternative " + alt + ")";
     const std::string counts = std::to_string(grid.cell_count()) + " cells, " + std::to_string(zone.size()) + " selected";
     emit(title, counts, mesh_svg(initial, role_fills(initial, zone, {}, palette::urz), title, {counts}, {{palette::urz, "Ω_URZ"}}),
@@ -80,7 +82,7 @@ int run_demo2d(const RefineRequest& q, const std::string& dir, std::ostream& out
                   {{palette::created, "made by this pillow"}, {palette::urz, "from Ω_URZ cells"}}),
          {{"kind", "pillow"}, {"pass", rec.pass + 1}, {"pair", pair_name(s.pair)}, {"new_elements", rec.surface_faces}, {"elements", mesh.element_count()}});
   };
-  const RefinementResult<2> r = two_refine(grid, zone, opt, observer);
+  const RefinementResult<2> r = two_refine<2>(shared_grid, zone, opt, observer);
   {
     std::vector<LegendEntry> legend;
     const std::vector<std::string> fills = count_fills(r.mesh, zone, legend);

@@ -1,8 +1,8 @@
 /// @file front_end_2d.cpp
-/// The quad (D = 2) front end: the thesis's 2D figures as named shapes, and
-/// the generic commands instantiated for D = 2.
+/// The quad (D = 2) front end: the thesis's 2D figures as named shapes, the rest of
+/// the command line is compiled for D = 2 in common/app/app2.cpp.
 
-#include "../common/app/refine_command.hpp"
+#include "../common/app/named_shapes.hpp"
 #include "thesis_figures.hpp"
 
 namespace pillow::app {
@@ -11,7 +11,5 @@ template <>
 std::vector<Shape<2>> named_shapes<2>() {
   return thesis_figures_2d();
 }
-
-template int run_refine<2>(const RefineRequest&, std::ostream&);
 
 }  // namespace pillow::app

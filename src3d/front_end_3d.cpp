@@ -1,8 +1,8 @@
 /// @file front_end_3d.cpp
-/// The hex (D = 3) front end: the Table 3-1 regions as named shapes, and the
-/// generic commands instantiated for D = 3.
+/// The hex (D = 3) front end: the Table 3-1 regions as named shapes, the rest of
+/// the command line is compiled for D = 3 in common/app/app3.cpp.
 
-#include "../common/app/refine_command.hpp"
+#include "../common/app/named_shapes.hpp"
 #include "table_3_1_shapes.hpp"
 
 namespace pillow::app {
@@ -11,7 +11,5 @@ template <>
 std::vector<Shape<3>> named_shapes<3>() {
   return table_3_1_shapes();
 }
-
-template int run_refine<3>(const RefineRequest&, std::ostream&);
 
 }  // namespace pillow::app

@@ -19,7 +19,8 @@ add_executable(unit_tests
   test_reliability.cpp)
 target_include_directories(unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(unit_tests PRIVATE PILLOW_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
-target_link_libraries(unit_tests PRIVATE pillow_front_ends doctest::doctest)
+target_link_libraries(unit_tests PRIVATE doctest::doctest)
+pillow_use_front_ends(unit_tests)
 doctest_discover_tests(unit_tests PROPERTIES LABELS unit)
 
 # Property tests (rapidcheck through tests/support/rapidcheck_doctest.hpp).
@@ -29,7 +30,7 @@ find_package(rapidcheck REQUIRED)
 set(PILLOW_RC_PARAMS "seed=20261214 max_success=200" CACHE STRING "RC_PARAMS for the property tests under ctest")
 add_executable(property_tests doctest_main.cpp property_claims.cpp property_smoothing.cpp property_external_check.cpp)
 target_include_directories(property_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(property_tests PRIVATE pillow_io doctest::doctest rapidcheck)
+target_link_libraries(property_tests PRIVATE pillow_check doctest::doctest rapidcheck)
 doctest_discover_tests(property_tests PROPERTIES LABELS property ENVIRONMENT "RC_PARAMS=${PILLOW_RC_PARAMS}")
 
 # Exhaustive small-scope checks: every region of a 4x4 quad grid (all four
@@ -37,7 +38,7 @@ doctest_discover_tests(property_tests PROPERTIES LABELS property ENVIRONMENT "RC
 # every claim on each. The 3x3x2 grids are split into shards for ctest -j.
 add_executable(exhaustive_regions exhaustive_regions.cpp)
 target_include_directories(exhaustive_regions PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(exhaustive_regions PRIVATE pillow_io CLI11::CLI11)
+target_link_libraries(exhaustive_regions PRIVATE pillow_check CLI11::CLI11)
 # The whole 3x3x2 grids (about 1 200 CPU-s) carry the label proof-long, run by
 # `scripts/test.sh --long` and by CI after the default run; the default run
 # (label proof) has an eighth of each, besides the 4x4 and 2x2x4 grids whole.

@@ -44,7 +44,7 @@ void untangling_never_inverts(int) {
   Index<D> ext;
   for (int d = 0; d < D; ++d) ext[d] = *rc::gen::inRange(2, 7).as("extent");
   const StructuredGrid<D> grid(ext);
-  Mesh<D> mesh(grid);
+  Mesh<D> mesh(std::make_shared<const StructuredGrid<D>>(grid));
   const int pushes = *rc::gen::inRange(1, 5).as("nodes pushed");
   for (int k = 0; k < pushes; ++k) {
     Index<D> at;

@@ -6,7 +6,7 @@
 
 #include <random>
 
-#include "common/numerics/measure.hpp"
+#include "common/numerics/multilinear.hpp"
 #include "common/app/summary.hpp"
 
 using namespace pillow;

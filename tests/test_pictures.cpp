@@ -32,7 +32,7 @@ io::ReadMesh bar(int cells) {  // cells unit hexes along x, internal corner orde
 
 TEST_CASE("step picture: one polygon per element, legend as rectangles") {
   const StructuredGrid<2> grid({5, 3});
-  const Mesh<2> mesh(grid);
+  const Mesh<2> mesh(std::make_shared<const StructuredGrid<2>>(grid));
   UniformRefinementZone<2> z(grid.extents());
   z.set_box({1, 1}, {3, 2}, true);
   const std::string svg = mesh_svg(mesh, role_fills(mesh, z, {}, palette::urz), "t", {"c"}, {{palette::urz, "Ω_URZ"}});

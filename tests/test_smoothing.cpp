@@ -79,7 +79,7 @@ TEST_CASE("smoothers keep validity, boundary and minimum: 3D corner region and 2
 
 TEST_CASE("the untangler repairs an inverted node of a grid, boundary untouched") {
   const StructuredGrid<3> grid({4, 4, 4});
-  Mesh<3> mesh(grid);
+  Mesh<3> mesh(std::make_shared<const StructuredGrid<3>>(grid));
   const NodeId inner = static_cast<NodeId>(grid.node_id({2, 2, 2}));
   mesh.move_physical(inner, Point<3>(3.4, 2.1, 1.8));  // past its +x neighbour's plane
   int inverted = 0;
@@ -103,7 +103,7 @@ TEST_CASE("the untangler repairs an inverted node of a grid, boundary untouched"
 // nodes whose corners are all nearly perfect, so it is not tested here.)
 TEST_CASE("the Laplacian leaves a uniform grid as it is") {
   const StructuredGrid<2> grid({5, 4});
-  Mesh<2> mesh(grid);
+  Mesh<2> mesh(std::make_shared<const StructuredGrid<2>>(grid));
   const std::vector<Point<2>> before = mesh.points();
   SmoothOptions o;
   o.method = SmoothMethod::Laplace;

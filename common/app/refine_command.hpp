@@ -54,139 +54,28 @@ struct RefineRequest {
 /// Smoothing options of a request. The default scope is the one the issue
 /// names for each method: Laplace on the created nodes only, optimisation on
 /// every node the boundary rule lets move (README "Smoothing").
-inline SmoothOptions smooth_options(const RefineRequest& q) {
-  SmoothOptions o;
-  const auto m = parse_smooth_method(q.smooth);
-  if (!m) throw std::invalid_argument("--smooth " + q.smooth + ": expected none, laplace or optimize");
-  o.method = *m;
-  if (q.smooth_scope.empty()) o.scope = o.method == SmoothMethod::Laplace ? SmoothScope::Created : SmoothScope::All;
-  else if (q.smooth_scope == "created") o.scope = SmoothScope::Created;
-  else if (q.smooth_scope == "all") o.scope = SmoothScope::All;
-  else throw std::invalid_argument("--smooth-scope " + q.smooth_scope + ": expected created or all");
-  if (q.smooth_objective == "min-sj") o.objective = SmoothObjective::MinScaledJacobian;
-  else if (q.smooth_objective == "mean-ratio") o.objective = SmoothObjective::InverseMeanRatio;
-  else throw std::invalid_argument("--smooth-objective " + q.smooth_objective + ": expected min-sj or mean-ratio");
-  if (q.smooth_iterations < 0 || q.smooth_iterations > 100000) throw std::invalid_argument("--smooth-iterations must be between 0 and 100000");
-  if (!(q.smooth_tolerance >= 0)) throw std::invalid_argument("--smooth-tolerance must be a non-negative number");
-  o.iterations = q.smooth_iterations;
-  o.tolerance = q.smooth_tolerance;
-  return o;
-}
+SmoothOptions smooth_options(const RefineRequest& q);
 
 /// Build the grid and Ω_URZ of a request.
 /// @param require_selection  throw when no cell is selected (refine); `check` may run without a selection.
 template <int D>
-std::pair<StructuredGrid<D>, UniformRefinementZone<D>> build_problem(const RefineRequest& q, bool require_selection = true) {
-  std::optional<Shape<D>> shape;
-  if (!q.shape.empty()) {
-    std::string names;
-    for (const auto& s : named_shapes<D>()) {
-      names += (names.empty() ? "" : ", ") + s.name;
-      if (s.name == q.shape) shape = s;
-    }
-    if (!shape) throw std::invalid_argument("--shape " + q.shape + ": no such " + std::to_string(D) + "D shape (known: " + names + ")");
-  }
-  Index<D> ext{};
-  if (!q.grid.empty()) {
-    if (static_cast<int>(q.grid.size()) != D) throw std::invalid_argument("--grid has " + std::to_string(q.grid.size()) + " extents, the mesh is " + std::to_string(D) + "D");
-    for (int d = 0; d < D; ++d) ext[d] = q.grid[d];
-  } else if (shape) {
-    ext = shape->grid;
-  } else {
-    throw std::invalid_argument("refine: give --grid (e.g. --grid 12x12x12) or --shape");
-  }
-  if (shape)
-    for (const auto& b : shape->boxes)
-      for (int d = 0; d < D; ++d)
-        if (b.hi[d] > ext[d]) throw std::invalid_argument("--shape " + q.shape + " needs a grid of at least " + std::to_string(shape->grid[d]) + " cells on axis " + std::to_string(d + 1));
-  StructuredGrid<D> grid = q.nodes_file.empty() ? StructuredGrid<D>(ext) : [&] {
-    StructuredGrid<D> g0(ext);
-    return StructuredGrid<D>(ext, read_node_file<D>(q.nodes_file, g0.node_count()));
-  }();
-  if (!q.nodes_file.empty()) {
-    const check::Report r = check::positively_oriented(grid);
-    if (!r.ok) throw std::invalid_argument(q.nodes_file + ": " + r.first);
-  }
-  UniformRefinementZone<D> zone(ext);
-  if (shape)
-    for (const auto& b : shape->boxes) zone.set_box(b.lo, b.hi, b.select);
-  for (const auto& s : q.select) apply_selection(s, true, grid, zone);
-  for (const auto& f : q.select_files) apply_cell_file(f, grid, zone);
-  for (const auto& s : q.unselect) apply_selection(s, false, grid, zone);
-  if (require_selection && zone.empty()) throw std::invalid_argument("refine: the selection is empty (no cell of the grid is selected)");
-  return {std::move(grid), std::move(zone)};
-}
+std::pair<StructuredGrid<D>, UniformRefinementZone<D>> build_problem(const RefineRequest& q, bool require_selection = true);
 
 template <int D>
-RefinementOptions refinement_options(const RefineRequest& q) {
-  RefinementOptions o;
-  const auto alt = parse_alternative(q.alternative);
-  if (!alt) throw std::invalid_argument("--alternative " + q.alternative + ": expected A, B, C or D");
-  o.alternative = *alt;
-  for (int a : q.axes) o.axes.push_back(a - 1);
-  o.pair_offset = q.pair_offset;
-  o.selection = q.whole_cell ? ShrinkSetSelection::WholeCell : ShrinkSetSelection::Element;
-  o.saddle_repair = q.saddle_repair;
-  pass_axes<D>(o);  // validates
-  return o;
-}
+RefinementOptions refinement_options(const RefineRequest& q);
 
 /// Run `refine` for dimension D. Writes nothing unless everything succeeded:
 /// the mesh and the summary are committed together (output_file.hpp).
 /// @return process exit status: 0 when every claim of the register holds
 ///         (check/claims.hpp), 3 otherwise.
 template <int D>
-int run_refine(const RefineRequest& q, std::ostream& out) {
-  const MemoryLimit limit = memory_limit(q.max_memory);
-  auto [grid, zone] = in_phase("reading the grid and the selection", [&] { return build_problem<D>(q); });
-  const RefinementOptions opt = refinement_options<D>(q);
-  const SmoothOptions sopt = smooth_options(q);
-  require_memory("refine of " + std::to_string(grid.cell_count()) + " cells (" + std::to_string(zone.size()) + " selected)",
-                 refinement_memory_estimate(grid, zone, sopt.method != SmoothMethod::None), limit);
-  // Open the outputs first: a path that cannot be written fails before the work.
-  std::unique_ptr<io::OutputFile> mesh_file = q.output.empty() ? nullptr : io::open_mesh_output(q.output);
-  std::unique_ptr<io::OutputFile> summary_file = q.summary.empty() ? nullptr : std::make_unique<io::OutputFile>(q.summary);
+int run_refine(const RefineRequest& q, std::ostream& out);
 
-  check::CheckedRefinement<D> checked = in_phase("refining", [&] { return check::refine_and_check(grid, zone, opt); });
-  Mesh<D>& mesh = checked.result.mesh;
-  Summary s = in_phase("summarising", [&] { return summarize(checked.result, zone, opt.alternative); });
-  s.claims = checked.reports;
-  bool ok = checked.ok();
-  if (sopt.method != SmoothMethod::None) {
-    in_phase("smoothing", [&] {
-      const std::vector<Point<D>> before = mesh.points();
-      s.smoothing = smooth(mesh, sopt);
-      for (check::Report rep : {check::smoothing_preserved(before, mesh), check::positive_jacobians(mesh)}) {
-        if (rep.claim.rfind("C5", 0) == 0) rep.claim += "-after-smoothing";
-        ok = ok && rep.ok;
-        s.claims.push_back(rep);
-      }
-    });
-  }
-  io::CellFields fields = in_phase("computing the cell data", [&] { return io::cell_fields(mesh, zone); });
-  if (q.metrics) {
-    in_phase("measuring quality", [&] {
-      std::vector<CornerPoints<D>> corners;
-      for (ElementId e = 0; e < mesh.element_count(); ++e) corners.push_back(corner_points(mesh, e));
-      QualityReport qr = quality_report<D>(corners);
-      for (std::size_t k = 0; k < all_metrics.size(); ++k)
-        if (all_metrics[k] != Metric::ScaledJacobian) fields.push_back({std::string(metric_name(all_metrics[k])), false, qr.values[k]});
-      qr.values.clear();
-      s.quality = std::move(qr);
-    });
-  }
-  std::vector<io::OutputFile*> outputs;
-  if (mesh_file) {
-    in_phase("writing " + q.output, [&] { io::write_mesh<D>(*mesh_file, io::MeshArrays<D>{mesh.points(), mesh.elements()}, fields, q.binary ? io::Encoding::Binary : io::Encoding::Ascii); });
-    outputs.push_back(mesh_file.get());
-  }
-  if (summary_file) {
-    in_phase("writing " + q.summary, [&] { summary_file->stream() << to_json(s).dump(2) << "\n"; });
-    outputs.push_back(summary_file.get());
-  }
-  io::commit_together(outputs);
-  if (!q.quiet) out << to_table(s);
-  return ok ? 0 : 3;
-}
+extern template std::pair<StructuredGrid<2>, UniformRefinementZone<2>> build_problem<2>(const RefineRequest& q, bool require_selection);
+extern template std::pair<StructuredGrid<3>, UniformRefinementZone<3>> build_problem<3>(const RefineRequest& q, bool require_selection);
+extern template RefinementOptions refinement_options<2>(const RefineRequest& q);
+extern template RefinementOptions refinement_options<3>(const RefineRequest& q);
+extern template int run_refine<2>(const RefineRequest& q, std::ostream& out);
+extern template int run_refine<3>(const RefineRequest& q, std::ostream& out);
 
 }  // namespace pillow::app

@@ -7,6 +7,7 @@
 /// same_mesh(). The tests, the exhaustive proofs and `pillowref refine` all
 /// use these functions.
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -45,45 +46,28 @@ struct CheckedRefinement {
 ///                 gathered during the sweep (part of C4).
 /// @return the six reports in register order.
 template <int D>
-std::vector<Report> check_result(const RefinementResult<D>& r, const UniformRefinementZone<D>& urz, Report pairing, const Report& pillows) {
-  std::vector<Report> out;
-  out.push_back(all_cubes(r.mesh));
-  out.push_back(conformal(r.mesh));
-  pairing.claim = "C3-pairing-rule";
-  out.push_back(std::move(pairing));
-  Report counts = element_counts(r, urz);
-  if (!pillows.ok) counts.fail(pillows.first);
-  out.push_back(std::move(counts));
-  out.push_back(positive_jacobians(r.mesh));
-  out.push_back(geometry_preserved(r.mesh, urz));
-  return out;
-}
+std::vector<Report> check_result(const RefinementResult<D>& r, const UniformRefinementZone<D>& urz, Report pairing, const Report& pillows);
 
 /// Two-refine and check every claim (thesis §2.2–2.3 through two_refine()).
+/// @param grid      shared with the result (two_refine()).
 /// @param observer  called as well, after this function's own callbacks.
 /// @post reports holds C1–C6 in register order; C7 needs two runs (same_mesh()).
 template <int D>
+CheckedRefinement<D> refine_and_check(std::shared_ptr<const StructuredGrid<D>> grid, const UniformRefinementZone<D>& urz, const RefinementOptions& opt,
+                                      const RefinementObserver<D>& observer = {});
+
+/// The same on a copy of `grid`, which the result then owns.
+template <int D>
 CheckedRefinement<D> refine_and_check(const StructuredGrid<D>& grid, const UniformRefinementZone<D>& urz, const RefinementOptions& opt,
                                       const RefinementObserver<D>& observer = {}) {
-  Report pairing, pillows;
-  std::int64_t before = 0;
-  RefinementObserver<D> obs;
-  obs.selected = [&](const Mesh<D>& mesh, const ShrinkSet& s, int pass, RefinementRule rule) {
-    const PairingContext ctx{pass, rule, opt.pair_offset, uses_congruence(opt.alternative), opt.saddle_repair,
-                             opt.selection == ShrinkSetSelection::Element};
-    pairing_rule(mesh, urz, s, ctx, pairing);
-    before = mesh.element_count();
-    if (observer.selected) observer.selected(mesh, s, pass, rule);
-  };
-  obs.pillowed = [&](const Mesh<D>& mesh, const ShrinkSet& s, const PairRecord& rec) {
-    if (mesh.element_count() - before != static_cast<std::int64_t>(s.surface.size()))
-      pillows.fail("the pillow of pass X" + std::to_string(rec.pass + 1) + ", layer " + std::to_string(rec.pair.first_layer) + " added " +
-                   std::to_string(mesh.element_count() - before) + " elements for |F| = " + std::to_string(s.surface.size()));
-    if (observer.pillowed) observer.pillowed(mesh, s, rec);
-  };
-  CheckedRefinement<D> out{two_refine(grid, urz, opt, obs), {}};
-  out.reports = check_result(out.result, urz, std::move(pairing), pillows);
-  return out;
+  return refine_and_check<D>(std::make_shared<const StructuredGrid<D>>(grid), urz, opt, observer);
 }
+
+extern template CheckedRefinement<2> refine_and_check<2>(std::shared_ptr<const StructuredGrid<2>>, const UniformRefinementZone<2>&, const RefinementOptions&,
+                                                          const RefinementObserver<2>&);
+extern template CheckedRefinement<3> refine_and_check<3>(std::shared_ptr<const StructuredGrid<3>>, const UniformRefinementZone<3>&, const RefinementOptions&,
+                                                          const RefinementObserver<3>&);
+extern template std::vector<Report> check_result<2>(const RefinementResult<2>& r, const UniformRefinementZone<2>& urz, Report pairing, const Report& pillows);
+extern template std::vector<Report> check_result<3>(const RefinementResult<3>& r, const UniformRefinementZone<3>& urz, Report pairing, const Report& pillows);
 
 }  // namespace pillow::check

@@ -15,25 +15,9 @@ namespace pillow::check {
 /// Claim C7: two meshes are identical, bit for bit (same elements in the
 /// same order, same node coordinates, same element records).
 template <int D>
-Report same_mesh(const Mesh<D>& a, const Mesh<D>& b) {
-  Report r;
-  r.claim = "C7-deterministic";
-  if (a.element_count() != b.element_count() || a.node_count() != b.node_count()) {
-    r.fail("the runs made " + std::to_string(a.element_count()) + " and " + std::to_string(b.element_count()) + " elements, " + std::to_string(a.node_count()) + " and " +
-           std::to_string(b.node_count()) + " nodes");
-    return r;
-  }
-  for (ElementId e = 0; e < a.element_count(); ++e)
-    if (a.element(e) != b.element(e) || a.info(e).cell != b.info(e).cell || a.info(e).created_pass != b.info(e).created_pass) {
-      r.fail("element " + std::to_string(e) + " differs between the runs");
-      break;
-    }
-  for (NodeId n = 0; n < a.node_count(); ++n)
-    if (std::memcmp(a.param(n).data(), b.param(n).data(), sizeof(double) * D) != 0) {
-      r.fail("node " + std::to_string(n) + " is placed differently by the runs");
-      break;
-    }
-  return r;
-}
+Report same_mesh(const Mesh<D>& a, const Mesh<D>& b);
+
+extern template Report same_mesh<2>(const Mesh<2>& a, const Mesh<2>& b);
+extern template Report same_mesh<3>(const Mesh<3>& a, const Mesh<3>& b);
 
 }  // namespace pillow::check

@@ -17,24 +17,9 @@
 namespace pillow::check {
 
 template <int D>
-Report positively_oriented(const StructuredGrid<D>& grid) {
-  Report r;
-  r.claim = "input-grid-oriented";
-  for (std::int64_t id = 0; id < grid.cell_count(); ++id) {
-    const CornerPoints<D> x = grid_cell_corners(grid, id);
-    for (int k = 0; k < Cube<D>::corners; ++k) {
-      const double det = corner_determinant<D>(x, k);
-      if (std::isinf(det) || !std::isfinite(scaled_corner_jacobian<D>(x, k))) {
-        r.fail(cell_name(grid, id) + ": its corner Jacobian at corner " + std::to_string(k) + " overflows (node spacing too large for double precision)");
-        break;
-      }
-      if (!(det > 0) || !std::isnormal(det)) {
-        r.fail(cell_name(grid, id) + " is inverted or degenerate at its corner " + std::to_string(k));
-        break;
-      }
-    }
-  }
-  return r;
-}
+Report positively_oriented(const StructuredGrid<D>& grid);
+
+extern template Report positively_oriented<2>(const StructuredGrid<2>& grid);
+extern template Report positively_oriented<3>(const StructuredGrid<3>& grid);
 
 }  // namespace pillow::check

@@ -15,21 +15,9 @@ namespace pillow::check {
 /// @return the first element and corner whose determinant is not positive
 ///         (not-a-number counts as not positive).
 template <int D>
-Report positive_jacobians(const Mesh<D>& mesh) {
-  Report r;
-  r.claim = "C5-positive-jacobians";
-  for (ElementId e = 0; e < mesh.element_count(); ++e) {
-    const CornerPoints<D> x = corner_points(mesh, e);
-    for (int c = 0; c < Cube<D>::corners; ++c) {
-      const double det = corner_determinant<D>(x, c);
-      if (!(det > 0)) {
-        r.fail("element " + std::to_string(e) + " (in " + cell_name(mesh.grid(), mesh.info(e).cell) + ") has Jacobian determinant " + std::to_string(det) +
-               " at its corner " + std::to_string(c) + " (node " + std::to_string(mesh.element(e)[c]) + ")");
-        break;
-      }
-    }
-  }
-  return r;
-}
+Report positive_jacobians(const Mesh<D>& mesh);
+
+extern template Report positive_jacobians<2>(const Mesh<2>& mesh);
+extern template Report positive_jacobians<3>(const Mesh<3>& mesh);
 
 }  // namespace pillow::check

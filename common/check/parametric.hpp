@@ -13,21 +13,11 @@ namespace pillow::check {
 
 /// Parametric corner points of element e, in the Cube<D> bit order.
 template <int D>
-CornerPoints<D> parametric_corners(const Mesh<D>& mesh, ElementId e) {
-  CornerPoints<D> u;
-  for (int k = 0; k < Cube<D>::corners; ++k) u[k] = mesh.param(mesh.element(e)[k]);
-  return u;
-}
+CornerPoints<D> parametric_corners(const Mesh<D>& mesh, ElementId e);
 
 /// True when the mean of the corners u lies in the closed box of `cell`.
 template <int D>
-bool centroid_in_cell(const CornerPoints<D>& u, const Index<D>& cell) {
-  Point<D> centroid = Point<D>::Zero();
-  for (const Point<D>& p : u) centroid += p / Cube<D>::corners;
-  for (int d = 0; d < D; ++d)
-    if (!(centroid[d] >= cell[d] && centroid[d] <= cell[d] + 1)) return false;
-  return true;
-}
+bool centroid_in_cell(const CornerPoints<D>& u, const Index<D>& cell);
 
 /// True when every node lies on one domain boundary plane (within
 /// `tolerance` in index units); that plane's axis and side.
@@ -40,5 +30,10 @@ bool on_one_domain_plane(const Mesh<D>& mesh, const Nodes& nodes, double toleran
     }
   return false;
 }
+
+extern template CornerPoints<2> parametric_corners<2>(const Mesh<2>& mesh, ElementId e);
+extern template CornerPoints<3> parametric_corners<3>(const Mesh<3>& mesh, ElementId e);
+extern template bool centroid_in_cell<2>(const CornerPoints<2>& u, const Index<2>& cell);
+extern template bool centroid_in_cell<3>(const CornerPoints<3>& u, const Index<3>& cell);
 
 }  // namespace pillow::check

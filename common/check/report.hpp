@@ -28,11 +28,7 @@ struct Report {
 };
 
 /// A number for a message: 10 significant digits, exponent when needed.
-inline std::string number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
-}
+std::string number(double v);
 
 /// "cell (i,j,k)", 0-based indices, as every report names an original cell.
 template <int D>

@@ -27,15 +27,9 @@ void write_exodus_file(const std::string& path, const std::string& file, int dim
                        const CellFields& fields);
 
 template <int D>
-void write_exodus(const std::string& path, const std::string& file, const MeshArrays<D>& mesh, const CellFields& f) {
-  const auto perm = corner_of_format_vertex<D>(VertexOrder::Exodus);
-  std::vector<double> xyz;
-  for (const auto& x : mesh.points)
-    for (int d = 0; d < 3; ++d) xyz.push_back(d < D ? x[d] : 0.0);
-  std::vector<int> con;
-  for (const auto& c : mesh.cells)
-    for (int v = 0; v < Cube<D>::corners; ++v) con.push_back(c[perm[v]] + 1);
-  write_exodus_file(path, file, D, xyz, con, f);
-}
+void write_exodus(const std::string& path, const std::string& file, const MeshArrays<D>& mesh, const CellFields& f);
+
+extern template void write_exodus<2>(const std::string& path, const std::string& file, const MeshArrays<2>& mesh, const CellFields& f);
+extern template void write_exodus<3>(const std::string& path, const std::string& file, const MeshArrays<3>& mesh, const CellFields& f);
 
 }  // namespace pillow::io

@@ -5,7 +5,6 @@
 /// elements R").
 
 #include <optional>
-#include <string>
 #include <string_view>
 
 namespace pillow {
@@ -34,17 +33,10 @@ constexpr RefinementRule rule_of_pass(Alternative alt, int pass, int passes) {
 /// Alternative A skips the congruence closure (Fig. 3-1); B, C, D keep it.
 constexpr bool uses_congruence(Alternative alt) { return alt != Alternative::A; }
 
-inline char to_char(Alternative a) { return "ABCD"[static_cast<int>(a)]; }
+/// 'A', 'B', 'C' or 'D'.
+char to_char(Alternative a);
 
-inline std::optional<Alternative> parse_alternative(std::string_view s) {
-  if (s.size() != 1) return std::nullopt;
-  switch (s[0]) {
-    case 'A': case 'a': return Alternative::A;
-    case 'B': case 'b': return Alternative::B;
-    case 'C': case 'c': return Alternative::C;
-    case 'D': case 'd': return Alternative::D;
-  }
-  return std::nullopt;
-}
+/// "A".."D" (either case), or nullopt.
+std::optional<Alternative> parse_alternative(std::string_view s);
 
 }  // namespace pillow

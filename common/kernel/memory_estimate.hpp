@@ -18,50 +18,7 @@ namespace pillow {
 /// cell: the cells a transition zone can reach (two zones under rule C).
 /// Work proportional to Ω_URZ's bounding box grown by `radius`.
 template <int D>
-std::int64_t halo_cells(const UniformRefinementZone<D>& urz, int radius) {
-  const Index<D>& n = urz.extents();
-  Index<D> lo, hi;
-  lo.fill(1 << 30);
-  hi.fill(-1);
-  bool any = false;
-  for (std::int64_t c : urz.cells()) {
-    const Index<D> i = urz.index(c);
-    any = true;
-    for (int d = 0; d < D; ++d) lo[d] = std::min(lo[d], i[d]), hi[d] = std::max(hi[d], i[d]);
-  }
-  if (!any) return 0;
-  Index<D> size{};
-  std::int64_t total = 1;
-  for (int d = 0; d < D; ++d) {
-    lo[d] = std::max(0, lo[d] - radius);
-    hi[d] = std::min(n[d] - 1, hi[d] + radius);
-    size[d] = hi[d] - lo[d] + 1;
-    total *= size[d];
-  }
-  auto local_id = [&](const Index<D>& i) {
-    std::int64_t id = 0;
-    for (int d = D - 1; d >= 0; --d) id = id * size[d] + (i[d] - lo[d]);
-    return id;
-  };
-  std::vector<char> mark(static_cast<std::size_t>(total), 0);
-  for (std::int64_t c : urz.cells()) mark[static_cast<std::size_t>(local_id(urz.index(c)))] = 1;
-  // Dilate axis by axis (a box neighbourhood is the product of segments).
-  std::int64_t stride = 1;
-  for (int d = 0; d < D; ++d) {
-    std::vector<char> next(mark.size(), 0);
-    for (std::int64_t k = 0; k < total; ++k) {
-      if (!mark[static_cast<std::size_t>(k)]) continue;
-      const std::int64_t pos = (k / stride) % size[d];
-      for (int r = -radius; r <= radius; ++r)
-        if (pos + r >= 0 && pos + r < size[d]) next[static_cast<std::size_t>(k + r * stride)] = 1;
-    }
-    mark.swap(next);
-    stride *= size[d];
-  }
-  std::int64_t halo = 0;
-  for (char m : mark) halo += m;
-  return halo - urz.size();
-}
+std::int64_t halo_cells(const UniformRefinementZone<D>& urz, int radius);
 
 /// An upper estimate of the elements two-refinement makes: each Ω_URZ cell
 /// becomes 2^D, and the cells within two of Ω_URZ (the reach of the two
@@ -70,10 +27,7 @@ std::int64_t halo_cells(const UniformRefinementZone<D>& urz, int radius) {
 /// 7: §2.2 note), but most of the cells two away hold one; the property tests
 /// check the estimate against every random region they refine.
 template <int D>
-std::int64_t element_estimate(const StructuredGrid<D>& grid, const UniformRefinementZone<D>& urz) {
-  const std::int64_t per_cell = std::int64_t{1} << D;
-  return grid.cell_count() + (per_cell - 1) * urz.size() + per_cell * halo_cells(urz, 2);
-}
+std::int64_t element_estimate(const StructuredGrid<D>& grid, const UniformRefinementZone<D>& urz);
 
 /// Bytes per grid cell and per element at the peak of `refine` (refinement
 /// and every claim check), measured on balls and boxes of 16^3-64^3 grids
@@ -87,10 +41,13 @@ inline constexpr std::uint64_t kBaseBytes = 24u << 20;
 
 /// Peak memory of `pillowref refine` on this grid and zone, bytes.
 template <int D>
-std::uint64_t refinement_memory_estimate(const StructuredGrid<D>& grid, const UniformRefinementZone<D>& urz, bool smoothing) {
-  const auto cells = static_cast<std::uint64_t>(grid.cell_count());
-  const auto elements = static_cast<std::uint64_t>(element_estimate(grid, urz));
-  return kBaseBytes + kBytesPerGridCell * cells + (kBytesPerElement + (smoothing ? kSmoothingBytesPerElement : 0)) * elements;
-}
+std::uint64_t refinement_memory_estimate(const StructuredGrid<D>& grid, const UniformRefinementZone<D>& urz, bool smoothing);
+
+extern template std::int64_t halo_cells<2>(const UniformRefinementZone<2>& urz, int radius);
+extern template std::int64_t halo_cells<3>(const UniformRefinementZone<3>& urz, int radius);
+extern template std::int64_t element_estimate<2>(const StructuredGrid<2>& grid, const UniformRefinementZone<2>& urz);
+extern template std::int64_t element_estimate<3>(const StructuredGrid<3>& grid, const UniformRefinementZone<3>& urz);
+extern template std::uint64_t refinement_memory_estimate<2>(const StructuredGrid<2>& grid, const UniformRefinementZone<2>& urz, bool smoothing);
+extern template std::uint64_t refinement_memory_estimate<3>(const StructuredGrid<3>& grid, const UniformRefinementZone<3>& urz, bool smoothing);
 
 }  // namespace pillow

@@ -8,9 +8,9 @@
 /// pillow element is carved from the shrink-set element it borders and takes
 /// that element's orientation (thesis §2.1).
 
-#include <algorithm>
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -49,30 +49,12 @@ class Mesh {
   using Corners = std::array<NodeId, Cube<D>::corners>;
   using FacetNodes = std::array<NodeId, Cube<D>::corners_per_facet>;
 
-  /// The original grid as a mesh: one element per cell.
-  explicit Mesh(const StructuredGrid<D>& grid) : grid_(&grid) {
-    const std::int64_t nn = grid.node_count();
-    param_.reserve(static_cast<std::size_t>(nn));
-    x_ = grid.nodes();
-    for (std::int64_t k = 0; k < nn; ++k) param_.push_back(grid.node_index_to_param(k));
-    node_elements_.resize(static_cast<std::size_t>(nn));
-    const std::int64_t nc = grid.cell_count();
-    cell_elements_.resize(static_cast<std::size_t>(nc));
-    for (std::int64_t id = 0; id < nc; ++id) {
-      const Index<D> c = grid.cell_index(id);
-      Corners v{};
-      for (int k = 0; k < Cube<D>::corners; ++k) {
-        Index<D> n = c;
-        for (int d = 0; d < D; ++d) n[d] += Cube<D>::coordinate(k, d);
-        v[k] = static_cast<NodeId>(grid.node_id(n));
-      }
-      ElementInfo info;
-      info.cell = id;
-      add_element(v, info);
-    }
-  }
+  /// The original grid as a mesh: one element per cell. The mesh shares the
+  /// grid (its parametric-to-physical map and its boundary planes).
+  explicit Mesh(std::shared_ptr<const StructuredGrid<D>> grid);
 
   const StructuredGrid<D>& grid() const { return *grid_; }
+  const std::shared_ptr<const StructuredGrid<D>>& shared_grid() const { return grid_; }
   std::int32_t element_count() const { return static_cast<std::int32_t>(elements_.size()); }
   std::int32_t node_count() const { return static_cast<std::int32_t>(param_.size()); }
 
@@ -86,10 +68,7 @@ class Mesh {
   const Point<D>& x(NodeId n) const { return x_[n]; }
   const std::vector<Point<D>>& points() const { return x_; }
   /// Move node n to parametric position p (and its physical image).
-  void place(NodeId n, const Point<D>& p) {
-    param_[n] = p;
-    x_[n] = grid_->map(p);
-  }
+  void place(NodeId n, const Point<D>& p);
 
   /// Move node n in physical space only (smoothing, smooth/smooth.hpp): its
   /// parameter keeps the position placement gave it.
@@ -99,65 +78,29 @@ class Mesh {
   const std::vector<ElementId>& elements_of_cell(std::int64_t cell) const { return cell_elements_[static_cast<std::size_t>(cell)]; }
 
   /// Original-cell layer of element e along axis d.
-  int layer(ElementId e, int d) const { return grid_->cell_index(info_[e].cell)[d]; }
+  int layer(ElementId e, int d) const;
 
-  FacetNodes facet_nodes(ElementId e, int f) const {
-    FacetNodes out{};
-    for (int k = 0; k < Cube<D>::corners_per_facet; ++k) out[k] = elements_[e][Cube<D>::facet_corner(f, k)];
-    return out;
-  }
+  /// The nodes of facet f of e, in the facet's bit order (Cube<D>::facet_corner).
+  FacetNodes facet_nodes(ElementId e, int f) const;
 
   /// The element on the other side of facet f of e, and its facet index;
   /// nullopt when f lies on the domain boundary.
-  std::optional<Facet> across(ElementId e, int f) const {
-    const FacetNodes fn = facet_nodes(e, f);
-    for (ElementId o : node_elements_[fn[0]]) {
-      if (o == e) continue;
-      const int g = facet_with_nodes(o, fn);
-      if (g >= 0) return Facet{o, g};
-    }
-    return std::nullopt;
-  }
+  std::optional<Facet> across(ElementId e, int f) const;
 
   /// Local facet of e whose node set equals fn, or -1.
-  int facet_with_nodes(ElementId e, const FacetNodes& fn) const {
-    unsigned mask = 0;  // corners of e that are in fn
-    for (int k = 0; k < Cube<D>::corners; ++k)
-      if (std::find(fn.begin(), fn.end(), elements_[e][k]) != fn.end()) mask |= 1u << k;
-    for (int f = 0; f < Cube<D>::facets; ++f)
-      if (Cube<D>::facet_mask(f) == mask) return f;
-    return -1;
-  }
+  int facet_with_nodes(ElementId e, const FacetNodes& fn) const;
 
   /// @param p taken by value: it may refer into this mesh's own storage.
-  NodeId add_node(Point<D> p) {
-    param_.push_back(p);
-    x_.push_back(grid_->map(p));
-    node_elements_.emplace_back();
-    return static_cast<NodeId>(param_.size() - 1);
-  }
+  NodeId add_node(Point<D> p);
 
   /// @param v, info  taken by value: they may refer into this mesh's own storage.
-  ElementId add_element(Corners v, ElementInfo info) {
-    const ElementId e = static_cast<ElementId>(elements_.size());
-    elements_.push_back(v);
-    info_.push_back(info);
-    for (NodeId n : v) node_elements_[n].push_back(e);
-    cell_elements_[static_cast<std::size_t>(info.cell)].push_back(e);
-    return e;
-  }
+  ElementId add_element(Corners v, ElementInfo info);
 
   /// Replace node `from` by node `to` in element e (incidence kept in step).
-  void replace_node(ElementId e, NodeId from, NodeId to) {
-    for (NodeId& n : elements_[e])
-      if (n == from) n = to;
-    auto& a = node_elements_[from];
-    a.erase(std::remove(a.begin(), a.end(), e), a.end());
-    node_elements_[to].push_back(e);
-  }
+  void replace_node(ElementId e, NodeId from, NodeId to);
 
  private:
-  const StructuredGrid<D>* grid_;
+  std::shared_ptr<const StructuredGrid<D>> grid_;
   std::vector<Point<D>> param_;
   std::vector<Point<D>> x_;
   std::vector<Corners> elements_;
@@ -174,5 +117,8 @@ CornerPoints<D> corner_points(const Mesh<D>& mesh, ElementId e) {
   for (int c = 0; c < Cube<D>::corners; ++c) x[c] = mesh.x(v[c]);
   return x;
 }
+
+extern template class Mesh<2>;
+extern template class Mesh<3>;
 
 }  // namespace pillow

@@ -21,28 +21,9 @@ struct SlicePair {
 
 /// The slice pair that holds layer l of an axis with `extent` layers.
 /// @param offset 0 or 1: parity of the first full pair's lowest layer.
-inline SlicePair slice_pair_of_layer(int axis, int extent, int offset, int l) {
-  SlicePair p;
-  p.axis = axis;
-  if (offset == 1 && l == 0) {
-    p.first_layer = 0;
-    p.layers = 1;
-    return p;
-  }
-  p.first_layer = l - ((l - offset) & 1);
-  p.layers = p.first_layer + 1 < extent ? 2 : 1;
-  return p;
-}
+SlicePair slice_pair_of_layer(int axis, int extent, int offset, int l);
 
 /// Every slice pair of an axis, in increasing order.
-inline std::vector<SlicePair> slice_pairs(int axis, int extent, int offset) {
-  std::vector<SlicePair> out;
-  for (int l = 0; l < extent;) {
-    SlicePair p = slice_pair_of_layer(axis, extent, offset, l);
-    out.push_back(p);
-    l = p.first_layer + p.layers;
-  }
-  return out;
-}
+std::vector<SlicePair> slice_pairs(int axis, int extent, int offset);
 
 }  // namespace pillow

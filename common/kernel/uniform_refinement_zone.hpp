@@ -5,21 +5,18 @@
 /// exactly 2^D elements.
 
 #include <cstdint>
-#include <string>
 #include <vector>
 
-#include "structured_grid.hpp"
+#include "../numerics/index_box.hpp"
+#include "../numerics/point.hpp"
 
 namespace pillow {
 
 template <int D>
 class UniformRefinementZone {
  public:
-  explicit UniformRefinementZone(const Index<D>& extents) : extents_(extents) {
-    std::int64_t n = 1;
-    for (int d = 0; d < D; ++d) n *= extents[d];
-    selected_.assign(static_cast<std::size_t>(n), 0);
-  }
+  /// Nothing selected in a grid of `extents` cells.
+  explicit UniformRefinementZone(const Index<D>& extents);
 
   const Index<D>& extents() const { return extents_; }
   std::int64_t cell_count() const { return static_cast<std::int64_t>(selected_.size()); }
@@ -29,49 +26,19 @@ class UniformRefinementZone {
   void set(const Index<D>& c, bool on) { selected_[static_cast<std::size_t>(id(c))] = on ? 1 : 0; }
   void set(std::int64_t cell, bool on) { selected_[static_cast<std::size_t>(cell)] = on ? 1 : 0; }
 
-  /// Select (or unselect) the half-open box lo <= c < hi, clipped to nothing:
+  /// Select (or unselect) the half-open box lo <= c < hi.
   /// @pre 0 <= lo_d < hi_d <= N_d (the caller validates user input).
-  void set_box(const Index<D>& lo, const Index<D>& hi, bool on) {
-    Index<D> c = lo;
-    while (true) {
-      set(c, on);
-      int d = 0;
-      for (; d < D; ++d) {
-        if (++c[d] < hi[d]) break;
-        c[d] = lo[d];
-      }
-      if (d == D) break;
-    }
-  }
+  void set_box(const Index<D>& lo, const Index<D>& hi, bool on);
 
-  std::int64_t size() const {
-    std::int64_t n = 0;
-    for (char s : selected_) n += s;
-    return n;
-  }
+  /// Number of selected cells.
+  std::int64_t size() const;
   bool empty() const { return size() == 0; }
 
   /// Selected cells in increasing id order.
-  std::vector<std::int64_t> cells() const {
-    std::vector<std::int64_t> out;
-    for (std::size_t k = 0; k < selected_.size(); ++k)
-      if (selected_[k]) out.push_back(static_cast<std::int64_t>(k));
-    return out;
-  }
+  std::vector<std::int64_t> cells() const;
 
-  std::int64_t id(const Index<D>& c) const {
-    std::int64_t v = 0;
-    for (int d = D - 1; d >= 0; --d) v = v * extents_[d] + c[d];
-    return v;
-  }
-  Index<D> index(std::int64_t v) const {
-    Index<D> c{};
-    for (int d = 0; d < D; ++d) {
-      c[d] = static_cast<int>(v % extents_[d]);
-      v /= extents_[d];
-    }
-    return c;
-  }
+  std::int64_t id(const Index<D>& c) const { return linear_index(extents_, c); }
+  Index<D> index(std::int64_t v) const { return multi_index(extents_, v); }
 
   bool operator==(const UniformRefinementZone&) const = default;
 
@@ -79,5 +46,8 @@ class UniformRefinementZone {
   Index<D> extents_;
   std::vector<char> selected_;
 };
+
+extern template class UniformRefinementZone<2>;
+extern template class UniformRefinementZone<3>;
 
 }  // namespace pillow

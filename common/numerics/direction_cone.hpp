@@ -10,8 +10,6 @@
 /// search, which stop when w . N_f >= |w|^2 - tol for all f (its optimality
 /// condition).
 
-#include <cmath>
-#include <limits>
 #include <vector>
 
 #include "point.hpp"
@@ -29,29 +27,9 @@ struct ConeCentre {
 ///                   (a duplicate held on a domain plane); the normals are
 ///                   projected onto the free subspace first.
 template <int D>
-ConeCentre<D> cone_centre(const std::vector<Point<D>>& normals, unsigned free_axes = (1u << D) - 1) {
-  ConeCentre<D> out;
-  if (normals.empty()) return out;
-  std::vector<Point<D>> n = normals;
-  for (auto& v : n)
-    for (int a = 0; a < D; ++a)
-      if (!(free_axes >> a & 1)) v[a] = 0;
-  Point<D> w = n.front();
-  for (int it = 0; it < 2000; ++it) {
-    int best = 0;
-    double lo = std::numeric_limits<double>::infinity();
-    for (int i = 0; i < static_cast<int>(n.size()); ++i)
-      if (w.dot(n[i]) < lo) lo = w.dot(n[i]), best = i;
-    if (lo >= w.squaredNorm() - 1e-12) break;
-    const Point<D> d = n[best] - w;
-    const double t = std::clamp(-w.dot(d) / d.squaredNorm(), 0.0, 1.0);
-    w += t * d;
-  }
-  if (w.norm() < 1e-9) return out;
-  out.direction = w.normalized();
-  out.margin = std::numeric_limits<double>::infinity();
-  for (const auto& v : normals) out.margin = std::min(out.margin, out.direction.dot(v));
-  return out;
-}
+ConeCentre<D> cone_centre(const std::vector<Point<D>>& normals, unsigned free_axes = (1u << D) - 1);
+
+extern template ConeCentre<2> cone_centre<2>(const std::vector<Point<2>>&, unsigned);
+extern template ConeCentre<3> cone_centre<3>(const std::vector<Point<3>>&, unsigned);
 
 }  // namespace pillow

@@ -76,54 +76,18 @@ struct ElementMetrics {
 
 /// All metrics of the element with corners x (Cube<D> order).
 template <int D>
-ElementMetrics element_metrics(const CornerPoints<D>& x) {
-  ElementMetrics m;
-  const double inf = std::numeric_limits<double>::infinity();
-  m.scaled_jacobian = inf;
-  m.jacobian = inf;
-  m.shape = inf;
-  m.condition = 0;
-  for (int c = 0; c < Cube<D>::corners; ++c) {
-    const Eigen::Matrix<double, D, D> a = corner_jacobian<D>(x, c);
-    m.scaled_jacobian = std::min(m.scaled_jacobian, scaled_determinant<D>(a));
-    m.jacobian = std::min(m.jacobian, a.determinant());
-    m.shape = std::min(m.shape, corner_mean_ratio<D>(a));
-    m.condition = std::max(m.condition, corner_condition<D>(a));
-  }
-  m.verdict_scaled_jacobian = m.scaled_jacobian;
-  if constexpr (D == 3) {
-    const Eigen::Matrix<double, D, D> a = centre_jacobian<D>(x);
-    m.verdict_scaled_jacobian = std::min(m.verdict_scaled_jacobian, scaled_determinant<D>(a));
-    m.jacobian = std::min(m.jacobian, a.determinant());
-  }
-  return m;
-}
+ElementMetrics element_metrics(const CornerPoints<D>& x);
 
 /// The metrics by name, for reports and cell data.
 enum class Metric { ScaledJacobian, VerdictScaledJacobian, Jacobian, Shape, Condition };
 inline constexpr std::array<Metric, 5> all_metrics = {Metric::ScaledJacobian, Metric::VerdictScaledJacobian, Metric::Jacobian,
                                                       Metric::Shape, Metric::Condition};
 
-inline std::string_view metric_name(Metric m) {
-  switch (m) {
-    case Metric::ScaledJacobian: return "scaled_jacobian";
-    case Metric::VerdictScaledJacobian: return "verdict_scaled_jacobian";
-    case Metric::Jacobian: return "jacobian";
-    case Metric::Shape: return "shape";
-    case Metric::Condition: return "condition";
-  }
-  return "?";
-}
+std::string_view metric_name(Metric m);
 
-inline double metric_value(const ElementMetrics& e, Metric m) {
-  switch (m) {
-    case Metric::ScaledJacobian: return e.scaled_jacobian;
-    case Metric::VerdictScaledJacobian: return e.verdict_scaled_jacobian;
-    case Metric::Jacobian: return e.jacobian;
-    case Metric::Shape: return e.shape;
-    case Metric::Condition: return e.condition;
-  }
-  return 0;
-}
+double metric_value(const ElementMetrics& e, Metric m);
+
+extern template ElementMetrics element_metrics<2>(const CornerPoints<2>& x);
+extern template ElementMetrics element_metrics<3>(const CornerPoints<3>& x);
 
 }  // namespace pillow

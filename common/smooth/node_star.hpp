@@ -21,16 +21,7 @@ struct NodeStar {
   std::vector<std::pair<ElementId, int>> corners;  ///< (element, local corner of the node)
   double floor = std::numeric_limits<double>::infinity();  ///< min scaled Jacobian of the corners that do not move
 
-  NodeStar(const SmoothingProblem<D>& p, NodeId n) : node(n) {
-    for (ElementId e : p.elements_of(n)) {
-      const auto& v = p.mesh->element(e);
-      const int k = static_cast<int>(std::find(v.begin(), v.end(), n) - v.begin());
-      corners.emplace_back(e, k);
-      const CornerPoints<D> x = p.corners(e);
-      for (int c = 0; c < Cube<D>::corners; ++c)
-        if (const unsigned diff = static_cast<unsigned>(c ^ k); (diff & (diff - 1)) != 0) floor = std::min(floor, scaled_corner_jacobian<D>(x, c));
-    }
-  }
+  NodeStar(const SmoothingProblem<D>& p, NodeId n);
 
   /// Calls visit(A) with the Jacobian matrix of every moving corner, at the
   /// problem's current positions; stops early when visit returns false.
@@ -44,15 +35,10 @@ struct NodeStar {
   }
 
   /// Minimum scaled Jacobian over every corner of the elements at the node.
-  double local_min(const SmoothingProblem<D>& p) const {
-    double q = floor;
-    for_each_moving(p, [&](const Eigen::Matrix<double, D, D>& a) {
-      const double s = scaled_determinant<D>(a);
-      q = std::isnan(s) ? -std::numeric_limits<double>::infinity() : std::min(q, s);
-      return true;
-    });
-    return q;
-  }
+  double local_min(const SmoothingProblem<D>& p) const;
 };
+
+extern template struct NodeStar<2>;
+extern template struct NodeStar<3>;
 
 }  // namespace pillow

@@ -32,61 +32,9 @@ inline constexpr std::size_t kOptimizePatience = 3;
 
 /// @return sweeps done.
 template <int D>
-int optimize_smooth(SmoothingProblem<D>& p, const SmoothOptions& opt) {
-  const double inf = std::numeric_limits<double>::infinity();
-  int sweep = 0;
-  LocalMinimizerOptions lm;
-  lm.iterations = 2;
-  std::vector<double> minima;  // mesh minimum at the start of each sweep
-  for (; sweep < opt.iterations; ++sweep) {
-    const double m0 = p.global_min();
-    // Stop when the minimum rose by less than the tolerance over the last
-    // kOptimizePatience sweeps.
-    if (minima.size() >= kOptimizePatience && m0 - minima[minima.size() - kOptimizePatience] < opt.tolerance) break;
-    minima.push_back(m0);
-    int moved = 0;
-    for (NodeId n = 0; n < p.node_count(); ++n) {
-      const unsigned free = p.free[static_cast<std::size_t>(n)];
-      if (!free) continue;
-      const NodeStar<D> star(p, n);
-      const double before = star.local_min(p);
-      const double scale = p.shortest_edge(n);
-      if (before >= kOptimizeEnough || !(scale > 0)) continue;
-      const double bound = std::min(before, m0);
-      auto objective = [&](const Point<D>& x) {
-        p.x[n] = x;
-        double sum = 0, low = star.floor;
-        bool ok = true;
-        star.for_each_moving(p, [&](const Eigen::Matrix<double, D, D>& a) {
-          const double q = scaled_determinant<D>(a);
-          if (!(q > 0)) return ok = false;
-          low = std::min(low, q);
-          if (opt.objective == SmoothObjective::MinScaledJacobian) {
-            const double r = 1 / q, r2 = r * r, r4 = r2 * r2, r8 = r4 * r4;
-            sum += r8 * r8;
-          } else {
-            sum += 1 / corner_mean_ratio<D>(a);
-          }
-          return true;
-        });
-        return ok && low >= bound && p.edges_long_enough(n) && p.centroids_kept(n) ? sum : inf;
-      };
-      const Point<D> old = p.x[n];
-      const double f0 = objective(old);
-      if (!std::isfinite(f0)) {
-        p.x[n] = old;
-        continue;
-      }
-      const LocalMinimum<D> best = minimize_locally<D>(old, f0, free, scale, objective, lm);
-      p.x[n] = best.p;
-      moved += best.moved;
-    }
-    if (moved == 0) {
-      ++sweep;
-      break;
-    }
-  }
-  return sweep;
-}
+int optimize_smooth(SmoothingProblem<D>& p, const SmoothOptions& opt);
+
+extern template int optimize_smooth<2>(SmoothingProblem<2>& p, const SmoothOptions& opt);
+extern template int optimize_smooth<3>(SmoothingProblem<3>& p, const SmoothOptions& opt);
 
 }  // namespace pillow

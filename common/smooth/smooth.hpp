@@ -32,25 +32,9 @@ struct SmoothReport {
 ///       input had every corner positive, the minimum scaled Jacobian did
 ///       not go down and every corner is still positive.
 template <int D>
-SmoothReport smooth(Mesh<D>& mesh, const SmoothOptions& opt) {
-  SmoothReport r;
-  r.method = opt.method;
-  r.scope = opt.scope;
-  SmoothingProblem<D> p = smoothing_problem(mesh, opt.scope);
-  r.min_scaled_jacobian_before = p.global_min();
-  for (unsigned f : p.free) r.movable_nodes += f != 0;
-  if (opt.method != SmoothMethod::None) {
-    r.untangle_left = untangle(p, opt);
-    if (opt.method == SmoothMethod::Laplace) r.sweeps = laplace_smooth(p, opt);
-    if (opt.method == SmoothMethod::Optimize) r.sweeps = optimize_smooth(p, opt);
-  }
-  for (NodeId n = 0; n < mesh.node_count(); ++n)
-    if (p.x[n] != mesh.x(n)) {
-      ++r.moved_nodes;
-      mesh.move_physical(n, p.x[n]);
-    }
-  r.min_scaled_jacobian_after = p.global_min();
-  return r;
-}
+SmoothReport smooth(Mesh<D>& mesh, const SmoothOptions& opt);
+
+extern template SmoothReport smooth<2>(Mesh<2>& mesh, const SmoothOptions& opt);
+extern template SmoothReport smooth<3>(Mesh<3>& mesh, const SmoothOptions& opt);
 
 }  // namespace pillow

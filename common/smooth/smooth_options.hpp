@@ -29,19 +29,7 @@ struct SmoothOptions {
   int untangle_iterations = 50;
 };
 
-inline std::string_view to_string(SmoothMethod m) {
-  switch (m) {
-    case SmoothMethod::None: return "none";
-    case SmoothMethod::Laplace: return "laplace";
-    case SmoothMethod::Optimize: return "optimize";
-  }
-  return "?";
-}
-inline std::optional<SmoothMethod> parse_smooth_method(const std::string& s) {
-  if (s == "none") return SmoothMethod::None;
-  if (s == "laplace") return SmoothMethod::Laplace;
-  if (s == "optimize") return SmoothMethod::Optimize;
-  return std::nullopt;
-}
+std::string_view to_string(SmoothMethod m);
+std::optional<SmoothMethod> parse_smooth_method(const std::string& s);
 
 }  // namespace pillow

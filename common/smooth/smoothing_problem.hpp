@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "../kernel/mesh.hpp"
-#include "../numerics/multilinear_inverse.hpp"
+#include "../numerics/multilinear.hpp"
 #include "../quality/element_quality.hpp"
 
 namespace pillow {
@@ -47,64 +47,22 @@ struct SmoothingProblem {
   std::vector<char> keep_in_cell;
 
   /// The original cell of element e, as the grid places it.
-  CornerPoints<D> cell_corners(ElementId e) const { return grid_cell_corners(mesh->grid(), mesh->info(e).cell); }
+  CornerPoints<D> cell_corners(ElementId e) const;
   /// True when element e's centroid (at positions x) lies strictly inside its original cell.
-  bool centroid_in_cell(ElementId e) const {
-    Point<D> m = Point<D>::Zero();
-    for (const auto& q : corners(e)) m += q / static_cast<double>(Cube<D>::corners);
-    const CornerPoints<D> cell = cell_corners(e);
-    if (mesh->grid().uniform()) {  // unit cells: the reference coordinates are the offset from corner 0
-      const Point<D> u = m - cell[0];
-      return u.minCoeff() > kCellMargin && u.maxCoeff() < 1 - kCellMargin;
-    }
-    const double size = (cell[Cube<D>::corners - 1] - cell[0]).norm();
-    const auto u = reference_coordinates<D>(cell, m, 1e-12 * size);
-    return u && u->minCoeff() > kCellMargin && u->maxCoeff() < 1 - kCellMargin;
-  }
+  bool centroid_in_cell(ElementId e) const;
   /// True when every element at node n that must keep its centroid in its cell does.
-  bool centroids_kept(NodeId n) const {
-    for (ElementId e : elements_of(n))
-      if (keep_in_cell[static_cast<std::size_t>(e)] && !centroid_in_cell(e)) return false;
-    return true;
-  }
+  bool centroids_kept(NodeId n) const;
 
   int node_count() const { return static_cast<int>(x.size()); }
   const std::vector<ElementId>& elements_of(NodeId n) const { return mesh->elements_of_node(n); }
 
-  CornerPoints<D> corners(ElementId e) const {
-    CornerPoints<D> c;
-    const auto& v = mesh->element(e);
-    for (int k = 0; k < Cube<D>::corners; ++k) c[k] = x[v[k]];
-    return c;
-  }
+  CornerPoints<D> corners(ElementId e) const;
   /// Minimum scaled corner Jacobian over the mesh.
-  double global_min() const {
-    double q = std::numeric_limits<double>::infinity();
-    for (ElementId e = 0; e < mesh->element_count(); ++e) q = std::min(q, scaled_jacobian<D>(corners(e)));
-    return q;
-  }
+  double global_min() const;
   /// True when every edge at node n is at least its endpoints' floors.
-  bool edges_long_enough(NodeId n) const {
-    for (ElementId e : elements_of(n)) {
-      const auto& v = mesh->element(e);
-      const int k = static_cast<int>(std::find(v.begin(), v.end(), n) - v.begin());
-      for (int d = 0; d < D; ++d) {
-        const NodeId m = v[Cube<D>::neighbour(k, d)];
-        if (!((x[m] - x[n]).norm() >= std::max(edge_floor[n], edge_floor[m]))) return false;
-      }
-    }
-    return true;
-  }
+  bool edges_long_enough(NodeId n) const;
   /// Shortest edge at node n (a length scale for its moves).
-  double shortest_edge(NodeId n) const {
-    double s = std::numeric_limits<double>::infinity();
-    for (ElementId e : elements_of(n)) {
-      const auto& v = mesh->element(e);
-      const int k = static_cast<int>(std::find(v.begin(), v.end(), n) - v.begin());
-      for (int d = 0; d < D; ++d) s = std::min(s, (x[v[Cube<D>::neighbour(k, d)]] - x[n]).norm());
-    }
-    return s;
-  }
+  double shortest_edge(NodeId n) const;
 };
 
 /// Fraction of a node's shortest edge before smoothing below which no edge at it may shrink.
@@ -112,51 +70,20 @@ inline constexpr double kEdgeFloor = 0.5;
 
 /// True when every grid node on side (a, side) has the same coordinate a.
 template <int D>
-bool flat_side(const StructuredGrid<D>& grid, int a, int side) {
-  if (grid.uniform()) return true;
-  double value = std::numeric_limits<double>::quiet_NaN();
-  for (std::int64_t k = 0; k < grid.node_count(); ++k) {
-    const Point<D> p = grid.node_index_to_param(k);
-    if (!grid.on_boundary(p, a, side)) continue;
-    const double v = grid.map(p)[a];
-    if (std::isnan(value)) value = v;
-    if (v != value) return false;
-  }
-  return true;
-}
+bool flat_side(const StructuredGrid<D>& grid, int a, int side);
 
 /// The smoothing problem of a refined mesh.
 /// @param mesh   a refinement whose node parameters are still the preimages
 ///               of its positions (as two_refine leaves them).
 /// @param scope  which nodes may move.
 template <int D>
-SmoothingProblem<D> smoothing_problem(const Mesh<D>& mesh, SmoothScope scope) {
-  SmoothingProblem<D> p;
-  p.mesh = &mesh;
-  p.x = mesh.points();
-  const auto& grid = mesh.grid();
-  bool flat[2 * D];
-  for (int a = 0; a < D; ++a)
-    for (int side = 0; side < 2; ++side) flat[2 * a + side] = flat_side(grid, a, side);
-  const NodeId first_created = static_cast<NodeId>(grid.node_count());
-  p.free.assign(static_cast<std::size_t>(mesh.node_count()), 0);
-  for (NodeId n = 0; n < mesh.node_count(); ++n) {
-    if (scope == SmoothScope::Created && n < first_created) continue;
-    unsigned mask = (1u << D) - 1;
-    int planes = 0;
-    for (int a = 0; a < D; ++a)
-      for (int side = 0; side < 2; ++side)
-        if (grid.on_boundary(mesh.param(n), a, side)) {
-          ++planes;
-          mask &= flat[2 * a + side] ? ~(1u << a) : 0u;
-        }
-    p.free[static_cast<std::size_t>(n)] = planes >= 2 ? 0u : mask;
-  }
-  p.edge_floor.resize(static_cast<std::size_t>(mesh.node_count()));
-  for (NodeId n = 0; n < mesh.node_count(); ++n) p.edge_floor[static_cast<std::size_t>(n)] = kEdgeFloor * p.shortest_edge(n);
-  p.keep_in_cell.resize(static_cast<std::size_t>(mesh.element_count()));
-  for (ElementId e = 0; e < mesh.element_count(); ++e) p.keep_in_cell[static_cast<std::size_t>(e)] = p.centroid_in_cell(e);
-  return p;
-}
+SmoothingProblem<D> smoothing_problem(const Mesh<D>& mesh, SmoothScope scope);
+
+extern template struct SmoothingProblem<2>;
+extern template struct SmoothingProblem<3>;
+extern template bool flat_side<2>(const StructuredGrid<2>& grid, int a, int side);
+extern template bool flat_side<3>(const StructuredGrid<3>& grid, int a, int side);
+extern template SmoothingProblem<2> smoothing_problem<2>(const Mesh<2>& mesh, SmoothScope scope);
+extern template SmoothingProblem<3> smoothing_problem<3>(const Mesh<3>& mesh, SmoothScope scope);
 
 }  // namespace pillow

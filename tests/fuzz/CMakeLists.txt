@@ -7,6 +7,6 @@ set(PILLOW_FUZZ_HARNESSES fuzz_legacy_vtk fuzz_vtu fuzz_msh fuzz_check fuzz_node
 foreach(h ${PILLOW_FUZZ_HARNESSES})
   add_executable(${h} ${h}.cpp)
   target_include_directories(${h} PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(${h} PRIVATE pillow_io pillow_app)
+  pillow_use_front_ends(${h})
   target_link_options(${h} PRIVATE -fsanitize=fuzzer)
 endforeach()

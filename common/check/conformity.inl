@@ -1,0 +1,87 @@
+#pragma once
+/// @file conformity.inl
+/// Bodies of conformity.hpp: claims C1 and C2.
+
+#include "conformity.hpp"
+
+namespace pillow::check {
+
+namespace detail {
+/// Orientation of facet f of e as a cyclic order: for D = 3 the facet's
+/// corners walked as the cycle (0,1,3,2), reversed when the outward normal
+/// induces the negative orientation; for D = 2 the edge's two nodes.
+template <int D>
+std::array<NodeId, Cube<D>::corners_per_facet> oriented_facet(const Mesh<D>& mesh, ElementId e, int f) {
+  const auto fn = mesh.facet_nodes(e, f);
+  std::array<NodeId, Cube<D>::corners_per_facet> ring{};
+  for (int k = 0; k < Cube<D>::corners_per_facet; ++k) ring[k] = fn[gray(k)];
+  if (Cube<D>::facet_orientation(f) < 0) std::reverse(ring.begin(), ring.end());
+  return ring;
+}
+
+/// True when two cyclic orders of the same node set run opposite ways.
+template <std::size_t N>
+bool opposite_cycles(const std::array<NodeId, N>& a, const std::array<NodeId, N>& b) {
+  if constexpr (N == 2) return a[0] == b[1] && a[1] == b[0];  // an edge: no cyclic freedom
+  for (std::size_t s = 0; s < N; ++s) {
+    bool rev = true;
+    for (std::size_t k = 0; k < N; ++k) rev = rev && a[k] == b[(s + N - k) % N];
+    if (rev) return true;
+  }
+  return false;
+}
+}  // namespace detail
+
+template <int D>
+Report all_cubes(const Mesh<D>& mesh) {
+  Report r;
+  r.claim = "C1-all-quad-hex";
+  for (ElementId e = 0; e < mesh.element_count(); ++e) {
+    auto v = mesh.element(e);
+    std::sort(v.begin(), v.end());
+    if (std::adjacent_find(v.begin(), v.end()) != v.end()) r.fail("element " + std::to_string(e) + " repeats a node");
+  }
+  return r;
+}
+
+template <int D>
+Report conformal(const Mesh<D>& mesh) {
+  Report r;
+  r.claim = "C2-conformal";
+  using Key = std::array<NodeId, Cube<D>::corners_per_facet>;
+  struct Entry {
+    Key key;
+    ElementId e;
+    int f;
+    bool operator<(const Entry& o) const { return key < o.key || (key == o.key && e < o.e); }
+  };
+  std::vector<Entry> all;
+  all.reserve(static_cast<std::size_t>(mesh.element_count()) * Cube<D>::facets);
+  for (ElementId e = 0; e < mesh.element_count(); ++e)
+    for (int f = 0; f < Cube<D>::facets; ++f) {
+      Key k = mesh.facet_nodes(e, f);
+      std::sort(k.begin(), k.end());
+      all.push_back({k, e, f});
+    }
+  std::sort(all.begin(), all.end());
+  for (std::size_t i = 0; i < all.size();) {
+    std::size_t j = i;
+    while (j < all.size() && all[j].key == all[i].key) ++j;
+    const auto where = [&](std::size_t k) { return "element " + std::to_string(all[k].e) + " facet " + std::to_string(all[k].f); };
+    if (j - i > 2) {
+      r.fail(where(i) + " is shared by " + std::to_string(j - i) + " elements");
+    } else if (j - i == 1) {
+      if (boundary_plane_of_facet(mesh, all[i].e, all[i].f).axis < 0)
+        r.fail(where(i) + " has no neighbour and is not on the domain boundary (hanging node or gap)");
+    } else {
+      const auto a = detail::oriented_facet(mesh, all[i].e, all[i].f);
+      const auto b = detail::oriented_facet(mesh, all[i + 1].e, all[i + 1].f);
+      if (!detail::opposite_cycles(a, b))
+        r.fail(where(i) + " and element " + std::to_string(all[i + 1].e) + " induce the same orientation on their shared facet");
+    }
+    i = j;
+  }
+  return r;
+}
+
+}  // namespace pillow::check

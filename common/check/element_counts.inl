@@ -1,0 +1,33 @@
+#pragma once
+/// @file element_counts.inl
+/// Body of element_counts() (element_counts.hpp): claim C4.
+
+#include "element_counts.hpp"
+
+namespace pillow::check {
+
+template <int D>
+Report element_counts(const RefinementResult<D>& r, const UniformRefinementZone<D>& urz) {
+  Report rep;
+  rep.claim = "C4-element-counts";
+  const Mesh<D>& m = r.mesh;
+  const auto& grid = m.grid();
+  const std::int64_t per_cell = std::int64_t{1} << r.passes.size();
+  for (std::int64_t c = 0; c < grid.cell_count(); ++c) {
+    const auto n = static_cast<std::int64_t>(m.elements_of_cell(c).size());
+    if (urz.contains(c)) {
+      if (n != per_cell)
+        rep.fail(cell_name(grid, c) + " is in the uniform refinement zone and holds " + std::to_string(n) + " elements, not " + std::to_string(per_cell));
+    } else if (!r.ever_in_shrink_set[static_cast<std::size_t>(c)] && n != 1) {
+      rep.fail(cell_name(grid, c) + " was never in a shrink set but holds " + std::to_string(n) + " elements");
+    }
+  }
+  std::int64_t added = 0;
+  for (const PairRecord& p : r.pairs) added += p.surface_faces;
+  if (m.element_count() != grid.cell_count() + added)
+    rep.fail("the mesh has " + std::to_string(m.element_count()) + " elements, but the " + std::to_string(grid.cell_count()) + " cells plus |F| of every pillow make " +
+             std::to_string(grid.cell_count() + added));
+  return rep;
+}
+
+}  // namespace pillow::check

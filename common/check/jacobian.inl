@@ -1,0 +1,27 @@
+#pragma once
+/// @file jacobian.inl
+/// Body of positive_jacobians() (jacobian.hpp): claim C5.
+
+#include "jacobian.hpp"
+
+namespace pillow::check {
+
+template <int D>
+Report positive_jacobians(const Mesh<D>& mesh) {
+  Report r;
+  r.claim = "C5-positive-jacobians";
+  for (ElementId e = 0; e < mesh.element_count(); ++e) {
+    const CornerPoints<D> x = corner_points(mesh, e);
+    for (int c = 0; c < Cube<D>::corners; ++c) {
+      const double det = corner_determinant<D>(x, c);
+      if (!(det > 0)) {
+        r.fail("element " + std::to_string(e) + " (in " + cell_name(mesh.grid(), mesh.info(e).cell) + ") has Jacobian determinant " + std::to_string(det) +
+               " at its corner " + std::to_string(c) + " (node " + std::to_string(mesh.element(e)[c]) + ")");
+        break;
+      }
+    }
+  }
+  return r;
+}
+
+}  // namespace pillow::check

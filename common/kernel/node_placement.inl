@@ -1,0 +1,243 @@
+#pragma once
+/// @file node_placement.inl
+/// Bodies of node_placement.hpp: the structured step, validity halvings and the local quality search.
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "../numerics/direction_cone.hpp"
+#include "../numerics/local_minimizer.hpp"
+#include "node_placement.hpp"
+
+namespace pillow {
+
+namespace detail {
+/// min(a, b) where a value that is not a number counts as -inf, so that
+/// such a corner never counts as valid.
+inline double nan_low_min(double a, double b) {
+  return std::isnan(b) ? -std::numeric_limits<double>::infinity() : std::min(a, b);
+}
+/// Valid with a margin: every scaled corner Jacobian at least
+/// kMinScaledCorner, so that no later pass inherits a corner that rounding
+/// alone keeps positive.
+inline constexpr double kMinScaledCorner = 1e-3;
+
+/// An element's corners as placement judges them: in physical space and, on
+/// a grid that is not the uniform one, in parametric space too (the smaller
+/// of the two scaled corner Jacobians counts). Keeping the parametric
+/// element valid keeps the parametric cones of later pillows and claim C6
+/// meaningful (proofs/jacobian.md).
+template <int D>
+struct PlacementCorners {
+  CornerPoints<D> x, u;
+  bool parametric_too = false;
+  PlacementCorners(const Mesh<D>& mesh, ElementId e) : x(corner_points(mesh, e)), parametric_too(!mesh.grid().uniform()) {
+    if (parametric_too)
+      for (int c = 0; c < Cube<D>::corners; ++c) u[c] = mesh.param(mesh.element(e)[c]);
+  }
+  double quality(int c) const {
+    const double q = scaled_corner_jacobian<D>(x, c);
+    return parametric_too ? nan_low_min(q, scaled_corner_jacobian<D>(u, c)) : q;
+  }
+};
+
+template <int D>
+bool all_corners_positive(const Mesh<D>& mesh, ElementId e) {
+  const PlacementCorners<D> x(mesh, e);
+  for (int c = 0; c < Cube<D>::corners; ++c)
+    if (!(x.quality(c) >= kMinScaledCorner)) return false;
+  return true;
+}
+}  // namespace detail
+
+template <int D>
+std::vector<Point<D>> structured_steps(const Mesh<D>& mesh, const std::vector<ElementId>& shrink_set, const std::vector<Facet>& surface,
+                                       const SurfaceCones<D>& cones, const std::vector<unsigned>& cell_fixed) {
+  const std::size_t nn = cones.nodes.size();
+  auto slot = [&](NodeId n) { return cones.slot(n); };
+  // Per node and label g = 2a + side: the summed mean normals of its faces.
+  std::vector<Point<D>> group_normal(nn * 2 * D, Point<D>::Zero());
+  for (const Facet& f : surface) {
+    const Point<D> n = inward_facet_normal(mesh, f.element, f.facet);
+    for (NodeId v : mesh.facet_nodes(f.element, f.facet)) group_normal[slot(v) * 2 * D + f.facet] += n;
+  }
+  for (auto& g : group_normal)
+    if (g.norm() > 0) g.normalize();
+
+  std::vector<double> delta(nn * 2 * D, std::numeric_limits<double>::infinity());
+  std::vector<double> shortest_edge(nn, std::numeric_limits<double>::infinity());  // of S's edges at the node
+  for (ElementId e : shrink_set) {
+    const auto& v = mesh.element(e);
+    Point<D> centroid = Point<D>::Zero();
+    for (NodeId n : v) centroid += mesh.param(n);
+    centroid /= Cube<D>::corners;
+    for (int c = 0; c < Cube<D>::corners; ++c) {
+      const int i = slot(v[c]);
+      if (i < 0) continue;
+      for (int a = 0; a < D; ++a)
+        shortest_edge[i] = std::min(shortest_edge[i], (mesh.param(v[Cube<D>::neighbour(c, a)]) - mesh.param(v[c])).norm());
+      for (int a = 0; a < D; ++a) {
+        // The a-edge at c points to the side opposite c's a-coordinate; the
+        // faces of F it enters are labelled (a, that coordinate).
+        const int g = Cube<D>::facet(a, Cube<D>::coordinate(c, a));
+        const Point<D>& u = group_normal[i * 2 * D + g];
+        if (u.norm() == 0) continue;
+        const double extent = 2 * u.dot(centroid - mesh.param(v[c]));
+        if (extent > 0) delta[i * 2 * D + g] = std::min(delta[i * 2 * D + g], extent);
+      }
+    }
+  }
+
+  std::vector<Point<D>> out(nn, Point<D>::Zero());
+  for (std::size_t i = 0; i < nn; ++i) {
+    Point<D> sum = Point<D>::Zero();
+    double shortest = std::numeric_limits<double>::infinity();
+    for (int g = 0; g < 2 * D; ++g) {
+      const double dg = delta[i * 2 * D + g];
+      if (!std::isfinite(dg)) continue;
+      sum += dg * group_normal[i * 2 * D + g];
+      shortest = std::min(shortest, dg);
+    }
+    auto margin = [&](const Point<D>& u) {
+      double m = std::numeric_limits<double>::infinity();
+      for (const Point<D>& n : cones.normals[i]) m = std::min(m, u.dot(n));
+      return m;
+    };
+    // The step with the components along the axes outside `free` zeroed,
+    // kept inside the cone of valid directions: if it comes closer than
+    // kStepConeMargin to a face plane of F (tilted faces of earlier pillows),
+    // the cone's best direction replaces it. Returns the step and its margin.
+    auto within = [&](unsigned free) {
+      Point<D> step = sum;
+      for (int a = 0; a < D; ++a)
+        if (!(free >> a & 1)) step[a] = 0;
+      const double len = step.norm();
+      if (len == 0 || margin(step / len) < kStepConeMargin) {
+        const ConeCentre<D> c = cone_centre<D>(cones.normals[i], free);
+        const double size = len > 0 ? std::min(len, shortest) : shortest_edge[i];
+        if (len == 0 || c.margin > margin(step / len)) step = (std::isfinite(size) ? size : 0.0) * c.direction;
+      }
+      const double l = step.norm();
+      return std::make_pair(step, l > 0 ? margin(step / l) : -1.0);
+    };
+    // Prefer a step that keeps the duplicate on the grid planes its
+    // shrink-set elements' cells share (claim C6); give that up only where it
+    // leaves no valid direction (proofs/geometry.md).
+    const unsigned free = cones.free_axes[i];
+    const auto kept = within(free & ~cell_fixed[i]);
+    out[i] = kept.second >= kMinConeMargin ? kept.first : within(free).first;
+  }
+  return out;
+}
+
+template <int D>
+std::vector<unsigned> cell_fixed_axes(const Mesh<D>& mesh, const std::vector<ElementId>& shrink_set, const SurfaceCones<D>& cones) {
+  std::vector<unsigned> out(cones.nodes.size(), 0);
+  for (std::size_t i = 0; i < cones.nodes.size(); ++i) {
+    Index<D> lo, hi;
+    lo.fill(std::numeric_limits<int>::min());
+    hi.fill(std::numeric_limits<int>::max());
+    for (ElementId e : mesh.elements_of_node(cones.nodes[i])) {
+      if (!std::binary_search(shrink_set.begin(), shrink_set.end(), e)) continue;
+      const Index<D> c = mesh.grid().cell_index(mesh.info(e).cell);
+      for (int a = 0; a < D; ++a) {
+        lo[a] = std::max(lo[a], c[a]);
+        hi[a] = std::min(hi[a], c[a] + 1);
+      }
+    }
+    for (int a = 0; a < D; ++a)
+      if (lo[a] >= hi[a]) out[i] |= 1u << a;
+  }
+  return out;
+}
+
+template <int D>
+int place_duplicates(Mesh<D>& mesh, std::vector<Duplicate<D>>& dups, const std::vector<ElementId>& affected,
+                     const PlacementOptions& opt) {
+  std::vector<int> dup_of_node;  // copy node -> index in dups (dense over new nodes)
+  const NodeId first_copy = dups.empty() ? 0 : dups.front().copy;
+  dup_of_node.assign(dups.empty() ? 0 : static_cast<std::size_t>(dups.back().copy - first_copy + 1), -1);
+  for (int i = 0; i < static_cast<int>(dups.size()); ++i) dup_of_node[dups[i].copy - first_copy] = i;
+  auto index_of = [&](NodeId n) { return n >= first_copy && n - first_copy < static_cast<NodeId>(dup_of_node.size()) ? dup_of_node[n - first_copy] : -1; };
+  auto put = [&](Duplicate<D>& dp) { mesh.place(dp.copy, mesh.param(dp.original) + dp.rho * dp.step); };
+
+  for (auto& dp : dups) put(dp);
+
+  // 2. validity: halve the steps around any element below the corner margin.
+  std::vector<ElementId> bad = affected;
+  for (int round = 0; round < opt.max_halvings && !bad.empty(); ++round) {
+    std::vector<ElementId> next;
+    Marks touched;
+    for (ElementId e : bad) {
+      if (detail::all_corners_positive(mesh, e)) continue;
+      next.push_back(e);
+      for (NodeId n : mesh.element(e)) {
+        const int i = index_of(n);
+        if (i >= 0 && touched.insert(i)) {
+          dups[i].rho *= 0.5;
+          put(dups[i]);
+        }
+      }
+    }
+    if (next.empty()) break;
+    // Elements around moved duplicates must be re-checked too.
+    bad.clear();
+    for (int i : touched.members())
+      for (ElementId e : mesh.elements_of_node(dups[i].copy)) bad.push_back(e);
+    std::sort(bad.begin(), bad.end());
+    bad.erase(std::unique(bad.begin(), bad.end()), bad.end());
+  }
+
+  // 3. local quality search: each duplicate in turn minimises the sum of
+  //    (1/q)^8 over the corners that move with it (its own
+  //    and its edge neighbours', q the scaled corner Jacobian as
+  //    PlacementCorners judges it), with +inf below kMinScaledCorner, so the
+  //    search never leaves a valid placement. The high exponent makes the sum
+  //    a smooth stand-in for the minimum that still improves every corner,
+  //    which leaves later pillows better elements to cut (proofs/jacobian.md).
+  // The elements at the duplicate, copied once per duplicate; a trial
+  // position only overwrites the duplicate's corner in the copies.
+  std::vector<std::pair<detail::PlacementCorners<D>, int>> moving;  // (element's corners, local corner of the duplicate)
+  const double inf = std::numeric_limits<double>::infinity();
+  const StructuredGrid<D>& grid = mesh.grid();
+  for (int sweep = 0; sweep < opt.search_sweeps; ++sweep)
+    for (auto& dp : dups) {
+      moving.clear();
+      double scale = inf;
+      for (ElementId e : mesh.elements_of_node(dp.copy)) {
+        const auto& v = mesh.element(e);
+        const int k = static_cast<int>(std::find(v.begin(), v.end(), dp.copy) - v.begin());
+        moving.emplace_back(detail::PlacementCorners<D>(mesh, e), k);
+        for (int d = 0; d < D; ++d) scale = std::min(scale, (mesh.param(v[Cube<D>::neighbour(k, d)]) - mesh.param(dp.copy)).norm());
+      }
+      auto objective = [&](const Point<D>& p) {
+        const Point<D> x = grid.map(p);
+        double sum = 0;
+        for (auto& [corners, k] : moving) {
+          corners.x[k] = x;
+          if (corners.parametric_too) corners.u[k] = p;
+          for (int d = -1; d < D; ++d) {
+            const double q = corners.quality(d < 0 ? k : Cube<D>::neighbour(k, d));
+            if (!(q >= detail::kMinScaledCorner)) return inf;
+            sum += inverse_power(q);
+          }
+        }
+        return sum;
+      };
+      const Point<D> start = mesh.param(dp.copy);
+      const double f0 = objective(start);
+      // The objective no larger than if every moving corner had
+      // kSearchEnough: nothing worth the search.
+      const double enough = static_cast<double>(moving.size() * (D + 1)) * inverse_power(kSearchEnough);
+      if (!std::isfinite(f0) || f0 <= enough) continue;
+      const LocalMinimum<D> best = minimize_locally<D>(start, f0, dp.free_axes, scale, objective, opt.search);
+      mesh.place(dp.copy, best.p);
+    }
+
+  int invalid = 0;
+  for (ElementId e : affected) invalid += !detail::all_corners_positive(mesh, e);
+  return invalid;
+}
+
+}  // namespace pillow

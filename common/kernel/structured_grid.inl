@@ -1,0 +1,89 @@
+#pragma once
+/// @file structured_grid.inl
+/// Bodies of structured_grid.hpp (instantiated in kernel2.cpp, kernel3.cpp).
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "../numerics/multilinear.hpp"
+#include "structured_grid.hpp"
+
+namespace pillow {
+
+template <int D>
+StructuredGrid<D>::StructuredGrid(Index<D> extents) : extents_(extents) {
+  std::int64_t n = 1;
+  for (int d = 0; d < D; ++d) {
+    if (extents[d] < 1) throw std::invalid_argument("grid extent along axis " + std::to_string(d + 1) + " must be at least 1");
+    n *= extents[d] + 1;
+    if (n > kMaxNodes) throw std::invalid_argument("grid is too large: more than " + std::to_string(kMaxNodes) + " nodes");
+    node_extents_[d] = extents[d] + 1;
+  }
+  nodes_.resize(static_cast<std::size_t>(n));
+  for (std::int64_t k = 0; k < n; ++k) nodes_[static_cast<std::size_t>(k)] = node_index_to_param(k);
+}
+
+template <int D>
+StructuredGrid<D>::StructuredGrid(Index<D> extents, std::vector<Point<D>> nodes) : StructuredGrid(extents) {
+  if (nodes.size() != nodes_.size())
+    throw std::invalid_argument("expected " + std::to_string(nodes_.size()) + " node coordinates, got " + std::to_string(nodes.size()));
+  nodes_ = std::move(nodes);
+  uniform_ = false;
+}
+
+template <int D>
+std::int64_t StructuredGrid<D>::cell_count() const {
+  std::int64_t n = 1;
+  for (int d = 0; d < D; ++d) n *= extents_[d];
+  return n;
+}
+
+template <int D>
+bool StructuredGrid<D>::contains_cell(const Index<D>& c) const {
+  for (int d = 0; d < D; ++d)
+    if (c[d] < 0 || c[d] >= extents_[d]) return false;
+  return true;
+}
+
+template <int D>
+Point<D> StructuredGrid<D>::node_index_to_param(std::int64_t id) const {
+  const Index<D> n = multi_index(node_extents_, id);
+  Point<D> p;
+  for (int d = 0; d < D; ++d) p[d] = static_cast<double>(n[d]);
+  return p;
+}
+
+template <int D>
+Point<D> StructuredGrid<D>::map(const Point<D>& p) const {
+  if (uniform_) return p;
+  Index<D> cell{};
+  Point<D> u;
+  for (int d = 0; d < D; ++d) {
+    const int i = std::clamp(static_cast<int>(std::floor(p[d])), 0, extents_[d] - 1);
+    cell[d] = i;
+    u[d] = p[d] - i;
+  }
+  CornerPoints<D> x;
+  for (int c = 0; c < Cube<D>::corners; ++c) {
+    Index<D> n = cell;
+    for (int d = 0; d < D; ++d) n[d] += Cube<D>::coordinate(c, d);
+    x[c] = nodes_[static_cast<std::size_t>(node_id(n))];
+  }
+  return multilinear_point<D, D>(x, u);
+}
+
+template <int D>
+CornerPoints<D> grid_cell_corners(const StructuredGrid<D>& grid, std::int64_t id) {
+  const Index<D> c = grid.cell_index(id);
+  CornerPoints<D> x;
+  for (int k = 0; k < Cube<D>::corners; ++k) {
+    Index<D> n = c;
+    for (int d = 0; d < D; ++d) n[d] += Cube<D>::coordinate(k, d);
+    x[k] = grid.node(grid.node_id(n));
+  }
+  return x;
+}
+
+}  // namespace pillow

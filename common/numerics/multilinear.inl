@@ -1,0 +1,51 @@
+#pragma once
+/// @file multilinear.inl
+/// Bodies of multilinear.hpp's element functions (instantiated for D = 2, 3
+/// in numerics2.cpp and numerics3.cpp).
+
+#include <cmath>
+
+#include "multilinear.hpp"
+
+namespace pillow {
+
+template <int D>
+double element_measure(const CornerPoints<D>& x0) {
+  CornerPoints<D> x;
+  for (int c = 0; c < Cube<D>::corners; ++c) x[c] = x0[c] - x0[0];
+  const double g[2] = {0.5 - 0.5 / std::sqrt(3.0), 0.5 + 0.5 / std::sqrt(3.0)};
+  double v = 0;
+  for (int q = 0; q < Cube<D>::corners; ++q) {  // the 2^D Gauss points, weight 1/2^D each
+    Point<D> u;
+    for (int d = 0; d < D; ++d) u[d] = g[Cube<D>::coordinate(q, d)];
+    v += multilinear_jacobian<D>(x, u).determinant();
+  }
+  return v / Cube<D>::corners;
+}
+
+template <int D>
+std::optional<Point<D>> reference_coordinates(const CornerPoints<D>& x0, const Point<D>& p0, double tol) {
+  CornerPoints<D> x;
+  for (int c = 0; c < Cube<D>::corners; ++c) x[c] = x0[c] - x0[0];
+  const Point<D> p = p0 - x0[0];
+  Point<D> u = Point<D>::Constant(0.5);
+  for (int it = 0; it < 40; ++it) {
+    const Point<D> r = multilinear_point<D, D>(x, u) - p;
+    if (r.norm() <= tol) return u;
+    const Eigen::Matrix<double, D, D> j = multilinear_jacobian<D>(x, u);
+    if (!(std::abs(j.determinant()) > 0)) return std::nullopt;
+    const Point<D> step = j.lu().solve(r);
+    u -= step;
+    if (!u.allFinite() || u.cwiseAbs().maxCoeff() > 10) return std::nullopt;
+    if (step.norm() < 1e-13) return u;
+  }
+  return std::nullopt;
+}
+
+template <int D>
+bool inside_element(const CornerPoints<D>& x, const Point<D>& p, double tol, double margin) {
+  const auto u = reference_coordinates<D>(x, p, tol);
+  return u && u->minCoeff() >= -margin && u->maxCoeff() <= 1 + margin;
+}
+
+}  // namespace pillow

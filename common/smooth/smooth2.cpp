@@ -1,0 +1,22 @@
+/// @file smooth2.cpp
+/// The smoothing layer compiled for D = 2.
+
+#include "smoothing_problem.inl"
+#include "node_star.inl"
+#include "laplace.inl"
+#include "optimize.inl"
+#include "untangle.inl"
+#include "smooth.inl"
+
+namespace pillow {
+
+template struct SmoothingProblem<2>;
+template bool flat_side<2>(const StructuredGrid<2>& grid, int a, int side);
+template SmoothingProblem<2> smoothing_problem<2>(const Mesh<2>& mesh, SmoothScope scope);
+template struct NodeStar<2>;
+template int laplace_smooth<2>(SmoothingProblem<2>& p, const SmoothOptions& opt);
+template int optimize_smooth<2>(SmoothingProblem<2>& p, const SmoothOptions& opt);
+template int untangle<2>(SmoothingProblem<2>& p, const SmoothOptions& opt);
+template SmoothReport smooth<2>(Mesh<2>& mesh, const SmoothOptions& opt);
+
+}  // namespace pillow

@@ -1,0 +1,22 @@
+/// @file smooth3.cpp
+/// The smoothing layer compiled for D = 3.
+
+#include "smoothing_problem.inl"
+#include "node_star.inl"
+#include "laplace.inl"
+#include "optimize.inl"
+#include "untangle.inl"
+#include "smooth.inl"
+
+namespace pillow {
+
+template struct SmoothingProblem<3>;
+template bool flat_side<3>(const StructuredGrid<3>& grid, int a, int side);
+template SmoothingProblem<3> smoothing_problem<3>(const Mesh<3>& mesh, SmoothScope scope);
+template struct NodeStar<3>;
+template int laplace_smooth<3>(SmoothingProblem<3>& p, const SmoothOptions& opt);
+template int optimize_smooth<3>(SmoothingProblem<3>& p, const SmoothOptions& opt);
+template int untangle<3>(SmoothingProblem<3>& p, const SmoothOptions& opt);
+template SmoothReport smooth<3>(Mesh<3>& mesh, const SmoothOptions& opt);
+
+}  // namespace pillow

@@ -1,0 +1,1 @@
+# Python bindings (issue 13): see python/README.md

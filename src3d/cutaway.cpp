@@ -1,0 +1,168 @@
+/// @file cutaway.cpp
+/// 3D cut-away pictures (cutaway.hpp).
+
+#include "cutaway.hpp"
+
+namespace pillow {
+
+namespace {
+/// Red (q <= 0) through yellow (0.5) to green (1).
+std::string quality_rgb(double q, double shade) {
+  const double t = std::clamp(q, 0.0, 1.0);
+  double r = t < 0.5 ? 1.0 : 1.0 - (t - 0.5) * 2 * 0.75;
+  double g = t < 0.5 ? 0.25 + t * 2 * 0.65 : 0.9;
+  double b = 0.2;
+  if (q <= 0) r = 0.55, g = 0, b = 0;
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "#%02x%02x%02x", static_cast<int>(255 * r * shade), static_cast<int>(255 * g * shade), static_cast<int>(255 * b * shade));
+  return buf;
+}
+std::string shaded(int r, int g, int b, double shade) {
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "#%02x%02x%02x", static_cast<int>(r * shade), static_cast<int>(g * shade), static_cast<int>(b * shade));
+  return buf;
+}
+}  // namespace
+
+CutPlane parse_cut(const std::string& text) {
+  const std::string shown = io::printable(text, 80);  // for messages
+  CutPlane c;
+  if (text.size() < 3 || (text[0] != 'x' && text[0] != 'y' && text[0] != 'z'))
+    throw std::invalid_argument("--cut " + shown + ": expected AXIS<VALUE or AXIS>VALUE, e.g. x<6");
+  c.axis = text[0] - 'x';
+  if (text[1] != '<' && text[1] != '>') throw std::invalid_argument("--cut " + shown + ": expected < or > after the axis");
+  c.below = text[1] == '<';
+  std::size_t at = 2 + (text[2] == '=');
+  try {
+    std::size_t used = 0;
+    c.value = std::stod(text.substr(at), &used);
+    if (at + used != text.size()) throw std::invalid_argument("trailing");
+  } catch (const std::exception&) {
+    throw std::invalid_argument("--cut " + shown + ": " + io::excerpt(text.substr(at)) + " is not a number");
+  }
+  return c;
+}
+
+CutawayResult cutaway_svg(const io::ReadMesh& m, const CutawayOptions& opt, const std::string& title) {
+  if (m.dimension != 3) throw std::invalid_argument("render draws hex meshes; for quads use demo2d");
+  const auto urz = m.cell_data.find("in_urz");
+  const auto pass = m.cell_data.find("created_pass");
+  const auto cell = m.cell_data.find("original_cell");
+  // Transition zone: elements of a non-Ω_URZ original cell that became more
+  // than one element (by original_cell), else those a pillow made.
+  std::vector<char> transition(m.cells.size(), 0);
+  if (cell != m.cell_data.end()) {
+    std::map<double, int> per_cell;
+    for (double c : cell->second) ++per_cell[c];
+    for (std::size_t e = 0; e < m.cells.size(); ++e) transition[e] = per_cell[cell->second[e]] > 1;
+  } else if (pass != m.cell_data.end()) {
+    for (std::size_t e = 0; e < m.cells.size(); ++e) transition[e] = pass->second[e] > 0;
+  }
+  if (opt.colour == CutawayColour::Zone && urz == m.cell_data.end())
+    throw std::invalid_argument("the mesh has no in_urz cell data (pillowref refine writes it); use --color quality");
+  using V = Eigen::Vector3d;
+  const double az = opt.azimuth_degrees * M_PI / 180, el = opt.elevation_degrees * M_PI / 180;
+  const V toward_camera(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
+  const V right = V(0, 0, 1).cross(toward_camera).normalized();
+  const V up = toward_camera.cross(right);
+  const V light = (toward_camera + 0.6 * up + 0.3 * right).normalized();
+
+  std::vector<char> kept(m.cells.size(), 0);
+  std::vector<double> quality(m.cells.size(), 0);
+  CutawayResult out;
+  for (std::size_t e = 0; e < m.cells.size(); ++e) {
+    CornerPoints<3> x;
+    V centroid = V::Zero();
+    for (int c = 0; c < 8; ++c) {
+      x[c] = m.points[static_cast<std::size_t>(m.cells[e][c])];
+      centroid += x[c] / 8;
+    }
+    quality[e] = scaled_jacobian<3>(x);
+    kept[e] = !opt.cut || (opt.cut->below ? centroid[opt.cut->axis] < opt.cut->value : centroid[opt.cut->axis] > opt.cut->value);
+    out.elements_kept += kept[e];
+  }
+  // Boundary faces of the kept set: facets whose node set occurs once.
+  std::map<std::array<std::int64_t, 4>, std::pair<int, std::pair<std::size_t, int>>> faces;
+  for (std::size_t e = 0; e < m.cells.size(); ++e) {
+    if (!kept[e]) continue;
+    for (int f = 0; f < Cube<3>::facets; ++f) {
+      std::array<std::int64_t, 4> key;
+      for (int k = 0; k < 4; ++k) key[k] = m.cells[e][Cube<3>::facet_corner(f, k)];
+      std::sort(key.begin(), key.end());
+      auto& slot = faces[key];
+      ++slot.first;
+      slot.second = {e, f};
+    }
+  }
+  struct Drawn {
+    double depth;
+    std::array<V, 4> corners;  // in cycle order
+    std::string fill;
+  };
+  std::vector<Drawn> drawn;
+  for (const auto& [key, value] : faces) {
+    if (value.first != 1) continue;
+    const auto [e, f] = value.second;
+    std::array<V, 4> p;
+    for (int k = 0; k < 4; ++k) p[k] = m.points[static_cast<std::size_t>(m.cells[e][Cube<3>::facet_corner(f, gray(k))])];
+    V centre = (p[0] + p[1] + p[2] + p[3]) / 4;
+    V cell_centre = V::Zero();
+    for (int c = 0; c < 8; ++c) cell_centre += m.points[static_cast<std::size_t>(m.cells[e][c])] / 8;
+    V normal = (p[2] - p[0]).cross(p[3] - p[1]);
+    if (normal.dot(centre - cell_centre) < 0) normal = -normal;
+    if (normal.norm() == 0) continue;
+    normal.normalize();
+    if (normal.dot(toward_camera) <= 0) continue;  // faces away from the camera
+    const double shade = 0.35 + 0.65 * std::max(0.0, normal.dot(light));
+    std::string fill;
+    if (opt.colour == CutawayColour::Quality) {
+      fill = quality_rgb(quality[e], shade);
+    } else if (urz->second[e] != 0) {
+      fill = shaded(110, 160, 215, shade);
+    } else if (transition[e]) {
+      fill = shaded(245, 150, 70, shade);
+    } else {
+      fill = shaded(215, 215, 215, shade);
+    }
+    drawn.push_back({-centre.dot(toward_camera), p, fill});
+  }
+  std::stable_sort(drawn.begin(), drawn.end(), [](const Drawn& a, const Drawn& b) { return a.depth > b.depth; });  // far first
+
+  double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+  for (const auto& d : drawn)
+    for (const V& p : d.corners) {
+      x0 = std::min(x0, p.dot(right));
+      x1 = std::max(x1, p.dot(right));
+      y0 = std::min(y0, p.dot(up));
+      y1 = std::max(y1, p.dot(up));
+    }
+  const double size = 700, margin = 20, top = 40;
+  const double scale = drawn.empty() ? 1 : size / std::max(x1 - x0, y1 - y0);
+  io::Svg svg(2 * margin + (drawn.empty() ? 0 : scale * (x1 - x0)) + 250, top + margin + (drawn.empty() ? 0 : scale * (y1 - y0)) + 20);
+  svg.text(margin, 24, title, 15, "bold");
+  for (const auto& d : drawn) {
+    std::vector<std::pair<double, double>> pts;
+    for (const V& p : d.corners) pts.emplace_back(margin + scale * (p.dot(right) - x0), top + scale * (y1 - p.dot(up)));
+    svg.polygon(pts, d.fill, "#202020", 0.4);
+  }
+  const double lx = 2 * margin + scale * (x1 - x0);
+  if (opt.colour == CutawayColour::Quality) {
+    for (int k = 0; k <= 5; ++k) {
+      const double q = k / 5.0;
+      svg.rect(lx, top + 22 * k, 16, 16, quality_rgb(q, 1), "#202020");
+      svg.text(lx + 22, top + 22 * k + 13, "scaled Jacobian " + std::to_string(q).substr(0, 3), 12);
+    }
+  } else {
+    const char* label[] = {"Ω_URZ elements", "transition zone", "cells left whole"};
+    const std::string fill[] = {shaded(110, 160, 215, 1), shaded(245, 150, 70, 1), shaded(215, 215, 215, 1)};
+    for (int k = 0; k < 3; ++k) {
+      svg.rect(lx, top + 22 * k, 16, 16, fill[k], "#202020");
+      svg.text(lx + 22, top + 22 * k + 13, label[k], 12);
+    }
+  }
+  out.faces_drawn = drawn.size();
+  out.svg = svg.str(title, " data-faces=\"" + std::to_string(drawn.size()) + "\" data-elements-kept=\"" + std::to_string(out.elements_kept) + "\"");
+  return out;
+}
+
+}  // namespace pillow
