@@ -53,7 +53,7 @@ int run(const Index<D>& extents, Alternative alt, int shard, int shards) {
     }
     for (const check::Report& r : reports)
       if (!r.ok) {
-        std::cout << "FAILED: claim " << r.claim << " on region mask " << mask << " (Alternative " << to_char(alt) << "):\n  " << r.first << "\n"
+        std::cout << "FAILED: claim " << check::claim_name(r.claim) << " on region mask " << mask << " (Alternative " << to_char(alt) << "):\n  " << r.first << "\n"
                   << pillow_test::picture(region);
         return 1;
       }

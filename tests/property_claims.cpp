@@ -32,11 +32,11 @@ void classify(const RegionCase<D>& region) {
 template <int D>
 void assert_claims(const check::CheckedRefinement<D>& checked, bool positive_jacobians_claimed) {
   for (const check::Report& r : checked.reports) {
-    if (!positive_jacobians_claimed && r.claim == "C5-positive-jacobians") {
+    if (!positive_jacobians_claimed && r.claim == check::Claim::PositiveJacobians) {
       RC_CLASSIFY(!r.ok, "C5 fails (not claimed here)");
       continue;
     }
-    if (!r.ok) RC_FAIL(r.claim + ": " + r.first + " (" + std::to_string(r.violations) + " violations)");
+    if (!r.ok) RC_FAIL(std::string(check::claim_name(r.claim)) + ": " + r.first + " (" + std::to_string(r.violations) + " violations)");
   }
 }
 
@@ -104,7 +104,7 @@ void deterministic(const RegionCase<D>& region) {
   const auto a = two_refine(grid, zone, opt);
   const auto b = two_refine(grid, zone, opt);
   const check::Report r = check::same_mesh(a.mesh, b.mesh);
-  if (!r.ok) RC_FAIL(r.claim + ": " + r.first);
+  if (!r.ok) RC_FAIL(std::string(check::claim_name(r.claim)) + ": " + r.first);
 }
 }  // namespace
 

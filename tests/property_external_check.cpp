@@ -48,7 +48,7 @@ void external_check_passes(const RegionCase<D>& region) {
   auto r = two_refine(grid, zone, opt);
   if (so.method != SmoothMethod::None) smooth(r.mesh, so);
   const check::MeshCheckReport rep = check::check_mesh<D>(as_read(r.mesh), "refined", check::original_from_grid<D>(grid, &zone), check::MeshCheckOptions{});
-  if (!rep.ok()) RC_FAIL(rep.violations.front().kind + ": " + rep.violations.front().message + " (" + std::to_string(rep.violations.size()) + " violations)");
+  if (!rep.ok()) RC_FAIL(std::string(check::violation_name(rep.violations.front().kind)) + ": " + rep.violations.front().message + " (" + std::to_string(rep.violations.size()) + " violations)");
   RC_ASSERT(rep.selected_cells > 0);
 }
 }  // namespace

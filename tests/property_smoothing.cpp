@@ -28,12 +28,12 @@ void smoothing_keeps_claims(const RegionCase<D>& region) {
   const auto grid = region.grid();
   auto r = two_refine(grid, region.zone(), opt);
   const check::Report valid_before = check::positive_jacobians(r.mesh);  // C5, claimed with the default options
-  if (!valid_before.ok) RC_FAIL("before smoothing: " + valid_before.claim + ": " + valid_before.first);
+  if (!valid_before.ok) RC_FAIL("before smoothing: " + std::string(check::claim_name(valid_before.claim)) + ": " + valid_before.first);
   const std::vector<Point<D>> before = r.mesh.points();
   const SmoothReport rep = smooth(r.mesh, so);
   RC_CLASSIFY(rep.moved_nodes > 0, "some node moved");
   for (const check::Report& c : {check::conformal(r.mesh), check::positive_jacobians(r.mesh), check::smoothing_preserved(before, r.mesh)})
-    if (!c.ok) RC_FAIL(c.claim + ": " + c.first);
+    if (!c.ok) RC_FAIL(std::string(check::claim_name(c.claim)) + ": " + c.first);
 }
 /// A uniform grid with a few interior nodes pushed by up to 0.9 of a cell
 /// (often past a neighbour): the untangler, then the optimiser, must never
@@ -67,7 +67,7 @@ void untangling_never_inverts(int) {
   smooth(mesh, so);
   RC_CLASSIFY(tangled > 0 && inverted() == 0, "fully untangled");
   const check::Report s1 = check::smoothing_preserved(before, mesh);
-  if (!s1.ok) RC_FAIL(s1.claim + ": " + s1.first);
+  if (!s1.ok) RC_FAIL(std::string(check::claim_name(s1.claim)) + ": " + s1.first);
   RC_ASSERT(inverted() <= tangled);
 }
 }  // namespace

@@ -26,7 +26,7 @@ TEST_CASE("every claim holds on a correct refinement, and refine_and_check repor
   const auto c = check::refine_and_check(grid666(), z, RefinementOptions{});
   REQUIRE(c.reports.size() == 6);
   for (const auto& r : c.reports) {
-    CAPTURE(r.claim);
+    CAPTURE(check::claim_name(r.claim));
     CHECK(r.ok);
   }
   CHECK(c.first_failure() == nullptr);
@@ -202,6 +202,6 @@ TEST_CASE("C5 holds on the graded grid that was the counterexample to the first 
   opt.pair_offset = 1;
   const auto c = check::refine_and_check(grid, rc.zone(), opt);
   for (const auto& r : c.reports)
-    if (r.claim != "C5-positive-jacobians") CHECK(r.ok);  // every other claim holds
+    if (r.claim != check::Claim::PositiveJacobians) CHECK(r.ok);  // every other claim holds
   CHECK(c.reports[4].ok);
 }

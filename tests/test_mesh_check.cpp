@@ -70,7 +70,7 @@ void add_cell(io::ReadMesh& m, std::vector<std::int64_t> v) {
 
 std::set<std::string> kinds(const MeshCheckReport& r) {
   std::set<std::string> s;
-  for (const auto& v : r.violations) s.insert(v.kind);
+  for (const auto& v : r.violations) s.insert(std::string(check::violation_name(v.kind)));
   return s;
 }
 
@@ -113,7 +113,7 @@ TEST_CASE("hanging node, 2D: one quad beside two halves") {
   add_cell(m, {c, d, 3, b});
   const MeshCheckReport r = run<2>(m, grid_domain<2>({2, 1}));
   CHECK(kinds(r) == std::set<std::string>{"hanging_node", "non_conformal_face"});
-  CHECK(r.count("hanging_node") == 1);
+  CHECK(r.count(check::ViolationKind::HangingNode) == 1);
   CHECK(r.violations[0].message == "node " + std::to_string(100 + c) + " lies inside the edge (nodes 101 103) of element 1000 but is not one of its nodes");
 }
 
@@ -132,7 +132,7 @@ TEST_CASE("hanging nodes, 3D: one hex beside four quarters") {
       add_cell(m, {at1[{j, k}], at2[{j, k}], at1[{j + 1, k}], at2[{j + 1, k}], at1[{j, k + 1}], at2[{j, k + 1}], at1[{j + 1, k + 1}], at2[{j + 1, k + 1}]});
   const MeshCheckReport r = run<3>(m, grid_domain<3>({2, 1, 1}));
   CHECK(kinds(r) == std::set<std::string>{"hanging_node", "non_conformal_face"});
-  CHECK(r.count("hanging_node") == 5);  // four on the edges of the face x = 1, one inside it
+  CHECK(r.count(check::ViolationKind::HangingNode) == 5);  // four on the edges of the face x = 1, one inside it
   bool face = false;
   for (const auto& v : r.violations) face = face || v.message.find("inside the face (nodes") != std::string::npos;
   CHECK(face);
@@ -144,7 +144,7 @@ TEST_CASE("coincident nodes: two quads that share an edge's place but not its no
   add_cell(m, {a, b, c, d});
   const MeshCheckReport r = run<2>(m, grid_domain<2>({2, 1}));
   CHECK(kinds(r) == std::set<std::string>{"coincident_nodes"});
-  CHECK(r.count("coincident_nodes") == 2);
+  CHECK(r.count(check::ViolationKind::CoincidentNodes) == 2);
   CHECK(r.violations[0].nodes == std::vector<std::int64_t>{101, 100 + a});
 }
 
@@ -173,7 +173,7 @@ TEST_CASE("non-manifold edge: a third quad on an edge two quads share") {
   add_cell(m, {2, 3, a, b});
   const MeshCheckReport r = run<2>(m);
   CHECK(kinds(r) == std::set<std::string>{"non_manifold_face", "non_conformal_face"});
-  CHECK(r.count("non_manifold_face") == 1);
+  CHECK(r.count(check::ViolationKind::NonManifoldFace) == 1);
   CHECK(r.violations[0].elements == std::vector<std::int64_t>{1000, 1001, 1002});
 }
 
@@ -183,7 +183,7 @@ TEST_CASE("missing element: a hole shows as volume and boundary nodes off the do
   m.cell_ids.erase(m.cell_ids.begin() + 13);
   const MeshCheckReport r = run<3>(m, grid_domain<3>({3, 3, 3}));
   CHECK(kinds(r) == std::set<std::string>{"volume", "boundary_node_off_domain"});
-  CHECK(r.count("boundary_node_off_domain") == 8);
+  CHECK(r.count(check::ViolationKind::BoundaryNodeOffDomain) == 8);
   CHECK(run<3>(m).ok());  // without the domain a hole is just more boundary
 }
 
@@ -207,7 +207,7 @@ TEST_CASE("counts by centroid: 2^D or 3^D per selected cell, histogram of the ot
   // The same mesh checked against a smaller domain: the elements beyond it are outside.
   auto wide = grid_mesh<2>({3, 1});
   const MeshCheckReport out = run<2>(wide, grid_domain<2>({2, 1}, {{0, 0}}), 2);
-  CHECK(out.count("element_outside_domain") == 1);
+  CHECK(out.count(check::ViolationKind::ElementOutsideDomain) == 1);
   CHECK(out.unselected_histogram == std::map<std::int64_t, std::int64_t>{{1, 1}});
 }
 
@@ -264,7 +264,7 @@ TEST_CASE("robust geometry: far from the origin, a node at 1e308, a gap wider th
   thrown.points[30].x() = 1e308;
   thrown.points[31].y() = -INFINITY;
   const MeshCheckReport t = run<3>(thrown);
-  CHECK(t.count("bad_coordinate") == 1);  // the node at 1e308 is finite: its elements are merely huge
+  CHECK(t.count(check::ViolationKind::BadCoordinate) == 1);  // the node at 1e308 is finite: its elements are merely huge
   // Two quads 2e-4 apart (200 times the tolerance): a gap, not a non-conformal edge.
   auto slit = grid_mesh<2>({1, 1});
   const auto a = add_point(slit, 1.0002, 0), b = add_point(slit, 2, 0), c = add_point(slit, 1.0002, 1), d = add_point(slit, 2, 1);

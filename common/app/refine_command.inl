@@ -85,7 +85,7 @@ int run_refine(const RefineRequest& q, std::ostream& out) {
       const std::vector<Point<D>> before = mesh.points();
       s.smoothing = smooth(mesh, sopt);
       for (check::Report rep : {check::smoothing_preserved(before, mesh), check::positive_jacobians(mesh)}) {
-        if (rep.claim.rfind("C5", 0) == 0) rep.claim += "-after-smoothing";
+        if (rep.claim == check::Claim::PositiveJacobians) rep.claim = check::Claim::PositiveJacobiansAfterSmoothing;
         ok = ok && rep.ok;
         s.claims.push_back(rep);
       }

@@ -43,7 +43,7 @@ nlohmann::ordered_json to_json(const Summary& s) {
   if (!s.claims.empty()) {
     nlohmann::ordered_json c = nlohmann::ordered_json::array();
     for (const auto& r : s.claims) {
-      nlohmann::ordered_json k{{"claim", r.claim}, {"holds", r.ok}, {"violations", r.violations}};
+      nlohmann::ordered_json k{{"claim", std::string(check::claim_name(r.claim))}, {"holds", r.ok}, {"violations", r.violations}};
       if (!r.ok) k["first_violation"] = r.first;
       c.push_back(k);
     }
@@ -95,7 +95,7 @@ std::string to_table(const Summary& s) {
     row("smoothing", t.str());
   }
   for (const auto& r : s.claims)
-    row(r.claim, r.ok ? "holds" : "FAILS, " + std::to_string(r.violations) + " violation(s); first: " + r.first);
+    row(std::string(check::claim_name(r.claim)), r.ok ? "holds" : "FAILS, " + std::to_string(r.violations) + " violation(s); first: " + r.first);
   if (s.quality) o << "metrics (final mesh; definitions: common/quality/metrics.hpp)\n" << to_table(*s.quality);
   return o.str();
 }

@@ -11,7 +11,7 @@ std::vector<Report> check_result(const RefinementResult<D>& r, const UniformRefi
   std::vector<Report> out;
   out.push_back(all_cubes(r.mesh));
   out.push_back(conformal(r.mesh));
-  pairing.claim = "C3-pairing-rule";
+  pairing.claim = Claim::PairingRule;
   out.push_back(std::move(pairing));
   Report counts = element_counts(r, urz);
   if (!pillows.ok) counts.fail(pillows.first);

@@ -35,7 +35,7 @@ bool opposite_cycles(const std::array<NodeId, N>& a, const std::array<NodeId, N>
 template <int D>
 Report all_cubes(const Mesh<D>& mesh) {
   Report r;
-  r.claim = "C1-all-quad-hex";
+  r.claim = Claim::AllCubes;
   for (ElementId e = 0; e < mesh.element_count(); ++e) {
     auto v = mesh.element(e);
     std::sort(v.begin(), v.end());
@@ -47,7 +47,7 @@ Report all_cubes(const Mesh<D>& mesh) {
 template <int D>
 Report conformal(const Mesh<D>& mesh) {
   Report r;
-  r.claim = "C2-conformal";
+  r.claim = Claim::Conformal;
   using Key = std::array<NodeId, Cube<D>::corners_per_facet>;
   struct Entry {
     Key key;

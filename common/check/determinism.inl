@@ -9,7 +9,7 @@ namespace pillow::check {
 template <int D>
 Report same_mesh(const Mesh<D>& a, const Mesh<D>& b) {
   Report r;
-  r.claim = "C7-deterministic";
+  r.claim = Claim::Deterministic;
   if (a.element_count() != b.element_count() || a.node_count() != b.node_count()) {
     r.fail("the runs made " + std::to_string(a.element_count()) + " and " + std::to_string(b.element_count()) + " elements, " + std::to_string(a.node_count()) + " and " +
            std::to_string(b.node_count()) + " nodes");

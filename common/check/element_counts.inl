@@ -9,7 +9,7 @@ namespace pillow::check {
 template <int D>
 Report element_counts(const RefinementResult<D>& r, const UniformRefinementZone<D>& urz) {
   Report rep;
-  rep.claim = "C4-element-counts";
+  rep.claim = Claim::ElementCounts;
   const Mesh<D>& m = r.mesh;
   const auto& grid = m.grid();
   const std::int64_t per_cell = std::int64_t{1} << r.passes.size();

@@ -9,7 +9,7 @@ namespace pillow::check {
 template <int D>
 Report geometry_preserved(const Mesh<D>& mesh, const UniformRefinementZone<D>& urz) {
   Report r;
-  r.claim = "C6-geometry-preserved";
+  r.claim = Claim::GeometryPreserved;
   const auto& grid = mesh.grid();
   double total = 0, domain = 1;
   for (int d = 0; d < D; ++d) domain *= grid.extent(d);

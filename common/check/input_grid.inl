@@ -9,7 +9,7 @@ namespace pillow::check {
 template <int D>
 Report positively_oriented(const StructuredGrid<D>& grid) {
   Report r;
-  r.claim = "input-grid-oriented";
+  r.claim = Claim::InputGridOriented;
   for (std::int64_t id = 0; id < grid.cell_count(); ++id) {
     const CornerPoints<D> x = grid_cell_corners(grid, id);
     for (int k = 0; k < Cube<D>::corners; ++k) {

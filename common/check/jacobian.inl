@@ -9,7 +9,7 @@ namespace pillow::check {
 template <int D>
 Report positive_jacobians(const Mesh<D>& mesh) {
   Report r;
-  r.claim = "C5-positive-jacobians";
+  r.claim = Claim::PositiveJacobians;
   for (ElementId e = 0; e < mesh.element_count(); ++e) {
     const CornerPoints<D> x = corner_points(mesh, e);
     for (int c = 0; c < Cube<D>::corners; ++c) {

@@ -29,7 +29,7 @@ ElementId other_side(const Mesh<D>& mesh, ElementId e, int f) {
 
 template <int D>
 void pairing_rule(const Mesh<D>& mesh, const UniformRefinementZone<D>& urz, const ShrinkSet& s, const PairingContext& ctx, Report& r) {
-  r.claim = "C3-pairing-rule";
+  r.claim = Claim::PairingRule;
   const SlicePair& p = s.pair;
   const int d = p.axis;
   const int extent = mesh.grid().extent(d);

@@ -7,15 +7,35 @@
 #include <cstdint>
 #include <cstdio>
 #include <string>
+#include <string_view>
 
 #include "../kernel/structured_grid.hpp"
 
 namespace pillow::check {
 
+/// The claims of the register (proofs/README.md, SPEC §4), and the two
+/// checks the command line adds: C5 again after smoothing, and the input
+/// grid's orientation.
+enum class Claim {
+  AllCubes,                          ///< C1
+  Conformal,                         ///< C2
+  PairingRule,                       ///< C3
+  ElementCounts,                     ///< C4
+  PositiveJacobians,                 ///< C5
+  GeometryPreserved,                 ///< C6
+  Deterministic,                     ///< C7
+  SmoothingKeptDomainAndQuality,     ///< S1
+  PositiveJacobiansAfterSmoothing,   ///< C5 on the smoothed mesh
+  InputGridOriented,                 ///< the user's node coordinates
+};
+
+/// The claim's name in reports and JSON, e.g. "C2-conformal" (the one table of names).
+std::string_view claim_name(Claim c);
+
 /// One claim's verdict on one mesh. `first` names the first violation found;
 /// `violations` counts those found (a check may stop at its first).
 struct Report {
-  std::string claim;      ///< claim id, e.g. "C2-conformal"
+  Claim claim = Claim::AllCubes;
   bool ok = true;
   long violations = 0;
   std::string first;      ///< first violation, empty when ok

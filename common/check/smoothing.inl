@@ -9,7 +9,7 @@ namespace pillow::check {
 template <int D>
 Report smoothing_preserved(const std::vector<Point<D>>& before, const Mesh<D>& mesh) {
   Report r;
-  r.claim = "S1-smoothing-kept-domain-and-quality";
+  r.claim = Claim::SmoothingKeptDomainAndQuality;
   const auto& grid = mesh.grid();
   for (NodeId n = 0; n < mesh.node_count(); ++n) {
     int planes = 0;
