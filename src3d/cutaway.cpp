@@ -3,6 +3,9 @@
 
 #include "cutaway.hpp"
 
+#include "../common/io/parse_number.hpp"
+#include "../common/numerics/facet_normal.hpp"
+
 namespace pillow {
 
 namespace {
@@ -33,13 +36,9 @@ CutPlane parse_cut(const std::string& text) {
   if (text[1] != '<' && text[1] != '>') throw std::invalid_argument("--cut " + shown + ": expected < or > after the axis");
   c.below = text[1] == '<';
   std::size_t at = 2 + (text[2] == '=');
-  try {
-    std::size_t used = 0;
-    c.value = std::stod(text.substr(at), &used);
-    if (at + used != text.size()) throw std::invalid_argument("trailing");
-  } catch (const std::exception&) {
-    throw std::invalid_argument("--cut " + shown + ": " + io::excerpt(text.substr(at)) + " is not a number");
-  }
+  const auto value = io::parse_double(std::string_view(text).substr(at));
+  if (!value) throw std::invalid_argument("--cut " + shown + ": " + io::excerpt(text.substr(at)) + " is not a number");
+  c.value = *value;
   return c;
 }
 
@@ -103,12 +102,14 @@ CutawayResult cutaway_svg(const io::ReadMesh& m, const CutawayOptions& opt, cons
   for (const auto& [key, value] : faces) {
     if (value.first != 1) continue;
     const auto [e, f] = value.second;
+    FacetPoints<3> bits;  // the facet's corners in its bit order, and p walking them as a polygon
+    for (int k = 0; k < 4; ++k) bits[k] = m.points[static_cast<std::size_t>(m.cells[e][Cube<3>::facet_corner(f, k)])];
     std::array<V, 4> p;
-    for (int k = 0; k < 4; ++k) p[k] = m.points[static_cast<std::size_t>(m.cells[e][Cube<3>::facet_corner(f, gray(k))])];
+    for (int k = 0; k < 4; ++k) p[k] = bits[gray(k)];
     V centre = (p[0] + p[1] + p[2] + p[3]) / 4;
     V cell_centre = V::Zero();
     for (int c = 0; c < 8; ++c) cell_centre += m.points[static_cast<std::size_t>(m.cells[e][c])] / 8;
-    V normal = (p[2] - p[0]).cross(p[3] - p[1]);
+    V normal = facet_mean_normal<3>(bits);
     if (normal.dot(centre - cell_centre) < 0) normal = -normal;
     if (normal.norm() == 0) continue;
     normal.normalize();

@@ -33,13 +33,25 @@ int refine(const RefineRequest& q) {
   return dimension_of(q) == 2 ? pillow::app::run_refine<2>(q, std::cout) : pillow::app::run_refine<3>(q, std::cout);
 }
 
+/// An option whose value is one of the names of an enum: CLI11 checks it
+/// against `names` (its message names the choices), then `parse` turns the
+/// name into the value, once.
+template <class E, class Parse>
+CLI::Option* add_choice(CLI::App* cmd, const std::string& flag, E& target, Parse parse, const std::vector<std::string>& names, const std::string& help,
+                        const std::string& shown_default = "") {
+  CLI::Option* o = cmd->add_option_function<std::string>(flag, [&target, parse](const std::string& s) { target = *parse(s); }, help)->check(CLI::IsMember(names));
+  if (!shown_default.empty()) o->default_str(shown_default);
+  return o;
+}
+
 /// The options that say which grid and which cells: shared by refine and demo2d.
 void add_region_options(CLI::App* cmd, RefineRequest& q, std::string& grid) {
   cmd->add_option("--grid", grid, "cells per axis, e.g. 12x12x12 (two extents: 2D)");
   cmd->add_option("--select", q.select, "box:a:b,c:d[,e:f] (half-open cell ranges) or sphere:cx,cy[,cz],r; repeatable");
   cmd->add_option("--unselect", q.unselect, "remove a box or sphere from the selection; repeatable");
   cmd->add_option("--shape", q.shape, "a built-in region: cube, stair, tripod, chopped-odd, chopped-even, fig-1-3, fig-1-4, fig-1-5, example-2d");
-  cmd->add_option("--alternative", q.alternative, "A, B, C or D (thesis §3.1)")->capture_default_str();
+  add_choice(cmd, "--alternative", q.alternative, [](const std::string& s) { return pillow::parse_alternative(s); }, {"A", "B", "C", "D", "a", "b", "c", "d"},
+             "A, B, C or D (thesis §3.1)", "D");
 }
 
 }  // namespace
@@ -58,16 +70,14 @@ int main(int argc, char** argv) {
   refine_cmd->add_option("--axes", axes, "pass axes in order, e.g. 1,2,3 (one axis: 1-to-2 refinement)");
   refine_cmd->add_option("--pair-offset", q.pair_offset, "0: slice pairs {0,1},{2,3},... from the origin; 1: {0},{1,2},...")->capture_default_str();
   refine_cmd->add_flag("--whole-cell", q.whole_cell, "gather shrink sets from whole original cells (SPEC §2 option)");
-  std::string saddle = "on";
-  refine_cmd->add_option("--saddle-repair", saddle, "on or off")->check(CLI::IsMember({"on", "off"}))->capture_default_str();
-  refine_cmd->add_option("--smooth", q.smooth, "none, laplace or optimize (after refinement; README \"Smoothing\")")
-      ->check(CLI::IsMember({"none", "laplace", "optimize"}))
-      ->capture_default_str();
-  refine_cmd->add_option("--smooth-scope", q.smooth_scope, "created (refinement's nodes) or all; default: created for laplace, all for optimize")
-      ->check(CLI::IsMember({"created", "all"}));
-  refine_cmd->add_option("--smooth-objective", q.smooth_objective, "optimize: min-sj (maximise the minimum scaled Jacobian) or mean-ratio")
-      ->check(CLI::IsMember({"min-sj", "mean-ratio"}))
-      ->capture_default_str();
+  add_choice(refine_cmd, "--saddle-repair", q.saddle_repair, [](const std::string& s) { return std::optional<bool>(s == "on"); }, {"on", "off"},
+             "on or off", "on");
+  add_choice(refine_cmd, "--smooth", q.smooth, [](const std::string& s) { return pillow::parse_smooth_method(s); }, pillow::smooth_method_names(),
+             "none, laplace or optimize (after refinement; README \"Smoothing\")", "optimize");
+  add_choice(refine_cmd, "--smooth-scope", q.smooth_scope, [](const std::string& s) { return pillow::parse_smooth_scope(s); }, pillow::smooth_scope_names(),
+             "created (refinement's nodes) or all; default: created for laplace, all for optimize");
+  add_choice(refine_cmd, "--smooth-objective", q.smooth_objective, [](const std::string& s) { return pillow::parse_smooth_objective(s); },
+             pillow::smooth_objective_names(), "optimize: min-sj (maximise the minimum scaled Jacobian) or mean-ratio", "min-sj");
   refine_cmd->add_option("--smooth-iterations", q.smooth_iterations, "sweeps over the movable nodes at most")->capture_default_str();
   refine_cmd->add_option("--smooth-tolerance", q.smooth_tolerance, "laplace: stop when no node moved more than this times the mean edge length; optimize: when the minimum scaled Jacobian rose less than this over 3 sweeps")->capture_default_str();
   refine_cmd->add_flag("--metrics", q.metrics, "print every quality metric (min, mean, max, histogram) and write them as cell data");
@@ -137,7 +147,6 @@ int main(int argc, char** argv) {
       if (!grid.empty()) q.grid = pillow::app::parse_grid_extents(grid);
       if (!axes.empty())
         for (const auto& a : pillow::app::split(axes, ',')) q.axes.push_back(static_cast<int>(pillow::app::parse_integer(a, "--axes " + axes)));
-      q.saddle_repair = saddle == "on";
       return refine(q);
     }
     if (app.got_subcommand("demo2d")) {

@@ -3,6 +3,7 @@
 
 #include "memory_budget.hpp"
 
+#include "../io/parse_number.hpp"
 #include "../io/printable.hpp"
 
 #include <sys/resource.h>
@@ -71,12 +72,9 @@ std::uint64_t available_memory() {
 std::uint64_t parse_memory_size(const std::string& text, const std::string& option) {
   auto bad = [&] { return std::invalid_argument(option + " " + io::printable(text, 80) + ": expected a size such as 4G, 512M or 2000000 (bytes)"); };
   std::size_t used = 0;
-  double v = 0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    throw bad();
-  }
+  const auto number = io::parse_double_prefix(text, used);
+  if (!number) throw bad();
+  const double v = *number;
   std::string unit = text.substr(used);
   for (char& c : unit) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
   if (unit.size() > 1 && unit.back() == 'B') unit.pop_back();  // "GB", "GIB"

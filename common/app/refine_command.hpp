@@ -27,20 +27,21 @@
 
 namespace pillow::app {
 
-/// Everything `refine` was asked for, as parsed from the command line.
+/// Everything `refine` was asked for, as parsed from the command line (the
+/// named choices already turned into their enums, once, by the parser).
 struct RefineRequest {
   std::vector<int> grid;  ///< extents; empty: take the shape's grid
   std::string nodes_file;
   std::vector<std::string> select, unselect, select_files;
   std::string shape;
-  std::string alternative = "D";
+  Alternative alternative = Alternative::D;
   std::vector<int> axes;  ///< 1-based as typed
   int pair_offset = 0;
   bool whole_cell = false;
   bool saddle_repair = true;
-  std::string smooth = "optimize";       ///< none, laplace or optimize
-  std::string smooth_scope;              ///< created or all; empty: the method's default
-  std::string smooth_objective = "min-sj";  ///< min-sj or mean-ratio
+  SmoothMethod smooth = SmoothMethod::Optimize;
+  std::optional<SmoothScope> smooth_scope;  ///< empty: the method's default
+  SmoothObjective smooth_objective = SmoothObjective::MinScaledJacobian;
   int smooth_iterations = 20;
   double smooth_tolerance = 1e-3;
   bool metrics = false;

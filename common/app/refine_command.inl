@@ -51,9 +51,7 @@ std::pair<StructuredGrid<D>, UniformRefinementZone<D>> build_problem(const Refin
 template <int D>
 RefinementOptions refinement_options(const RefineRequest& q) {
   RefinementOptions o;
-  const auto alt = parse_alternative(q.alternative);
-  if (!alt) throw std::invalid_argument("--alternative " + q.alternative + ": expected A, B, C or D");
-  o.alternative = *alt;
+  o.alternative = q.alternative;
   for (int a : q.axes) o.axes.push_back(a - 1);
   o.pair_offset = q.pair_offset;
   o.selection = q.whole_cell ? ShrinkSetSelection::WholeCell : ShrinkSetSelection::Element;

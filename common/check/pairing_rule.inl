@@ -2,6 +2,7 @@
 /// @file pairing_rule.inl
 /// Body of pairing_rule() (pairing_rule.hpp): claim C3.
 
+#include "../numerics/union_find.hpp"
 #include "pairing_rule.hpp"
 
 namespace pillow::check {
@@ -160,13 +161,8 @@ void pairing_rule(const Mesh<D>& mesh, const UniformRefinementZone<D>& urz, cons
   }
   std::sort(ridges.begin(), ridges.end());
   std::sort(at_node.begin(), at_node.end());
-  std::vector<int> up(at_node.size());  // union-find over (node, face) pairs
-  std::iota(up.begin(), up.end(), 0);
-  auto find = [&](int i) {
-    while (up[i] != i) i = up[i] = up[up[i]];
-    return i;
-  };
-  auto slot = [&](NodeId n, int face) { return static_cast<int>(std::lower_bound(at_node.begin(), at_node.end(), std::make_pair(n, face)) - at_node.begin()); };
+  UnionFind fans(at_node.size());  // over (node, face) pairs: the faces of F at a node joined through ridges
+  auto slot = [&](NodeId n, int face) { return static_cast<std::size_t>(std::lower_bound(at_node.begin(), at_node.end(), std::make_pair(n, face)) - at_node.begin()); };
   for (std::size_t i = 0; i < ridges.size();) {
     std::size_t j = i;
     while (j < ridges.size() && ridges[j].first == ridges[i].first) ++j;
@@ -174,14 +170,14 @@ void pairing_rule(const Mesh<D>& mesh, const UniformRefinementZone<D>& urz, cons
     if (!(j - i == 2 || (j - i == 1 && on_one_domain_plane(mesh, ridges[i].first, 0.0, axis, side))))
       return r.fail(where + "F is not a manifold: a ridge at node " + std::to_string(ridges[i].first.front()) + " lies in " + std::to_string(j - i) + " faces of F");
     if (j - i == 2)
-      for (NodeId n : ridges[i].first) up[find(slot(n, ridges[i].second))] = find(slot(n, ridges[i + 1].second));
+      for (NodeId n : ridges[i].first) fans.unite(slot(n, ridges[i].second), slot(n, ridges[i + 1].second));
     i = j;
   }
   for (std::size_t i = 0; i < at_node.size();) {
     std::size_t j = i;
     while (j < at_node.size() && at_node[j].first == at_node[i].first) ++j;
     for (std::size_t k = i + 1; k < j; ++k)
-      if (find(static_cast<int>(k)) != find(static_cast<int>(i)))
+      if (fans.find(k) != fans.find(i))
         return r.fail(where + "F is not a manifold: its faces at node " + std::to_string(at_node[i].first) + " form more than one fan");
     i = j;
   }

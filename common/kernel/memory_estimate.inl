@@ -27,10 +27,9 @@ std::int64_t halo_cells(const UniformRefinementZone<D>& urz, int radius) {
     size[d] = hi[d] - lo[d] + 1;
     total *= size[d];
   }
-  auto local_id = [&](const Index<D>& i) {
-    std::int64_t id = 0;
-    for (int d = D - 1; d >= 0; --d) id = id * size[d] + (i[d] - lo[d]);
-    return id;
+  auto local_id = [&](Index<D> i) {
+    for (int d = 0; d < D; ++d) i[d] -= lo[d];
+    return linear_index(size, i);
   };
   std::vector<char> mark(static_cast<std::size_t>(total), 0);
   for (std::int64_t c : urz.cells()) mark[static_cast<std::size_t>(local_id(urz.index(c)))] = 1;

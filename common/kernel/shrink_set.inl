@@ -39,26 +39,17 @@ ShrinkSet select_shrink_set(const Mesh<D>& mesh, const UniformRefinementZone<D>&
     std::vector<std::int64_t> cells;
     for (ElementId e : r) {
       Index<D> c = grid.cell_index(mesh.info(e).cell);
-      Index<D> lo = c, hi = c;
+      Index<D> lo = c, hi = c;  // half-open
       for (int a = 0; a < D; ++a) {
         if (a == d) {
           lo[a] = pair.first_layer;
-          hi[a] = pair.first_layer + pair.layers - 1;
+          hi[a] = pair.first_layer + pair.layers;
         } else {
           lo[a] = std::max(0, c[a] - 1);
-          hi[a] = std::min(grid.extent(a) - 1, c[a] + 1);
+          hi[a] = std::min(grid.extent(a), c[a] + 2);
         }
       }
-      Index<D> k = lo;
-      while (true) {
-        cells.push_back(grid.cell_id(k));
-        int a = 0;
-        for (; a < D; ++a) {
-          if (++k[a] <= hi[a]) break;
-          k[a] = lo[a];
-        }
-        if (a == D) break;
-      }
+      for_each_index(lo, hi, [&](const Index<D>& k) { cells.push_back(grid.cell_id(k)); });
     }
     std::sort(cells.begin(), cells.end());
     cells.erase(std::unique(cells.begin(), cells.end()), cells.end());

@@ -5,6 +5,8 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "smoothing_problem.hpp"
 
@@ -29,7 +31,17 @@ struct SmoothOptions {
   int untangle_iterations = 50;
 };
 
+/// The options' names on the command line and in reports, one table per
+/// enum (smooth_options.cpp): to_string() gives a value's name, the parse
+/// functions the value of a name, the names functions every name in order.
 std::string_view to_string(SmoothMethod m);
-std::optional<SmoothMethod> parse_smooth_method(const std::string& s);
+std::string_view to_string(SmoothScope s);
+std::string_view to_string(SmoothObjective o);
+std::optional<SmoothMethod> parse_smooth_method(std::string_view s);
+std::optional<SmoothScope> parse_smooth_scope(std::string_view s);
+std::optional<SmoothObjective> parse_smooth_objective(std::string_view s);
+std::vector<std::string> smooth_method_names();
+std::vector<std::string> smooth_scope_names();
+std::vector<std::string> smooth_objective_names();
 
 }  // namespace pillow

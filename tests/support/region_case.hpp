@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "common/check/input_grid.hpp"
+#include "common/numerics/index_box.hpp"
 #include "common/kernel/structured_grid.hpp"
 #include "common/kernel/uniform_refinement_zone.hpp"
 
@@ -83,20 +84,9 @@ struct RegionCase {
     }
   }
 
-  /// Cell index helpers.
-  Index<D> cell_index(std::int64_t id) const {
-    Index<D> c{};
-    for (int d = 0; d < D; ++d) {
-      c[d] = static_cast<int>(id % extents[d]);
-      id /= extents[d];
-    }
-    return c;
-  }
-  std::int64_t cell_id(const Index<D>& c) const {
-    std::int64_t id = 0;
-    for (int d = D - 1; d >= 0; --d) id = id * extents[d] + c[d];
-    return id;
-  }
+  /// Cell index helpers (numerics/index_box.hpp's lexicographic code).
+  Index<D> cell_index(std::int64_t id) const { return pillow::multi_index(extents, id); }
+  std::int64_t cell_id(const Index<D>& c) const { return pillow::linear_index(extents, c); }
   bool at(const Index<D>& c) const { return selected[static_cast<std::size_t>(cell_id(c))] != 0; }
 };
 

@@ -14,6 +14,7 @@
 
 #include "common/kernel/alternative.hpp"
 #include "common/kernel/shrink_set.hpp"
+#include "common/numerics/index_box.hpp"
 #include "region_case.hpp"
 
 namespace pillow {
@@ -32,16 +33,7 @@ constexpr int kMaxExtent = D == 2 ? 24 : 16;
 /// Call f on every cell of the half-open box b.first <= c < b.second, axis 0 fastest.
 template <int D, typename F>
 void for_each_cell(const std::pair<Index<D>, Index<D>>& b, F&& f) {
-  Index<D> c = b.first;
-  while (true) {
-    f(c);
-    int d = 0;
-    for (; d < D; ++d) {
-      if (++c[d] < b.second[d]) break;
-      c[d] = b.first[d];
-    }
-    if (d == D) return;
-  }
+  pillow::for_each_index(b.first, b.second, f);
 }
 
 /// A half-open box lo <= c < hi inside `extents`, each corner drawn uniformly.
