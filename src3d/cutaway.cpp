@@ -42,13 +42,29 @@ CutPlane parse_cut(const std::string& text) {
   return c;
 }
 
-CutawayResult cutaway_svg(const io::ReadMesh& m, const CutawayOptions& opt, const std::string& title) {
-  if (m.dimension != 3) throw std::invalid_argument("render draws hex meshes; for quads use demo2d");
-  const auto urz = m.cell_data.find("in_urz");
+namespace {
+
+using V = Eigen::Vector3d;
+
+/// The orthographic view: the direction toward the camera, the picture's
+/// right and up, and the light (from above the camera's right shoulder).
+struct View {
+  V toward_camera, right, up, light;
+  explicit View(const CutawayOptions& opt) {
+    const double az = opt.azimuth_degrees * M_PI / 180, el = opt.elevation_degrees * M_PI / 180;
+    toward_camera = V(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
+    right = V(0, 0, 1).cross(toward_camera).normalized();
+    up = toward_camera.cross(right);
+    light = (toward_camera + 0.6 * up + 0.3 * right).normalized();
+  }
+};
+
+/// Per element: in the transition zone, i.e. of a non-Ω_URZ original cell
+/// that became more than one element (by original_cell), else made by a
+/// pillow (created_pass > 0), else not.
+std::vector<char> transition_elements(const io::ReadMesh& m) {
   const auto pass = m.cell_data.find("created_pass");
   const auto cell = m.cell_data.find("original_cell");
-  // Transition zone: elements of a non-Ω_URZ original cell that became more
-  // than one element (by original_cell), else those a pillow made.
   std::vector<char> transition(m.cells.size(), 0);
   if (cell != m.cell_data.end()) {
     std::map<double, int> per_cell;
@@ -57,18 +73,13 @@ CutawayResult cutaway_svg(const io::ReadMesh& m, const CutawayOptions& opt, cons
   } else if (pass != m.cell_data.end()) {
     for (std::size_t e = 0; e < m.cells.size(); ++e) transition[e] = pass->second[e] > 0;
   }
-  if (opt.colour == CutawayColour::Zone && urz == m.cell_data.end())
-    throw std::invalid_argument("the mesh has no in_urz cell data (pillowref refine writes it); use --color quality");
-  using V = Eigen::Vector3d;
-  const double az = opt.azimuth_degrees * M_PI / 180, el = opt.elevation_degrees * M_PI / 180;
-  const V toward_camera(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
-  const V right = V(0, 0, 1).cross(toward_camera).normalized();
-  const V up = toward_camera.cross(right);
-  const V light = (toward_camera + 0.6 * up + 0.3 * right).normalized();
+  return transition;
+}
 
-  std::vector<char> kept(m.cells.size(), 0);
-  std::vector<double> quality(m.cells.size(), 0);
-  CutawayResult out;
+/// The elements kept by the cut (by centroid) and every element's scaled Jacobian.
+void keep_and_measure(const io::ReadMesh& m, const CutawayOptions& opt, std::vector<char>& kept, std::vector<double>& quality, CutawayResult& out) {
+  kept.assign(m.cells.size(), 0);
+  quality.assign(m.cells.size(), 0);
   for (std::size_t e = 0; e < m.cells.size(); ++e) {
     CornerPoints<3> x;
     V centroid = V::Zero();
@@ -80,7 +91,10 @@ CutawayResult cutaway_svg(const io::ReadMesh& m, const CutawayOptions& opt, cons
     kept[e] = !opt.cut || (opt.cut->below ? centroid[opt.cut->axis] < opt.cut->value : centroid[opt.cut->axis] > opt.cut->value);
     out.elements_kept += kept[e];
   }
-  // Boundary faces of the kept set: facets whose node set occurs once.
+}
+
+/// The boundary faces of the kept elements: facets whose node set occurs once, as (element, facet).
+std::vector<std::pair<std::size_t, int>> boundary_faces(const io::ReadMesh& m, const std::vector<char>& kept) {
   std::map<std::array<std::int64_t, 4>, std::pair<int, std::pair<std::size_t, int>>> faces;
   for (std::size_t e = 0; e < m.cells.size(); ++e) {
     if (!kept[e]) continue;
@@ -93,15 +107,25 @@ CutawayResult cutaway_svg(const io::ReadMesh& m, const CutawayOptions& opt, cons
       slot.second = {e, f};
     }
   }
-  struct Drawn {
-    double depth;
-    std::array<V, 4> corners;  // in cycle order
-    std::string fill;
-  };
+  std::vector<std::pair<std::size_t, int>> out;
+  for (const auto& [key, value] : faces)
+    if (value.first == 1) out.push_back(value.second);
+  return out;
+}
+
+/// A face to draw: its depth along the view, its corners as a polygon, its colour.
+struct Drawn {
+  double depth;
+  std::array<V, 4> corners;
+  std::string fill;
+};
+
+/// The faces that face the camera, shaded (Lambert) and coloured, sorted far to near.
+std::vector<Drawn> shaded_faces(const io::ReadMesh& m, const std::vector<std::pair<std::size_t, int>>& faces, const std::vector<double>& quality,
+                                const std::vector<char>& transition, const CutawayOptions& opt, const View& view) {
+  const auto urz = m.cell_data.find("in_urz");
   std::vector<Drawn> drawn;
-  for (const auto& [key, value] : faces) {
-    if (value.first != 1) continue;
-    const auto [e, f] = value.second;
+  for (const auto& [e, f] : faces) {
     FacetPoints<3> bits;  // the facet's corners in its bit order, and p walking them as a polygon
     for (int k = 0; k < 4; ++k) bits[k] = m.points[static_cast<std::size_t>(m.cells[e][Cube<3>::facet_corner(f, k)])];
     std::array<V, 4> p;
@@ -113,8 +137,8 @@ CutawayResult cutaway_svg(const io::ReadMesh& m, const CutawayOptions& opt, cons
     if (normal.dot(centre - cell_centre) < 0) normal = -normal;
     if (normal.norm() == 0) continue;
     normal.normalize();
-    if (normal.dot(toward_camera) <= 0) continue;  // faces away from the camera
-    const double shade = 0.35 + 0.65 * std::max(0.0, normal.dot(light));
+    if (normal.dot(view.toward_camera) <= 0) continue;  // faces away from the camera
+    const double shade = 0.35 + 0.65 * std::max(0.0, normal.dot(view.light));
     std::string fill;
     if (opt.colour == CutawayColour::Quality) {
       fill = quality_rgb(quality[e], shade);
@@ -125,17 +149,21 @@ CutawayResult cutaway_svg(const io::ReadMesh& m, const CutawayOptions& opt, cons
     } else {
       fill = shaded(215, 215, 215, shade);
     }
-    drawn.push_back({-centre.dot(toward_camera), p, fill});
+    drawn.push_back({-centre.dot(view.toward_camera), p, fill});
   }
   std::stable_sort(drawn.begin(), drawn.end(), [](const Drawn& a, const Drawn& b) { return a.depth > b.depth; });  // far first
+  return drawn;
+}
 
+/// The SVG: the faces in order, fitted to 700 pixels, and the legend.
+std::string picture(const std::vector<Drawn>& drawn, const CutawayOptions& opt, const View& view, const std::string& title, std::size_t elements_kept) {
   double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
   for (const auto& d : drawn)
     for (const V& p : d.corners) {
-      x0 = std::min(x0, p.dot(right));
-      x1 = std::max(x1, p.dot(right));
-      y0 = std::min(y0, p.dot(up));
-      y1 = std::max(y1, p.dot(up));
+      x0 = std::min(x0, p.dot(view.right));
+      x1 = std::max(x1, p.dot(view.right));
+      y0 = std::min(y0, p.dot(view.up));
+      y1 = std::max(y1, p.dot(view.up));
     }
   const double size = 700, margin = 20, top = 40;
   const double scale = drawn.empty() ? 1 : size / std::max(x1 - x0, y1 - y0);
@@ -143,7 +171,7 @@ CutawayResult cutaway_svg(const io::ReadMesh& m, const CutawayOptions& opt, cons
   svg.text(margin, 24, title, 15, "bold");
   for (const auto& d : drawn) {
     std::vector<std::pair<double, double>> pts;
-    for (const V& p : d.corners) pts.emplace_back(margin + scale * (p.dot(right) - x0), top + scale * (y1 - p.dot(up)));
+    for (const V& p : d.corners) pts.emplace_back(margin + scale * (p.dot(view.right) - x0), top + scale * (y1 - p.dot(view.up)));
     svg.polygon(pts, d.fill, "#202020", 0.4);
   }
   const double lx = 2 * margin + scale * (x1 - x0);
@@ -161,8 +189,23 @@ CutawayResult cutaway_svg(const io::ReadMesh& m, const CutawayOptions& opt, cons
       svg.text(lx + 22, top + 22 * k + 13, label[k], 12);
     }
   }
+  return svg.str(title, " data-faces=\"" + std::to_string(drawn.size()) + "\" data-elements-kept=\"" + std::to_string(elements_kept) + "\"");
+}
+
+}  // namespace
+
+CutawayResult cutaway_svg(const io::ReadMesh& m, const CutawayOptions& opt, const std::string& title) {
+  if (m.dimension != 3) throw std::invalid_argument("render draws hex meshes; for quads use demo2d");
+  if (opt.colour == CutawayColour::Zone && m.cell_data.find("in_urz") == m.cell_data.end())
+    throw std::invalid_argument("the mesh has no in_urz cell data (pillowref refine writes it); use --color quality");
+  const View view(opt);
+  CutawayResult out;
+  std::vector<char> kept;
+  std::vector<double> quality;
+  keep_and_measure(m, opt, kept, quality, out);
+  const std::vector<Drawn> drawn = shaded_faces(m, boundary_faces(m, kept), quality, transition_elements(m), opt, view);
   out.faces_drawn = drawn.size();
-  out.svg = svg.str(title, " data-faces=\"" + std::to_string(drawn.size()) + "\" data-elements-kept=\"" + std::to_string(out.elements_kept) + "\"");
+  out.svg = picture(drawn, opt, view, title, out.elements_kept);
   return out;
 }
 

@@ -38,6 +38,11 @@
 
 namespace pillow {
 
+/// Valid with a margin: every scaled corner Jacobian at least
+/// kMinScaledCorner, so that no later pass inherits a corner that rounding
+/// alone keeps positive.
+inline constexpr double kMinScaledCorner = 1e-3;
+
 struct PlacementOptions {
   double rho = 0.5;          ///< structured step as a fraction of delta_a(n)
   int max_halvings = 60;     ///< validity loop bound

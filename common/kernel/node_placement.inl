@@ -18,10 +18,6 @@ namespace detail {
 inline double nan_low_min(double a, double b) {
   return std::isnan(b) ? -std::numeric_limits<double>::infinity() : std::min(a, b);
 }
-/// Valid with a margin: every scaled corner Jacobian at least
-/// kMinScaledCorner, so that no later pass inherits a corner that rounding
-/// alone keeps positive.
-inline constexpr double kMinScaledCorner = 1e-3;
 
 /// An element's corners as placement judges them: in physical space and, on
 /// a grid that is not the uniform one, in parametric space too (the smaller
@@ -42,8 +38,10 @@ struct PlacementCorners {
   }
 };
 
+/// True when every corner's scaled Jacobian, as PlacementCorners judges it,
+/// is at least kMinScaledCorner (placement's idea of a valid element).
 template <int D>
-bool all_corners_positive(const Mesh<D>& mesh, ElementId e) {
+bool all_corners_above_margin(const Mesh<D>& mesh, ElementId e) {
   const PlacementCorners<D> x(mesh, e);
   for (int c = 0; c < Cube<D>::corners; ++c)
     if (!(x.quality(c) >= kMinScaledCorner)) return false;
@@ -170,7 +168,7 @@ int place_duplicates(Mesh<D>& mesh, std::vector<Duplicate<D>>& dups, const std::
     std::vector<ElementId> next;
     Marks touched;
     for (ElementId e : bad) {
-      if (detail::all_corners_positive(mesh, e)) continue;
+      if (detail::all_corners_above_margin(mesh, e)) continue;
       next.push_back(e);
       for (NodeId n : mesh.element(e)) {
         const int i = index_of(n);
@@ -219,7 +217,7 @@ int place_duplicates(Mesh<D>& mesh, std::vector<Duplicate<D>>& dups, const std::
           if (corners.parametric_too) corners.u[k] = p;
           for (int d = -1; d < D; ++d) {
             const double q = corners.quality(d < 0 ? k : Cube<D>::neighbour(k, d));
-            if (!(q >= detail::kMinScaledCorner)) return inf;
+            if (!(q >= kMinScaledCorner)) return inf;
             sum += inverse_power(q);
           }
         }
@@ -236,7 +234,7 @@ int place_duplicates(Mesh<D>& mesh, std::vector<Duplicate<D>>& dups, const std::
     }
 
   int invalid = 0;
-  for (ElementId e : affected) invalid += !detail::all_corners_positive(mesh, e);
+  for (ElementId e : affected) invalid += !detail::all_corners_above_margin(mesh, e);
   return invalid;
 }
 

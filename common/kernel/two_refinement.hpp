@@ -65,7 +65,7 @@ struct RefinementResult {
   std::vector<PairRecord> pairs;
   std::vector<Repair> repairs;
   std::vector<char> ever_in_shrink_set;  ///< per original cell
-  int invalid_after_placement = 0;       ///< elements left with a non-positive corner by placement
+  int invalid_after_placement = 0;       ///< elements placement left with a scaled corner Jacobian below its margin (node_placement.hpp)
 };
 
 /// Validate options against the grid; throws std::invalid_argument with a one-line reason.
