@@ -55,14 +55,16 @@ void BM_check(benchmark::State& state) {
     benchmark::DoNotOptimize(r.violations.size());
   }
   state.counters["elements"] = static_cast<double>(c.read.cells.size());
-  state.counters["elements/s"] = benchmark::Counter(static_cast<double>(c.read.cells.size()), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["elements/s"] =
+      benchmark::Counter(static_cast<double>(c.read.cells.size()), benchmark::Counter::kIsIterationInvariantRate);
 }
 
 void BM_read(benchmark::State& state, int which) {
   Case& c = case_of(static_cast<int>(state.range(0)));
   const std::string& path = which == 0 ? c.vtu : which == 1 ? c.vtk_binary : c.msh;
   for (auto _ : state) benchmark::DoNotOptimize(io::read_mesh(path).cells.size());
-  state.counters["elements/s"] = benchmark::Counter(static_cast<double>(c.read.cells.size()), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["elements/s"] =
+      benchmark::Counter(static_cast<double>(c.read.cells.size()), benchmark::Counter::kIsIterationInvariantRate);
 }
 
 }  // namespace

@@ -19,12 +19,14 @@ std::string step_page(const std::string& heading, const std::vector<StepRecord>&
     return o + "\"";
   };
   std::string list;
-  for (const StepRecord& s : steps) list += "  {file: " + js(s.file) + ", title: " + js(s.title) + ", counts: " + js(s.counts) + "},\n";
+  for (const StepRecord& s : steps)
+    list += "  {file: " + js(s.file) + ", title: " + js(s.title) + ", counts: " + js(s.counts) + "},\n";
   return R"(<!DOCTYPE html>
 <html lang="en">
 <head>
 <meta charset="utf-8">
-<title>)" + io::xml_escape(heading) + R"(</title>
+<title>)" +
+         io::xml_escape(heading) + R"(</title>
 <style>
 body { font-family: sans-serif; margin: 1.5em; }
 #picture { border: 1px solid #ccc; max-width: 95vw; max-height: 75vh; }
@@ -33,7 +35,8 @@ button { font-size: 1.1em; margin-right: 0.5em; }
 </style>
 </head>
 <body>
-<h1>)" + io::xml_escape(heading) + R"(</h1>
+<h1>)" + io::xml_escape(heading) +
+         R"(</h1>
 <p><button id="prev">&larr; Previous</button><button id="next">Next &rarr;</button><span id="where"></span></p>
 <p id="title"></p>
 <p id="counts"></p>
@@ -41,7 +44,8 @@ button { font-size: 1.1em; margin-right: 0.5em; }
 <p id="selftest"></p>
 <script>
 const steps = [
-)" + list + R"(];
+)" + list +
+         R"(];
 let at = 0;
 const img = document.getElementById("picture");
 function show(k) {

@@ -15,9 +15,9 @@
 namespace pillow {
 
 struct StepRecord {
-  std::string file;     ///< the SVG, relative to the page
+  std::string file;  ///< the SVG, relative to the page
   std::string title;
-  std::string counts;   ///< one line of counts
+  std::string counts;  ///< one line of counts
 };
 
 std::string step_page(const std::string& heading, const std::vector<StepRecord>& steps);

@@ -39,14 +39,15 @@ struct LegendEntry {
 /// @post the document holds exactly mesh.element_count() polygons; the root
 ///       carries data-elements="N".
 std::string mesh_svg(const Mesh<2>& mesh, const std::vector<std::string>& fills, const std::string& title,
-                            const std::vector<std::string>& caption, const std::vector<LegendEntry>& legend);
+                     const std::vector<std::string>& caption, const std::vector<LegendEntry>& legend);
 
 /// Fills: Ω_URZ elements, the rest plain, `highlight` (sorted) in `colour`.
-std::vector<std::string> role_fills(const Mesh<2>& mesh, const UniformRefinementZone<2>& urz, const std::vector<ElementId>& highlight,
-                                           const char* colour);
+std::vector<std::string> role_fills(const Mesh<2>& mesh, const UniformRefinementZone<2>& urz,
+                                    const std::vector<ElementId>& highlight, const char* colour);
 
 /// Fills of the final mesh: Ω_URZ elements, and every other element by the
 /// number of elements its original cell became; with the legend entries.
-std::vector<std::string> count_fills(const Mesh<2>& mesh, const UniformRefinementZone<2>& urz, std::vector<LegendEntry>& legend);
+std::vector<std::string> count_fills(const Mesh<2>& mesh, const UniformRefinementZone<2>& urz,
+                                     std::vector<LegendEntry>& legend);
 
 }  // namespace pillow

@@ -17,12 +17,14 @@ std::string quality_rgb(double q, double shade) {
   double b = 0.2;
   if (q <= 0) r = 0.55, g = 0, b = 0;
   char buf[16];
-  std::snprintf(buf, sizeof buf, "#%02x%02x%02x", static_cast<int>(255 * r * shade), static_cast<int>(255 * g * shade), static_cast<int>(255 * b * shade));
+  std::snprintf(buf, sizeof buf, "#%02x%02x%02x", static_cast<int>(255 * r * shade), static_cast<int>(255 * g * shade),
+                static_cast<int>(255 * b * shade));
   return buf;
 }
 std::string shaded(int r, int g, int b, double shade) {
   char buf[16];
-  std::snprintf(buf, sizeof buf, "#%02x%02x%02x", static_cast<int>(r * shade), static_cast<int>(g * shade), static_cast<int>(b * shade));
+  std::snprintf(buf, sizeof buf, "#%02x%02x%02x", static_cast<int>(r * shade), static_cast<int>(g * shade),
+                static_cast<int>(b * shade));
   return buf;
 }
 }  // namespace
@@ -33,7 +35,8 @@ CutPlane parse_cut(const std::string& text) {
   if (text.size() < 3 || (text[0] != 'x' && text[0] != 'y' && text[0] != 'z'))
     throw std::invalid_argument("--cut " + shown + ": expected AXIS<VALUE or AXIS>VALUE, e.g. x<6");
   c.axis = text[0] - 'x';
-  if (text[1] != '<' && text[1] != '>') throw std::invalid_argument("--cut " + shown + ": expected < or > after the axis");
+  if (text[1] != '<' && text[1] != '>')
+    throw std::invalid_argument("--cut " + shown + ": expected < or > after the axis");
   c.below = text[1] == '<';
   std::size_t at = 2 + (text[2] == '=');
   const auto value = io::parse_double(std::string_view(text).substr(at));
@@ -77,7 +80,8 @@ std::vector<char> transition_elements(const io::ReadMesh& m) {
 }
 
 /// The elements kept by the cut (by centroid) and every element's scaled Jacobian.
-void keep_and_measure(const io::ReadMesh& m, const CutawayOptions& opt, std::vector<char>& kept, std::vector<double>& quality, CutawayResult& out) {
+void keep_and_measure(const io::ReadMesh& m, const CutawayOptions& opt, std::vector<char>& kept,
+                      std::vector<double>& quality, CutawayResult& out) {
   kept.assign(m.cells.size(), 0);
   quality.assign(m.cells.size(), 0);
   for (std::size_t e = 0; e < m.cells.size(); ++e) {
@@ -88,7 +92,8 @@ void keep_and_measure(const io::ReadMesh& m, const CutawayOptions& opt, std::vec
       centroid += x[c] / 8;
     }
     quality[e] = scaled_jacobian<3>(x);
-    kept[e] = !opt.cut || (opt.cut->below ? centroid[opt.cut->axis] < opt.cut->value : centroid[opt.cut->axis] > opt.cut->value);
+    kept[e] = !opt.cut ||
+              (opt.cut->below ? centroid[opt.cut->axis] < opt.cut->value : centroid[opt.cut->axis] > opt.cut->value);
     out.elements_kept += kept[e];
   }
 }
@@ -121,8 +126,9 @@ struct Drawn {
 };
 
 /// The faces that face the camera, shaded (Lambert) and coloured, sorted far to near.
-std::vector<Drawn> shaded_faces(const io::ReadMesh& m, const std::vector<std::pair<std::size_t, int>>& faces, const std::vector<double>& quality,
-                                const std::vector<char>& transition, const CutawayOptions& opt, const View& view) {
+std::vector<Drawn> shaded_faces(const io::ReadMesh& m, const std::vector<std::pair<std::size_t, int>>& faces,
+                                const std::vector<double>& quality, const std::vector<char>& transition,
+                                const CutawayOptions& opt, const View& view) {
   const auto urz = m.cell_data.find("in_urz");
   std::vector<Drawn> drawn;
   for (const auto& [e, f] : faces) {
@@ -151,12 +157,14 @@ std::vector<Drawn> shaded_faces(const io::ReadMesh& m, const std::vector<std::pa
     }
     drawn.push_back({-centre.dot(view.toward_camera), p, fill});
   }
-  std::stable_sort(drawn.begin(), drawn.end(), [](const Drawn& a, const Drawn& b) { return a.depth > b.depth; });  // far first
+  std::stable_sort(drawn.begin(), drawn.end(),
+                   [](const Drawn& a, const Drawn& b) { return a.depth > b.depth; });  // far first
   return drawn;
 }
 
 /// The SVG: the faces in order, fitted to 700 pixels, and the legend.
-std::string picture(const std::vector<Drawn>& drawn, const CutawayOptions& opt, const View& view, const std::string& title, std::size_t elements_kept) {
+std::string picture(const std::vector<Drawn>& drawn, const CutawayOptions& opt, const View& view,
+                    const std::string& title, std::size_t elements_kept) {
   double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
   for (const auto& d : drawn)
     for (const V& p : d.corners) {
@@ -167,11 +175,13 @@ std::string picture(const std::vector<Drawn>& drawn, const CutawayOptions& opt, 
     }
   const double size = 700, margin = 20, top = 40;
   const double scale = drawn.empty() ? 1 : size / std::max(x1 - x0, y1 - y0);
-  io::Svg svg(2 * margin + (drawn.empty() ? 0 : scale * (x1 - x0)) + 250, top + margin + (drawn.empty() ? 0 : scale * (y1 - y0)) + 20);
+  io::Svg svg(2 * margin + (drawn.empty() ? 0 : scale * (x1 - x0)) + 250,
+              top + margin + (drawn.empty() ? 0 : scale * (y1 - y0)) + 20);
   svg.text(margin, 24, title, 15, "bold");
   for (const auto& d : drawn) {
     std::vector<std::pair<double, double>> pts;
-    for (const V& p : d.corners) pts.emplace_back(margin + scale * (p.dot(view.right) - x0), top + scale * (y1 - p.dot(view.up)));
+    for (const V& p : d.corners)
+      pts.emplace_back(margin + scale * (p.dot(view.right) - x0), top + scale * (y1 - p.dot(view.up)));
     svg.polygon(pts, d.fill, "#202020", 0.4);
   }
   const double lx = 2 * margin + scale * (x1 - x0);
@@ -189,7 +199,8 @@ std::string picture(const std::vector<Drawn>& drawn, const CutawayOptions& opt, 
       svg.text(lx + 22, top + 22 * k + 13, label[k], 12);
     }
   }
-  return svg.str(title, " data-faces=\"" + std::to_string(drawn.size()) + "\" data-elements-kept=\"" + std::to_string(elements_kept) + "\"");
+  return svg.str(title, " data-faces=\"" + std::to_string(drawn.size()) + "\" data-elements-kept=\"" +
+                            std::to_string(elements_kept) + "\"");
 }
 
 }  // namespace

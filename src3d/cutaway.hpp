@@ -14,17 +14,17 @@
 #include <string>
 #include <vector>
 
-#include "../common/numerics/cube.hpp"
-#include "../common/io/svg.hpp"
 #include "../common/io/mesh_reader.hpp"
+#include "../common/io/svg.hpp"
+#include "../common/numerics/cube.hpp"
 #include "../common/quality/metrics.hpp"
 
 namespace pillow {
 
 /// Keep the elements whose centroid satisfies `axis op value`.
 struct CutPlane {
-  int axis = 0;        ///< 0, 1, 2 for x, y, z
-  bool below = true;   ///< keep centroid < value (else > value)
+  int axis = 0;       ///< 0, 1, 2 for x, y, z
+  bool below = true;  ///< keep centroid < value (else > value)
   double value = 0;
 };
 
@@ -43,7 +43,6 @@ struct CutawayResult {
   std::string svg;
   std::size_t elements_kept = 0, faces_drawn = 0;
 };
-
 
 /// Draw the cut-away of hex mesh `m`.
 /// @pre m.dimension == 3; for CutawayColour::Zone, cell data in_urz (and

@@ -3,13 +3,13 @@
 /// [--png OUT.png]`: a 3D cut-away (cutaway.hpp) of a hex mesh read from a
 /// .vtu or .vtk file; the PNG through rsvg-convert when it is installed.
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <cstdio>
-#include <memory>
-#include <vector>
 #include <iostream>
+#include <memory>
 #include <string>
+#include <vector>
 
 #include "../common/app/front_ends.hpp"
 #include "../common/app/input_mesh.hpp"
@@ -30,12 +30,14 @@ std::string shell_quote(const std::string& s) {
 int run_render(const RenderRequest& q, std::ostream& out) {
   CutawayOptions opt;
   if (!q.cut.empty()) opt.cut = parse_cut(q.cut);
-  if (q.colour != "quality" && q.colour != "zone") throw std::invalid_argument("--color " + q.colour + ": expected quality or zone");
+  if (q.colour != "quality" && q.colour != "zone")
+    throw std::invalid_argument("--color " + q.colour + ": expected quality or zone");
   opt.colour = q.colour == "zone" ? CutawayColour::Zone : CutawayColour::Quality;
   const io::ReadMesh m = read_input_mesh(q.mesh, q.max_memory, q.allow_special_files);
   io::require_only_cubes(m, q.mesh);
   io::require_finite_points(m, q.mesh);
-  const std::string title = std::filesystem::path(q.mesh).filename().string() + (q.cut.empty() ? "" : ", cut " + q.cut) + ", coloured by " +
+  const std::string title = std::filesystem::path(q.mesh).filename().string() +
+                            (q.cut.empty() ? "" : ", cut " + q.cut) + ", coloured by " +
                             (opt.colour == CutawayColour::Zone ? "zone" : "scaled Jacobian");
   io::OutputFile svg(q.output);
   const CutawayResult r = in_phase("drawing " + q.output, [&] { return cutaway_svg(m, opt, title); });
@@ -47,7 +49,8 @@ int run_render(const RenderRequest& q, std::ostream& out) {
   const bool converter = !q.png.empty() && std::system("command -v rsvg-convert > /dev/null 2>&1") == 0;
   if (converter) {
     png = std::make_unique<io::OutputFile>(q.png, io::OutputFile::Temporary::Named);
-    FILE* pipe = ::popen(("rsvg-convert -o " + shell_quote(png->temporary_path())).c_str(), "w");  // the SVG on its standard input
+    FILE* pipe = ::popen(("rsvg-convert -o " + shell_quote(png->temporary_path())).c_str(),
+                         "w");  // the SVG on its standard input
     if (!pipe) throw std::runtime_error(q.png + ": cannot start rsvg-convert");
     const bool sent = std::fwrite(r.svg.data(), 1, r.svg.size(), pipe) == r.svg.size();
     if (::pclose(pipe) != 0 || !sent) throw std::runtime_error(q.png + ": rsvg-convert failed");

@@ -34,9 +34,9 @@ struct Table31Row {
   long urz_elements = 0;
   long tz_increase = 0;
   int manifold_repairs = 0, saddle_repairs = 0;
-  double min_scaled_jacobian = 0;  ///< before smoothing (placement alone)
-  double after_laplace = 0;        ///< after `--smooth laplace` (its default scope)
-  double after_optimize = 0;       ///< after `--smooth optimize` (the default smoother)
+  double min_scaled_jacobian = 0;      ///< before smoothing (placement alone)
+  double after_laplace = 0;            ///< after `--smooth laplace` (its default scope)
+  double after_optimize = 0;           ///< after `--smooth optimize` (the default smoother)
   bool smoothing_kept_domain = false;  ///< claim S1 and C5 after both smoothers
   long nonpositive_corners = 0;
   bool conformal = false;

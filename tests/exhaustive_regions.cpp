@@ -26,7 +26,8 @@ using namespace pillow;
 namespace {
 
 struct Tally {
-  std::int64_t regions = 0, concave = 0, touching = 0, with_repairs = 0, untiled = 0, strays = 0, urz_strays = 0, determinism_runs = 0;
+  std::int64_t regions = 0, concave = 0, touching = 0, with_repairs = 0, untiled = 0, strays = 0, urz_strays = 0,
+               determinism_runs = 0;
   double min_scaled_jacobian = 2;
 };
 
@@ -43,7 +44,8 @@ int run(const Index<D>& extents, Alternative alt, int shard, int shards) {
   const auto start = std::chrono::steady_clock::now();
   for (std::int64_t mask = shard; mask < (std::int64_t{1} << cells); mask += shards) {
     region.selected.assign(static_cast<std::size_t>(cells), 0);
-    for (std::int64_t c = 0; c < cells; ++c) region.selected[static_cast<std::size_t>(c)] = static_cast<char>(mask >> c & 1);
+    for (std::int64_t c = 0; c < cells; ++c)
+      region.selected[static_cast<std::size_t>(c)] = static_cast<char>(mask >> c & 1);
     const UniformRefinementZone<D> zone = region.zone();
     const check::CheckedRefinement<D> checked = check::refine_and_check(grid, zone, opt);
     std::vector<check::Report> reports = checked.reports;
@@ -53,7 +55,8 @@ int run(const Index<D>& extents, Alternative alt, int shard, int shards) {
     }
     for (const check::Report& r : reports)
       if (!r.ok) {
-        std::cout << "FAILED: claim " << check::claim_name(r.claim) << " on region mask " << mask << " (Alternative " << to_char(alt) << "):\n  " << r.first << "\n"
+        std::cout << "FAILED: claim " << check::claim_name(r.claim) << " on region mask " << mask << " (Alternative "
+                  << to_char(alt) << "):\n  " << r.first << "\n"
                   << pillow_test::picture(region);
         return 1;
       }
@@ -72,11 +75,14 @@ int run(const Index<D>& extents, Alternative alt, int shard, int shards) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cout << "grid ";
   for (int d = 0; d < D; ++d) std::cout << (d ? "x" : "") << extents[d];
-  std::cout << ", Alternative " << to_char(alt) << ", shard " << shard << "/" << shards << ": " << t.regions << " regions, claims C1-C6 hold on every one, C7 on "
-            << t.determinism_runs << " re-runs; " << t.concave << " concave, " << t.touching << " touching the boundary, " << t.with_repairs
-            << " needed a manifold or saddle repair; not claims: " << t.untiled << " with a cell not tiled exactly by its own descendants, " << t.strays
-            << " with an element centroid outside its own cell (" << t.urz_strays << " of an Ω_URZ cell); min scaled Jacobian "
-            << std::fixed << std::setprecision(4) << t.min_scaled_jacobian << "; " << std::setprecision(1) << seconds << " s\n";
+  std::cout << ", Alternative " << to_char(alt) << ", shard " << shard << "/" << shards << ": " << t.regions
+            << " regions, claims C1-C6 hold on every one, C7 on " << t.determinism_runs << " re-runs; " << t.concave
+            << " concave, " << t.touching << " touching the boundary, " << t.with_repairs
+            << " needed a manifold or saddle repair; not claims: " << t.untiled
+            << " with a cell not tiled exactly by its own descendants, " << t.strays
+            << " with an element centroid outside its own cell (" << t.urz_strays
+            << " of an Ω_URZ cell); min scaled Jacobian " << std::fixed << std::setprecision(4) << t.min_scaled_jacobian
+            << "; " << std::setprecision(1) << seconds << " s\n";
   return 0;
 }
 
@@ -98,7 +104,8 @@ int main(int argc, char** argv) {
     const auto slash = shard_text.find('/');
     if (slash == std::string::npos) throw std::invalid_argument("--shard " + shard_text + ": expected k/n");
     const int shard = std::stoi(shard_text.substr(0, slash)), shards = std::stoi(shard_text.substr(slash + 1));
-    if (shards < 1 || shard < 0 || shard >= shards) throw std::invalid_argument("--shard " + shard_text + ": need 0 <= k < n");
+    if (shards < 1 || shard < 0 || shard >= shards)
+      throw std::invalid_argument("--shard " + shard_text + ": need 0 <= k < n");
     if (ext.size() == 2) return run<2>({ext[0], ext[1]}, *alt, shard, shards);
     if (ext.size() == 3) return run<3>({ext[0], ext[1], ext[2]}, *alt, shard, shards);
     throw std::invalid_argument("--grid " + grid_text + ": expected 2 or 3 extents");

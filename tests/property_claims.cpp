@@ -36,7 +36,9 @@ void assert_claims(const check::CheckedRefinement<D>& checked, bool positive_jac
       RC_CLASSIFY(!r.ok, "C5 fails (not claimed here)");
       continue;
     }
-    if (!r.ok) RC_FAIL(std::string(check::claim_name(r.claim)) + ": " + r.first + " (" + std::to_string(r.violations) + " violations)");
+    if (!r.ok)
+      RC_FAIL(std::string(check::claim_name(r.claim)) + ": " + r.first + " (" + std::to_string(r.violations) +
+              " violations)");
   }
 }
 
@@ -56,19 +58,36 @@ void every_claim_holds(const RegionCase<D>& region, Alternative alt) {
   // The memory estimate (memory_estimate.hpp) rests on an upper estimate of the elements made.
   const std::int64_t estimate = element_estimate(grid, region.zone());
   if (estimate < checked.result.mesh.element_count())
-    RC_FAIL("element_estimate " + std::to_string(estimate) + " is below the " + std::to_string(checked.result.mesh.element_count()) + " elements made");
+    RC_FAIL("element_estimate " + std::to_string(estimate) + " is below the " +
+            std::to_string(checked.result.mesh.element_count()) + " elements made");
 }
 
 }  // namespace
 
-RC_DOCTEST_PROP("property: 2D Alternative A: claims C1-C6", (const RegionCase<2>& r)) { every_claim_holds(r, Alternative::A); }
-RC_DOCTEST_PROP("property: 2D Alternative B: claims C1-C6", (const RegionCase<2>& r)) { every_claim_holds(r, Alternative::B); }
-RC_DOCTEST_PROP("property: 2D Alternative C: claims C1-C6", (const RegionCase<2>& r)) { every_claim_holds(r, Alternative::C); }
-RC_DOCTEST_PROP("property: 2D Alternative D: claims C1-C6", (const RegionCase<2>& r)) { every_claim_holds(r, Alternative::D); }
-RC_DOCTEST_PROP("property: 3D Alternative A: claims C1-C6", (const RegionCase<3>& r)) { every_claim_holds(r, Alternative::A); }
-RC_DOCTEST_PROP("property: 3D Alternative B: claims C1-C6", (const RegionCase<3>& r)) { every_claim_holds(r, Alternative::B); }
-RC_DOCTEST_PROP("property: 3D Alternative C: claims C1-C6", (const RegionCase<3>& r)) { every_claim_holds(r, Alternative::C); }
-RC_DOCTEST_PROP("property: 3D Alternative D: claims C1-C6", (const RegionCase<3>& r)) { every_claim_holds(r, Alternative::D); }
+RC_DOCTEST_PROP("property: 2D Alternative A: claims C1-C6", (const RegionCase<2>& r)) {
+  every_claim_holds(r, Alternative::A);
+}
+RC_DOCTEST_PROP("property: 2D Alternative B: claims C1-C6", (const RegionCase<2>& r)) {
+  every_claim_holds(r, Alternative::B);
+}
+RC_DOCTEST_PROP("property: 2D Alternative C: claims C1-C6", (const RegionCase<2>& r)) {
+  every_claim_holds(r, Alternative::C);
+}
+RC_DOCTEST_PROP("property: 2D Alternative D: claims C1-C6", (const RegionCase<2>& r)) {
+  every_claim_holds(r, Alternative::D);
+}
+RC_DOCTEST_PROP("property: 3D Alternative A: claims C1-C6", (const RegionCase<3>& r)) {
+  every_claim_holds(r, Alternative::A);
+}
+RC_DOCTEST_PROP("property: 3D Alternative B: claims C1-C6", (const RegionCase<3>& r)) {
+  every_claim_holds(r, Alternative::B);
+}
+RC_DOCTEST_PROP("property: 3D Alternative C: claims C1-C6", (const RegionCase<3>& r)) {
+  every_claim_holds(r, Alternative::C);
+}
+RC_DOCTEST_PROP("property: 3D Alternative D: claims C1-C6", (const RegionCase<3>& r)) {
+  every_claim_holds(r, Alternative::D);
+}
 
 namespace {
 /// The other options: pass axes (any subset, any order), whole-cell shrink
@@ -82,10 +101,12 @@ void options_keep_claims(const RegionCase<D>& region) {
   std::vector<int> axes(D);
   std::iota(axes.begin(), axes.end(), 0);
   const auto order = *rc::gen::container<std::vector<int>>(D, rc::gen::inRange(0, 1000)).as("pass-order keys");
-  std::sort(axes.begin(), axes.end(), [&](int a, int b) { return order[a] < order[b] || (order[a] == order[b] && a < b); });
+  std::sort(axes.begin(), axes.end(),
+            [&](int a, int b) { return order[a] < order[b] || (order[a] == order[b] && a < b); });
   axes.resize(static_cast<std::size_t>(*rc::gen::inRange(1, D + 1).as("number of passes")));
   opt.axes = axes;
-  opt.selection = *rc::gen::element(ShrinkSetSelection::Element, ShrinkSetSelection::WholeCell).as("shrink-set selection");
+  opt.selection =
+      *rc::gen::element(ShrinkSetSelection::Element, ShrinkSetSelection::WholeCell).as("shrink-set selection");
   opt.saddle_repair = *rc::gen::arbitrary<bool>().as("saddle repair");
   opt.pair_offset = *rc::gen::inRange(0, 2).as("slice-pair offset");
   RC_TAG(opt.saddle_repair ? "saddle repair on" : "saddle repair off");
@@ -108,7 +129,11 @@ void deterministic(const RegionCase<D>& region) {
 }
 }  // namespace
 
-RC_DOCTEST_PROP("property: 2D options (axes / whole-cell / saddle repair): claims C1-C6", (const RegionCase<2>& r)) { options_keep_claims(r); }
-RC_DOCTEST_PROP("property: 3D options (axes / whole-cell / saddle repair): claims C1-C6", (const RegionCase<3>& r)) { options_keep_claims(r); }
+RC_DOCTEST_PROP("property: 2D options (axes / whole-cell / saddle repair): claims C1-C6", (const RegionCase<2>& r)) {
+  options_keep_claims(r);
+}
+RC_DOCTEST_PROP("property: 3D options (axes / whole-cell / saddle repair): claims C1-C6", (const RegionCase<3>& r)) {
+  options_keep_claims(r);
+}
 RC_DOCTEST_PROP("property: 2D claim C7 (deterministic)", (const RegionCase<2>& r)) { deterministic(r); }
 RC_DOCTEST_PROP("property: 3D claim C7 (deterministic)", (const RegionCase<3>& r)) { deterministic(r); }

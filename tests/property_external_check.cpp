@@ -6,8 +6,8 @@
 #include <doctest/doctest.h>
 
 #include "common/check/external/mesh_check.hpp"
-#include "common/smooth/smooth.hpp"
 #include "common/kernel/two_refinement.hpp"
+#include "common/smooth/smooth.hpp"
 #include "support/rapidcheck_doctest.hpp"
 #include "support/region_generators.hpp"
 
@@ -47,11 +47,18 @@ void external_check_passes(const RegionCase<D>& region) {
   const auto zone = region.zone();
   auto r = two_refine(grid, zone, opt);
   if (so.method != SmoothMethod::None) smooth(r.mesh, so);
-  const check::MeshCheckReport rep = check::check_mesh<D>(as_read(r.mesh), "refined", check::original_from_grid<D>(grid, &zone), check::MeshCheckOptions{});
-  if (!rep.ok()) RC_FAIL(std::string(check::violation_name(rep.violations.front().kind)) + ": " + rep.violations.front().message + " (" + std::to_string(rep.violations.size()) + " violations)");
+  const check::MeshCheckReport rep = check::check_mesh<D>(
+      as_read(r.mesh), "refined", check::original_from_grid<D>(grid, &zone), check::MeshCheckOptions{});
+  if (!rep.ok())
+    RC_FAIL(std::string(check::violation_name(rep.violations.front().kind)) + ": " + rep.violations.front().message +
+            " (" + std::to_string(rep.violations.size()) + " violations)");
   RC_ASSERT(rep.selected_cells > 0);
 }
 }  // namespace
 
-RC_DOCTEST_PROP("property: 2D pillowref check passes every refinement", (const RegionCase<2>& r)) { external_check_passes(r); }
-RC_DOCTEST_PROP("property: 3D pillowref check passes every refinement", (const RegionCase<3>& r)) { external_check_passes(r); }
+RC_DOCTEST_PROP("property: 2D pillowref check passes every refinement", (const RegionCase<2>& r)) {
+  external_check_passes(r);
+}
+RC_DOCTEST_PROP("property: 3D pillowref check passes every refinement", (const RegionCase<3>& r)) {
+  external_check_passes(r);
+}

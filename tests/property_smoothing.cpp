@@ -22,17 +22,20 @@ void smoothing_keeps_claims(const RegionCase<D>& region) {
   SmoothOptions so;
   so.method = *rc::gen::element(SmoothMethod::Laplace, SmoothMethod::Optimize).as("smoother");
   so.scope = *rc::gen::element(SmoothScope::Created, SmoothScope::All).as("scope");
-  so.objective = *rc::gen::element(SmoothObjective::MinScaledJacobian, SmoothObjective::InverseMeanRatio).as("objective");
+  so.objective =
+      *rc::gen::element(SmoothObjective::MinScaledJacobian, SmoothObjective::InverseMeanRatio).as("objective");
   so.iterations = *rc::gen::inRange(1, 4).as("sweeps");  // the claims hold after every sweep
   RC_TAG(std::string(to_string(so.method)));
   const auto grid = region.grid();
   auto r = two_refine(grid, region.zone(), opt);
   const check::Report valid_before = check::positive_jacobians(r.mesh);  // C5, claimed with the default options
-  if (!valid_before.ok) RC_FAIL("before smoothing: " + std::string(check::claim_name(valid_before.claim)) + ": " + valid_before.first);
+  if (!valid_before.ok)
+    RC_FAIL("before smoothing: " + std::string(check::claim_name(valid_before.claim)) + ": " + valid_before.first);
   const std::vector<Point<D>> before = r.mesh.points();
   const SmoothReport rep = smooth(r.mesh, so);
   RC_CLASSIFY(rep.moved_nodes > 0, "some node moved");
-  for (const check::Report& c : {check::conformal(r.mesh), check::positive_jacobians(r.mesh), check::smoothing_preserved(before, r.mesh)})
+  for (const check::Report& c :
+       {check::conformal(r.mesh), check::positive_jacobians(r.mesh), check::smoothing_preserved(before, r.mesh)})
     if (!c.ok) RC_FAIL(std::string(check::claim_name(c.claim)) + ": " + c.first);
 }
 /// A uniform grid with a few interior nodes pushed by up to 0.9 of a cell
@@ -72,7 +75,11 @@ void untangling_never_inverts(int) {
 }
 }  // namespace
 
-RC_DOCTEST_PROP("property: 2D untangling never inverts a valid corner", (int seed)) { untangling_never_inverts<2>(seed); }
-RC_DOCTEST_PROP("property: 3D untangling never inverts a valid corner", (int seed)) { untangling_never_inverts<3>(seed); }
+RC_DOCTEST_PROP("property: 2D untangling never inverts a valid corner", (int seed)) {
+  untangling_never_inverts<2>(seed);
+}
+RC_DOCTEST_PROP("property: 3D untangling never inverts a valid corner", (int seed)) {
+  untangling_never_inverts<3>(seed);
+}
 RC_DOCTEST_PROP("property: 2D smoothing keeps C2 C5 and S1", (const RegionCase<2>& r)) { smoothing_keeps_claims(r); }
 RC_DOCTEST_PROP("property: 3D smoothing keeps C2 C5 and S1", (const RegionCase<3>& r)) { smoothing_keeps_claims(r); }

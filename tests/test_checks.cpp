@@ -148,7 +148,8 @@ TEST_CASE("C3 fails when the congruence closure misses an element congruence mus
   REQUIRE(tried > 0);
   for (const auto& rep : found) {
     CHECK_FALSE(rep.ok);
-    CHECK((mentions(rep, "not congruent") || mentions(rep, "is in R but not in the shrink set") || mentions(rep, "shares node")));
+    CHECK((mentions(rep, "not congruent") || mentions(rep, "is in R but not in the shrink set") ||
+           mentions(rep, "shares node")));
   }
 }
 
@@ -193,7 +194,8 @@ TEST_CASE("C5 holds on the graded grid that was the counterexample to the first 
   pillow_test::RegionCase<3> rc;
   rc.extents = {3, 4, 4};
   rc.selected.assign(48, 0);
-  for (const Index<3>& c : {Index<3>{1, 3, 0}, Index<3>{2, 0, 0}, Index<3>{0, 2, 2}, Index<3>{0, 0, 3}}) rc.selected[static_cast<std::size_t>(rc.cell_id(c))] = 1;
+  for (const Index<3>& c : {Index<3>{1, 3, 0}, Index<3>{2, 0, 0}, Index<3>{0, 2, 2}, Index<3>{0, 0, 3}})
+    rc.selected[static_cast<std::size_t>(rc.cell_id(c))] = 1;
   rc.warp = pillow_test::Warp::Graded;
   rc.spacing = {{1.91, 0.815, 0.77}, {1.445, 1.025, 0.695, 1.805}, {0.575, 0.77, 0.575, 1.055}};
   const auto grid = rc.grid();

@@ -7,9 +7,9 @@
 #include <array>
 #include <vector>
 
-#include "common/numerics/cube.hpp"
 #include "common/io/vertex_order.hpp"
 #include "common/numerics/corner_jacobian.hpp"
+#include "common/numerics/cube.hpp"
 
 using namespace pillow;
 
@@ -69,7 +69,8 @@ TEST_CASE("VTK order: the permutation lands on the documented VTK_HEXAHEDRON and
 
 TEST_CASE("scaled Jacobian: unit cube is 1, a mirrored cube is -1, a shear gives its sine") {
   CornerPoints<3> x;
-  for (int c = 0; c < 8; ++c) x[c] = Eigen::Vector3d(Cube<3>::coordinate(c, 0), Cube<3>::coordinate(c, 1), Cube<3>::coordinate(c, 2));
+  for (int c = 0; c < 8; ++c)
+    x[c] = Eigen::Vector3d(Cube<3>::coordinate(c, 0), Cube<3>::coordinate(c, 1), Cube<3>::coordinate(c, 2));
   CHECK(scaled_jacobian<3>(x) == doctest::Approx(1.0));
   CHECK(nonpositive_corners<3>(x) == 0);
   CornerPoints<3> m = x;
@@ -77,6 +78,7 @@ TEST_CASE("scaled Jacobian: unit cube is 1, a mirrored cube is -1, a shear gives
   CHECK(scaled_jacobian<3>(m) == doctest::Approx(-1.0));
   CHECK(nonpositive_corners<3>(m) == 8);
   CornerPoints<2> s;
-  for (int c = 0; c < 4; ++c) s[c] = Eigen::Vector2d(Cube<2>::coordinate(c, 0) + 1.0 * Cube<2>::coordinate(c, 1), Cube<2>::coordinate(c, 1));
+  for (int c = 0; c < 4; ++c)
+    s[c] = Eigen::Vector2d(Cube<2>::coordinate(c, 0) + 1.0 * Cube<2>::coordinate(c, 1), Cube<2>::coordinate(c, 1));
   CHECK(scaled_jacobian<2>(s) == doctest::Approx(std::sqrt(0.5)));  // 45 degree shear: sin 45
 }

@@ -6,14 +6,15 @@
 
 #include <random>
 
-#include "common/numerics/multilinear.hpp"
 #include "common/app/summary.hpp"
+#include "common/numerics/multilinear.hpp"
 
 using namespace pillow;
 
 namespace {
 template <int D>
-Summary refine(const Index<D>& ext, const std::vector<std::pair<Index<D>, Index<D>>>& boxes, Alternative alt = Alternative::D) {
+Summary refine(const Index<D>& ext, const std::vector<std::pair<Index<D>, Index<D>>>& boxes,
+               Alternative alt = Alternative::D) {
   const StructuredGrid<D> grid(ext);
   UniformRefinementZone<D> z(ext);
   for (const auto& [lo, hi] : boxes) z.set_box(lo, hi, true);
@@ -102,8 +103,10 @@ TEST_CASE("random boundary-touching regions: every selected cell becomes 2^D ele
   std::mt19937 rng(20261214);
   for (int trial = 0; trial < 40; ++trial) {
     const auto alt = static_cast<Alternative>(trial / 2 % 4);
-    if (trial % 2) check_random_box<3>(rng, trial, alt);
-    else check_random_box<2>(rng, trial, alt);
+    if (trial % 2)
+      check_random_box<3>(rng, trial, alt);
+    else
+      check_random_box<2>(rng, trial, alt);
   }
 }
 

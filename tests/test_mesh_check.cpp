@@ -75,7 +75,8 @@ std::set<std::string> kinds(const MeshCheckReport& r) {
 }
 
 template <int D>
-MeshCheckReport run(const io::ReadMesh& m, const std::optional<check::OriginalDomain<D>>& o = std::nullopt, int expect = 2) {
+MeshCheckReport run(const io::ReadMesh& m, const std::optional<check::OriginalDomain<D>>& o = std::nullopt,
+                    int expect = 2) {
   check::MeshCheckOptions opt;
   opt.expect = expect;
   return check::check_mesh<D>(m, "test-mesh", o, opt);
@@ -83,7 +84,8 @@ MeshCheckReport run(const io::ReadMesh& m, const std::optional<check::OriginalDo
 
 template <int D>
 check::OriginalDomain<D> grid_domain(const Index<D>& n, std::vector<Index<D>> selected = {}) {
-  static std::vector<std::unique_ptr<StructuredGrid<D>>> keep;  // the domain copies what it needs; grids live for the test run
+  static std::vector<std::unique_ptr<StructuredGrid<D>>>
+      keep;  // the domain copies what it needs; grids live for the test run
   keep.push_back(std::make_unique<StructuredGrid<D>>(n));
   UniformRefinementZone<D> z(n);
   for (const auto& c : selected) z.set(c, true);
@@ -114,7 +116,9 @@ TEST_CASE("hanging node, 2D: one quad beside two halves") {
   const MeshCheckReport r = run<2>(m, grid_domain<2>({2, 1}));
   CHECK(kinds(r) == std::set<std::string>{"hanging_node", "non_conformal_face"});
   CHECK(r.count(check::ViolationKind::HangingNode) == 1);
-  CHECK(r.violations[0].message == "node " + std::to_string(100 + c) + " lies inside the edge (nodes 101 103) of element 1000 but is not one of its nodes");
+  CHECK(r.violations[0].message ==
+        "node " + std::to_string(100 + c) +
+            " lies inside the edge (nodes 101 103) of element 1000 but is not one of its nodes");
 }
 
 TEST_CASE("hanging nodes, 3D: one hex beside four quarters") {
@@ -129,7 +133,8 @@ TEST_CASE("hanging nodes, 3D: one hex beside four quarters") {
     }
   for (int j = 0; j < 2; ++j)
     for (int k = 0; k < 2; ++k)
-      add_cell(m, {at1[{j, k}], at2[{j, k}], at1[{j + 1, k}], at2[{j + 1, k}], at1[{j, k + 1}], at2[{j, k + 1}], at1[{j + 1, k + 1}], at2[{j + 1, k + 1}]});
+      add_cell(m, {at1[{j, k}], at2[{j, k}], at1[{j + 1, k}], at2[{j + 1, k}], at1[{j, k + 1}], at2[{j, k + 1}],
+                   at1[{j + 1, k + 1}], at2[{j + 1, k + 1}]});
   const MeshCheckReport r = run<3>(m, grid_domain<3>({2, 1, 1}));
   CHECK(kinds(r) == std::set<std::string>{"hanging_node", "non_conformal_face"});
   CHECK(r.count(check::ViolationKind::HangingNode) == 5);  // four on the edges of the face x = 1, one inside it
@@ -161,10 +166,12 @@ TEST_CASE("duplicate, degenerate and flipped elements") {
 
   auto flip = grid_mesh<3>({2, 2, 2});
   auto& v = flip.cells[5];
-  for (int c = 0; c < 8; c += 2) std::swap(v[static_cast<std::size_t>(c)], v[static_cast<std::size_t>(c + 1)]);  // mirror along axis 0
+  for (int c = 0; c < 8; c += 2)
+    std::swap(v[static_cast<std::size_t>(c)], v[static_cast<std::size_t>(c + 1)]);  // mirror along axis 0
   const MeshCheckReport r3 = run<3>(flip, grid_domain<3>({2, 2, 2}));
   CHECK(kinds(r3) == std::set<std::string>{"inverted_element"});
-  CHECK(r3.violations[0].message.find("element 1005 has a non-positive Jacobian determinant at 8 of its 8 corners") == 0);
+  CHECK(r3.violations[0].message.find("element 1005 has a non-positive Jacobian determinant at 8 of its 8 corners") ==
+        0);
 }
 
 TEST_CASE("non-manifold edge: a third quad on an edge two quads share") {
@@ -241,7 +248,9 @@ TEST_CASE("an original mesh that is not valid is refused, naming the file") {
   auto m = grid_mesh<2>({2, 1});
   m.cells[1][3] = m.cells[1][1];
   const auto cm = check::cube_mesh<2>(m);
-  CHECK_THROWS_WITH(check::original_from_mesh<2>(cm, {}, 1e-6, "orig.vtu"), doctest::Contains("orig.vtu: the original mesh is not valid: element 1001 uses one node at two corners"));
+  CHECK_THROWS_WITH(
+      check::original_from_mesh<2>(cm, {}, 1e-6, "orig.vtu"),
+      doctest::Contains("orig.vtu: the original mesh is not valid: element 1001 uses one node at two corners"));
   const auto good = check::cube_mesh<2>(grid_mesh<2>({2, 1}));
   const auto o = check::original_from_mesh<2>(good, {1, 0}, 1e-6, "orig.vtu");
   CHECK(o.boundary.size() == 6);
@@ -264,10 +273,12 @@ TEST_CASE("robust geometry: far from the origin, a node at 1e308, a gap wider th
   thrown.points[30].x() = 1e308;
   thrown.points[31].y() = -INFINITY;
   const MeshCheckReport t = run<3>(thrown);
-  CHECK(t.count(check::ViolationKind::BadCoordinate) == 1);  // the node at 1e308 is finite: its elements are merely huge
+  CHECK(t.count(check::ViolationKind::BadCoordinate) ==
+        1);  // the node at 1e308 is finite: its elements are merely huge
   // Two quads 2e-4 apart (200 times the tolerance): a gap, not a non-conformal edge.
   auto slit = grid_mesh<2>({1, 1});
-  const auto a = add_point(slit, 1.0002, 0), b = add_point(slit, 2, 0), c = add_point(slit, 1.0002, 1), d = add_point(slit, 2, 1);
+  const auto a = add_point(slit, 1.0002, 0), b = add_point(slit, 2, 0), c = add_point(slit, 1.0002, 1),
+             d = add_point(slit, 2, 1);
   add_cell(slit, {a, b, c, d});
   CHECK(run<2>(slit).ok());
 }

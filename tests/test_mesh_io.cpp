@@ -55,7 +55,8 @@ void round_trip(const std::string& name, io::Encoding enc) {
   for (NodeId n = 0; n < mesh.node_count(); ++n)
     for (int d = 0; d < D; ++d) REQUIRE(m.points[static_cast<std::size_t>(n)][d] == mesh.x(n)[d]);
   for (ElementId e = 0; e < mesh.element_count(); ++e)
-    for (int c = 0; c < Cube<D>::corners; ++c) REQUIRE(m.cells[static_cast<std::size_t>(e)][static_cast<std::size_t>(c)] == mesh.element(e)[c]);
+    for (int c = 0; c < Cube<D>::corners; ++c)
+      REQUIRE(m.cells[static_cast<std::size_t>(e)][static_cast<std::size_t>(c)] == mesh.element(e)[c]);
   for (const io::CellField& f : fields) {
     REQUIRE(m.cell_data.count(f.name) == 1);
     for (std::size_t e = 0; e < f.values.size(); ++e) REQUIRE(m.cell_data.at(f.name)[e] == f.values[e]);
@@ -104,7 +105,8 @@ TEST_CASE("Abaqus: 1-based labels in C3D8 order and the URZ element set") {
   const auto r = small_refinement<3>();
   UniformRefinementZone<3> z(r.mesh.grid().extents());
   z.set_box({1, 1, 1}, {2, 2, 2}, true);
-  const std::string text = io::to_abaqus<3>(io::MeshArrays<3>{r.mesh.points(), r.mesh.elements()}, io::cell_fields(r.mesh, z));
+  const std::string text =
+      io::to_abaqus<3>(io::MeshArrays<3>{r.mesh.points(), r.mesh.elements()}, io::cell_fields(r.mesh, z));
   const auto at = text.find("*ELEMENT, TYPE=C3D8, ELSET=ALL\n");
   REQUIRE(at != std::string::npos);
   std::istringstream in(text.substr(at + 31));
@@ -131,7 +133,8 @@ TEST_CASE("Exodus II: written when the build has it, else a one-line error and n
     io::write_mesh<3>(path, r.mesh, io::cell_fields(r.mesh, z));
     CHECK(std::filesystem::file_size(path) > 1000);
   } else {
-    CHECK_THROWS_WITH(io::write_mesh<3>(path, r.mesh, io::cell_fields(r.mesh, z)), doctest::Contains("built without Exodus II"));
+    CHECK_THROWS_WITH(io::write_mesh<3>(path, r.mesh, io::cell_fields(r.mesh, z)),
+                      doctest::Contains("built without Exodus II"));
     CHECK(!std::filesystem::exists(path));
   }
 }
@@ -146,7 +149,9 @@ TEST_CASE("Gmsh 2.2 and 4.1 files by hand: tags kept, points ignored, hexes in i
     CHECK(m.node_ids.front() == 10);
     // Internal corner c of the first hex is at (x, y, z) = bits of c.
     for (int c = 0; c < 8; ++c)
-      for (int d = 0; d < 3; ++d) CHECK(m.points[static_cast<std::size_t>(m.cells[0][static_cast<std::size_t>(c)])][d] == Cube<3>::coordinate(c, d));
+      for (int d = 0; d < 3; ++d)
+        CHECK(m.points[static_cast<std::size_t>(m.cells[0][static_cast<std::size_t>(c)])][d] ==
+              Cube<3>::coordinate(c, d));
   }
   const io::ReadMesh v4 = io::read_mesh(std::string(PILLOW_TEST_DATA) + "/msh/two_hexes_v41.msh");
   CHECK(v4.cell_data.at("weight") == std::vector<double>{0.5, 1.5});
@@ -154,7 +159,8 @@ TEST_CASE("Gmsh 2.2 and 4.1 files by hand: tags kept, points ignored, hexes in i
 
 TEST_CASE("corrupt files: one-line errors naming the file and where") {
   const auto d = scratch();
-  const std::string good = (d / "good.vtk").string(), goodu = (d / "good.vtu").string(), goodb = (d / "good-b.vtk").string();
+  const std::string good = (d / "good.vtk").string(), goodu = (d / "good.vtu").string(),
+                    goodb = (d / "good-b.vtk").string();
   const auto r = small_refinement<2>();
   UniformRefinementZone<2> z(r.mesh.grid().extents());
   io::write_mesh<2>(good, r.mesh, io::cell_fields(r.mesh, z));
@@ -181,11 +187,19 @@ TEST_CASE("corrupt files: one-line errors naming the file and where") {
   std::string bad64 = u;
   bad64[arr + 3] = '*';
   fails("bad64.vtu", bad64, "connectivity: invalid base64 character");
-  fails("huge.vtk", "# vtk DataFile Version 3.0\nt\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 2000000000 double\n0 0 0\n", "line 5: 2000000000 points announced");
+  fails("huge.vtk",
+        "# vtk DataFile Version 3.0\nt\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 2000000000 double\n0 0 0\n",
+        "line 5: 2000000000 points announced");
   fails("binary.msh", "$MeshFormat\n4.1 1 8\n$EndMeshFormat\n", "binary MSH files are not read");
-  fails("ghost.msh", "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n1\n1 0 0 0\n$EndNodes\n$Elements\n1\n1 3 0 1 2 3 4\n$EndElements\n", "element 1 refers to node 2, which is not in $Nodes");
-  fails("twice.msh", "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n2\n1 0 0 0\n1 1 0 0\n$EndNodes\n", "line 7: node 1 is defined twice");
-  fails("tet.msh", "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n1\n1 0 0 0\n$EndNodes\n$Elements\n1\n1 99 0 1\n$EndElements\n", "Gmsh type 99");
+  fails("ghost.msh",
+        "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n1\n1 0 0 0\n$EndNodes\n$Elements\n1\n1 3 0 1 2 3 "
+        "4\n$EndElements\n",
+        "element 1 refers to node 2, which is not in $Nodes");
+  fails("twice.msh", "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n2\n1 0 0 0\n1 1 0 0\n$EndNodes\n",
+        "line 7: node 1 is defined twice");
+  fails("tet.msh",
+        "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n1\n1 0 0 0\n$EndNodes\n$Elements\n1\n1 99 0 1\n$EndElements\n",
+        "Gmsh type 99");
   CHECK_THROWS_WITH(io::read_mesh((d / "mesh.stl").string()), doctest::Contains("unknown mesh format"));
 }
 
@@ -201,7 +215,9 @@ TEST_CASE("base64: RFC 4648 vectors and two streams one after the other") {
   CHECK(std::string(back.begin(), back.end()) == s);
 }
 
-TEST_CASE("readers: counts whose product is not in the file, zlib headers that promise too much, other VTK attributes, voxels") {
+TEST_CASE(
+    "readers: counts whose product is not in the file, zlib headers that promise too much, other VTK attributes, "
+    "voxels") {
   const auto d = scratch();
   auto read_text = [&](const std::string& name, const std::string& text) {
     const std::string p = (d / name).string();
@@ -209,20 +225,35 @@ TEST_CASE("readers: counts whose product is not in the file, zlib headers that p
     return p;
   };
   const std::string head = "# vtk DataFile Version 3.0\nt\nASCII\nDATASET UNSTRUCTURED_GRID\n";
-  const std::string voxel = "POINTS 8 double\n0 0 0 1 0 0 0 1 0 1 1 0 0 0 1 1 0 1 0 1 1 1 1 1\nCELLS 1 9\n8 0 1 2 3 4 5 6 7\nCELL_TYPES 1\n11\n";
-  CHECK_THROWS_WITH(io::read_mesh(read_text("field.vtk", head + "FIELD FieldData 1\nTimeValue 100 100 double\n0\n" + voxel)), doctest::Contains("100 x 100 values announced"));
+  const std::string voxel =
+      "POINTS 8 double\n0 0 0 1 0 0 0 1 0 1 1 0 0 0 1 1 0 1 0 1 1 1 1 1\nCELLS 1 9\n8 0 1 2 3 4 5 6 7\nCELL_TYPES "
+      "1\n11\n";
+  CHECK_THROWS_WITH(
+      io::read_mesh(read_text("field.vtk", head + "FIELD FieldData 1\nTimeValue 100 100 double\n0\n" + voxel)),
+      doctest::Contains("100 x 100 values announced"));
   // A voxel (VTK type 11) is a hex in the internal bit order; point data of other kinds is read past.
-  const io::ReadMesh v = io::read_mesh(read_text("voxel.vtk", head + voxel + "POINT_DATA 8\nTEXTURE_COORDINATES tc 2 float\n" + std::string(16 * 2, '0').replace(1, 30, " 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0") + "\nGLOBAL_IDS ids int\n0 1 2 3 4 5 6 7\n"));
+  const io::ReadMesh v = io::read_mesh(
+      read_text("voxel.vtk", head + voxel + "POINT_DATA 8\nTEXTURE_COORDINATES tc 2 float\n" +
+                                 std::string(16 * 2, '0').replace(1, 30, " 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0") +
+                                 "\nGLOBAL_IDS ids int\n0 1 2 3 4 5 6 7\n"));
   REQUIRE(v.cells.size() == 1);
   for (int c = 0; c < 8; ++c) CHECK(v.cells[0][static_cast<std::size_t>(c)] == c);
   // A zlib block header announcing 2^31 bytes from 12 compressed ones.
   io::Bytes header;
   for (std::uint32_t x : {1u, 1u << 31, 1u << 31, 12u}) io::append_little_endian<std::uint32_t>(header, x);
-  const std::string bomb = "<VTKFile type=\"UnstructuredGrid\" compressor=\"vtkZLibDataCompressor\"><UnstructuredGrid><Piece><Points><DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"binary\">" +
-                           io::base64_encode(header) + io::base64_encode(io::Bytes(12, 0)) + "</DataArray></Points></Piece></UnstructuredGrid></VTKFile>";
+  const std::string bomb =
+      "<VTKFile type=\"UnstructuredGrid\" "
+      "compressor=\"vtkZLibDataCompressor\"><UnstructuredGrid><Piece><Points><DataArray type=\"Float64\" "
+      "NumberOfComponents=\"3\" format=\"binary\">" +
+      io::base64_encode(header) + io::base64_encode(io::Bytes(12, 0)) +
+      "</DataArray></Points></Piece></UnstructuredGrid></VTKFile>";
   CHECK_THROWS_WITH(io::read_mesh(read_text("bomb.vtu", bomb)), doctest::Contains("more than zlib can"));
-  const std::string bad_offset = "<VTKFile type=\"UnstructuredGrid\"><UnstructuredGrid><Piece><Points><DataArray type=\"Float64\" format=\"appended\" offset=\"-1\"/></Points></Piece></UnstructuredGrid><AppendedData encoding=\"raw\">_</AppendedData></VTKFile>";
-  CHECK_THROWS_WITH(io::read_mesh(read_text("offset.vtu", bad_offset)), doctest::Contains("appended without a valid offset (found '-1')"));
+  const std::string bad_offset =
+      "<VTKFile type=\"UnstructuredGrid\"><UnstructuredGrid><Piece><Points><DataArray type=\"Float64\" "
+      "format=\"appended\" offset=\"-1\"/></Points></Piece></UnstructuredGrid><AppendedData "
+      "encoding=\"raw\">_</AppendedData></VTKFile>";
+  CHECK_THROWS_WITH(io::read_mesh(read_text("offset.vtu", bad_offset)),
+                    doctest::Contains("appended without a valid offset (found '-1')"));
   std::filesystem::create_directories(d / "folder.vtk");
   CHECK_THROWS_WITH(io::read_mesh((d / "folder.vtk").string()), doctest::Contains("folder.vtk: is a directory"));
 }

@@ -3,7 +3,6 @@
 // are culled), and a cut keeps the elements by centroid.
 #include <doctest/doctest.h>
 
-
 #include "src2d/step_pictures.hpp"
 #include "src3d/cutaway.hpp"
 

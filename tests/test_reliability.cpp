@@ -37,7 +37,9 @@ std::string contents(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   return std::string(std::istreambuf_iterator<char>(in), {});
 }
-std::size_t entries(const fs::path& d) { return static_cast<std::size_t>(std::distance(fs::directory_iterator(d), fs::directory_iterator())); }
+std::size_t entries(const fs::path& d) {
+  return static_cast<std::size_t>(std::distance(fs::directory_iterator(d), fs::directory_iterator()));
+}
 void spit(const fs::path& p, const std::string& s) {
   std::ofstream o(p, std::ios::binary);
   o << s;
@@ -94,7 +96,8 @@ TEST_CASE("OutputFile: targets that are not regular files") {
   io::write_file_atomically((d / "link.txt").string(), "new");
   CHECK(fs::is_symlink(d / "link.txt"));
   CHECK(contents(d / "real.txt") == "new");
-  CHECK((fs::status(d / "real.txt").permissions() & fs::perms::all) == (fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read));
+  CHECK((fs::status(d / "real.txt").permissions() & fs::perms::all) ==
+        (fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read));
 }
 
 TEST_CASE("OutputFile: a named temporary for a library that writes by name") {
@@ -125,7 +128,9 @@ TEST_CASE("readers refuse special files, oversized files and wrong first bytes b
   spit(d / "big.vtk", "# vtk DataFile Version 4.2\n" + std::string(5000, ' '));
   CHECK_THROWS_WITH(io::read_mesh((d / "big.vtk").string(), small), doctest::Contains("--max-memory"));
   // Explicitly allowed: a FIFO is read to its end.
-  spit(d / "good.vtk", "# vtk DataFile Version 4.2\nt\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 4 double\n0 0 0 1 0 0 0 1 0 1 1 0\nCELLS 1 5\n4 0 1 3 2\nCELL_TYPES 1\n9\n");
+  spit(d / "good.vtk",
+       "# vtk DataFile Version 4.2\nt\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 4 double\n0 0 0 1 0 0 0 1 0 1 1 "
+       "0\nCELLS 1 5\n4 0 1 3 2\nCELL_TYPES 1\n9\n");
   REQUIRE(::mkfifo((d / "fed.vtk").c_str(), 0600) == 0);
   const pid_t child = ::fork();
   if (child == 0) {
@@ -142,10 +147,14 @@ TEST_CASE("a VTU size header of 2^64 - 1 is read exactly and refused") {
   const fs::path d = fresh_dir("header");
   io::Bytes header;
   io::append_little_endian<std::uint64_t>(header, std::numeric_limits<std::uint64_t>::max());
-  const std::string text = "<VTKFile type=\"UnstructuredGrid\" header_type=\"UInt64\"><UnstructuredGrid><Piece><Points><DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"binary\">" +
-                           io::base64_encode(header) + io::base64_encode(io::Bytes(24, 0)) + "</DataArray></Points></Piece></UnstructuredGrid></VTKFile>";
+  const std::string text =
+      "<VTKFile type=\"UnstructuredGrid\" header_type=\"UInt64\"><UnstructuredGrid><Piece><Points><DataArray "
+      "type=\"Float64\" NumberOfComponents=\"3\" format=\"binary\">" +
+      io::base64_encode(header) + io::base64_encode(io::Bytes(24, 0)) +
+      "</DataArray></Points></Piece></UnstructuredGrid></VTKFile>";
   spit(d / "huge.vtu", text);
-  CHECK_THROWS_WITH(io::read_mesh((d / "huge.vtu").string()), doctest::Contains("18446744073709551615 bytes announced, 24 present"));
+  CHECK_THROWS_WITH(io::read_mesh((d / "huge.vtu").string()),
+                    doctest::Contains("18446744073709551615 bytes announced, 24 present"));
   unsigned char b[8] = {1, 2, 3, 4, 5, 6, 7, 0x80};
   CHECK(io::decode_unsigned(b, 8, false) == 0x8007060504030201ull);
   CHECK(io::decode_unsigned(b, 4, true) == 0x01020304ull);
@@ -156,7 +165,7 @@ TEST_CASE("messages are one printable line") {
   CHECK(io::printable("two\nlines\r\x1b[31m") == "two\\x0alines\\x0d\\x1b[31m");
   CHECK(io::printable("caf\xc3\xa9 \xce\xa9") == "caf\xc3\xa9 \xce\xa9");  // valid UTF-8 is kept
   CHECK(io::printable("\xff\xc3(") == "\\xff\\xc3(");                      // invalid UTF-8 is shown as bytes
-  CHECK(io::printable("\xed\xa0\x80") == "\\xed\\xa0\\x80");             // a UTF-16 surrogate is not UTF-8
+  CHECK(io::printable("\xed\xa0\x80") == "\\xed\\xa0\\x80");               // a UTF-16 surrogate is not UTF-8
   CHECK(io::printable(std::string(1000, 'a'), 50) == std::string(50, 'a') + "...");
   CHECK(io::excerpt(std::string("\0\1", 2)) == "'\\x00\\x01'");
   // A reader's message quoting binary bytes.
@@ -178,16 +187,19 @@ TEST_CASE("memory sizes and the estimate of a refinement") {
   CHECK(app::parse_memory_size("512MiB", "--max-memory") == (std::uint64_t{512} << 20));
   CHECK(app::parse_memory_size("1.5g", "--max-memory") == (std::uint64_t{3} << 29));
   CHECK(app::parse_memory_size("2000", "--max-memory") == 2000);
-  CHECK_THROWS_WITH(app::parse_memory_size("lots", "--max-memory"), doctest::Contains("--max-memory lots: expected a size"));
+  CHECK_THROWS_WITH(app::parse_memory_size("lots", "--max-memory"),
+                    doctest::Contains("--max-memory lots: expected a size"));
   CHECK_THROWS_WITH(app::parse_memory_size("-1G", "--max-memory"), doctest::Contains("expected a size"));
   CHECK(app::format_bytes(3u << 30) == "3.0 GiB");
   CHECK(app::available_memory() > 0);
   app::MemoryLimit limit;
   limit.bytes = 1000;
   limit.given = true;
-  CHECK_THROWS_WITH(app::require_memory("refine of 8 cells", 5000, limit), doctest::Contains("refine of 8 cells needs about 4.9 KiB, more than --max-memory 1000 bytes"));
+  CHECK_THROWS_WITH(app::require_memory("refine of 8 cells", 5000, limit),
+                    doctest::Contains("refine of 8 cells needs about 4.9 KiB, more than --max-memory 1000 bytes"));
   CHECK_NOTHROW(app::require_memory("refine", 500, limit));
-  CHECK_THROWS_WITH(app::in_phase("smoothing", []() -> int { throw std::bad_alloc(); }), doctest::Contains("out of memory while smoothing"));
+  CHECK_THROWS_WITH(app::in_phase("smoothing", []() -> int { throw std::bad_alloc(); }),
+                    doctest::Contains("out of memory while smoothing"));
   // Halo: the cells within two of a single selected interior cell (5^3 - 1),
   // clipped by the domain at a corner (3^3 - 1).
   UniformRefinementZone<3> z({10, 10, 10});
@@ -199,9 +211,12 @@ TEST_CASE("memory sizes and the estimate of a refinement") {
 }
 
 TEST_CASE("node coordinates that are not finite or would overflow the Jacobians are refused") {
-  CHECK_THROWS_WITH(app::parse_node_text<2>("n.txt", "0 0\n1 0\nnan 1\n1 1\n", 4), doctest::Contains("n.txt:3: coordinate 'nan' is not a finite number"));
-  CHECK_THROWS_WITH(app::parse_node_text<2>("n.txt", "0 0\n1e300 0\n0 1\n1 1\n", 4), doctest::Contains("n.txt:2: coordinate '1e300' is beyond"));
-  CHECK_THROWS_WITH(app::parse_node_text<2>("n.txt", "0 0\n1 0\n0 1\n1 1\n2 2\n", 4), doctest::Contains("n.txt:5: the grid has 4 nodes but the file gives more"));
+  CHECK_THROWS_WITH(app::parse_node_text<2>("n.txt", "0 0\n1 0\nnan 1\n1 1\n", 4),
+                    doctest::Contains("n.txt:3: coordinate 'nan' is not a finite number"));
+  CHECK_THROWS_WITH(app::parse_node_text<2>("n.txt", "0 0\n1e300 0\n0 1\n1 1\n", 4),
+                    doctest::Contains("n.txt:2: coordinate '1e300' is beyond"));
+  CHECK_THROWS_WITH(app::parse_node_text<2>("n.txt", "0 0\n1 0\n0 1\n1 1\n2 2\n", 4),
+                    doctest::Contains("n.txt:5: the grid has 4 nodes but the file gives more"));
   CHECK(app::parse_node_text<2>("n.txt", "0 0 # origin\n1 0\n\n0 1\n1 1\n", 4).size() == 4);
   // A grid made in code (no node file): spacing 1e120 overflows the corner Jacobian.
   std::vector<Point<3>> x;
@@ -216,7 +231,8 @@ TEST_CASE("node coordinates that are not finite or would overflow the Jacobians 
   io::ReadMesh m;
   m.points = {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(std::nan(""), 0, 0)};
   m.node_ids = {1, 2};
-  CHECK_THROWS_WITH(io::require_finite_points(m, "m.vtk"), doctest::Contains("m.vtk: node 2 has coordinate nan, not a finite number"));
+  CHECK_THROWS_WITH(io::require_finite_points(m, "m.vtk"),
+                    doctest::Contains("m.vtk: node 2 has coordinate nan, not a finite number"));
 }
 
 TEST_CASE("fuzzing findings: the command line's parsers quote what they were given as one printable line") {

@@ -8,8 +8,8 @@
 #include "common/check/conformity.hpp"
 #include "common/check/jacobian.hpp"
 #include "common/check/smoothing.hpp"
-#include "common/smooth/smooth.hpp"
 #include "common/kernel/two_refinement.hpp"
+#include "common/smooth/smooth.hpp"
 #include "src2d/thesis_figures.hpp"
 #include "src3d/table_3_1.hpp"
 #include "src3d/table_3_1_shapes.hpp"
@@ -73,7 +73,8 @@ TEST_CASE("smoothers keep validity, boundary and minimum: 3D corner region and 2
     if (shape.name == "example-2d") {
       const StructuredGrid<2> g2(shape.grid);
       const auto r2 = two_refine(g2, shape.zone(), RefinementOptions{});
-      for (SmoothMethod m : {SmoothMethod::Laplace, SmoothMethod::Optimize}) check_smoother(r2.mesh, m, SmoothScope::All);
+      for (SmoothMethod m : {SmoothMethod::Laplace, SmoothMethod::Optimize})
+        check_smoother(r2.mesh, m, SmoothScope::All);
     }
 }
 
@@ -94,7 +95,8 @@ TEST_CASE("the untangler repairs an inverted node of a grid, boundary untouched"
   CHECK(check::positive_jacobians(mesh).ok);
   for (NodeId n = 0; n < mesh.node_count(); ++n)
     for (int a = 0; a < 3; ++a)
-      if (grid.on_boundary(mesh.param(n), a, 0) || grid.on_boundary(mesh.param(n), a, 1)) CHECK(mesh.x(n)[a] == before[n][a]);
+      if (grid.on_boundary(mesh.param(n), a, 0) || grid.on_boundary(mesh.param(n), a, 1))
+        CHECK(mesh.x(n)[a] == before[n][a]);
   CHECK(r.min_scaled_jacobian_after > 0.5);
 }
 
@@ -131,8 +133,10 @@ TEST_CASE("Table 3-1 quality targets of issue 4") {
       auto r = two_refine(grid, zone, opt);
       const int a = static_cast<int>(alt);
       const double before = min_sj(r.mesh);
-      if (alt == Alternative::B && shapes[k].name == "tripod") CHECK(before > 0.33);  // below the thesis's 0.3919
-      else CHECK(before > ref[k].thesis_min_sj_before[a]);
+      if (alt == Alternative::B && shapes[k].name == "tripod")
+        CHECK(before > 0.33);  // below the thesis's 0.3919
+      else
+        CHECK(before > ref[k].thesis_min_sj_before[a]);
       if (alt != Alternative::D) continue;
       SmoothOptions o;  // the default: optimize
       o.scope = SmoothScope::All;

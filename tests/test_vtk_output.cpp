@@ -28,7 +28,8 @@ TEST_CASE("legacy VTK: cells read back through the inverse permutation are the m
   const std::string text = io::to_legacy_vtk(r.mesh, io::cell_fields(r.mesh, z));
   std::istringstream in(text);
   std::string word;
-  while (in >> word && word != "CELLS") {}
+  while (in >> word && word != "CELLS") {
+  }
   long n = 0, size = 0;
   in >> n >> size;
   REQUIRE(n == r.mesh.element_count());
@@ -61,7 +62,8 @@ TEST_CASE("an unknown extension is refused and nothing is written") {
   UniformRefinementZone<3> z(r.mesh.grid().extents());
   const auto path = std::filesystem::temp_directory_path() / "pillowref-test-out.xyz";
   std::filesystem::remove(path);
-  CHECK_THROWS_WITH(io::write_mesh(path.string(), r.mesh, io::cell_fields(r.mesh, z)), doctest::Contains("unknown output format"));
+  CHECK_THROWS_WITH(io::write_mesh(path.string(), r.mesh, io::cell_fields(r.mesh, z)),
+                    doctest::Contains("unknown output format"));
   CHECK_FALSE(std::filesystem::exists(path));
 }
 

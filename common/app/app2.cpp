@@ -15,15 +15,21 @@ template Summary summarize<2>(const RefinementResult<2>& r, const UniformRefinem
 
 namespace pillow::app {
 
-template void apply_selection<2>(const std::string& spec, bool on, const StructuredGrid<2>& grid, UniformRefinementZone<2>& zone);
-template void apply_cell_text<2>(const std::string& name, const std::string& text, const StructuredGrid<2>& grid, UniformRefinementZone<2>& zone);
-template void apply_cell_file<2>(const std::string& path, const StructuredGrid<2>& grid, UniformRefinementZone<2>& zone);
-template std::vector<Point<2>> parse_node_text<2>(const std::string& name, const std::string& text, std::int64_t expected);
+template void apply_selection<2>(const std::string& spec, bool on, const StructuredGrid<2>& grid,
+                                 UniformRefinementZone<2>& zone);
+template void apply_cell_text<2>(const std::string& name, const std::string& text, const StructuredGrid<2>& grid,
+                                 UniformRefinementZone<2>& zone);
+template void apply_cell_file<2>(const std::string& path, const StructuredGrid<2>& grid,
+                                 UniformRefinementZone<2>& zone);
+template std::vector<Point<2>> parse_node_text<2>(const std::string& name, const std::string& text,
+                                                  std::int64_t expected);
 template std::vector<Point<2>> read_node_file<2>(const std::string& path, std::int64_t expected);
-template std::pair<StructuredGrid<2>, UniformRefinementZone<2>> build_problem<2>(const RefineRequest& q, bool require_selection);
+template std::pair<StructuredGrid<2>, UniformRefinementZone<2>> build_problem<2>(const RefineRequest& q,
+                                                                                 bool require_selection);
 template RefinementOptions refinement_options<2>(const RefineRequest& q);
 template int run_refine<2>(const RefineRequest& q, std::ostream& out);
-template std::vector<char> original_selection<2>(const CheckRequest& q, const io::ReadMesh& o, const check::CubeMesh<2>& om);
+template std::vector<char> original_selection<2>(const CheckRequest& q, const io::ReadMesh& o,
+                                                 const check::CubeMesh<2>& om);
 template check::MeshCheckReport check_report_d<2>(const CheckRequest& q, const io::ReadMesh& m);
 template int run_quality_d<2>(const QualityRequest& q, const io::ReadMesh& m, std::ostream& out);
 

@@ -15,15 +15,21 @@ template Summary summarize<3>(const RefinementResult<3>& r, const UniformRefinem
 
 namespace pillow::app {
 
-template void apply_selection<3>(const std::string& spec, bool on, const StructuredGrid<3>& grid, UniformRefinementZone<3>& zone);
-template void apply_cell_text<3>(const std::string& name, const std::string& text, const StructuredGrid<3>& grid, UniformRefinementZone<3>& zone);
-template void apply_cell_file<3>(const std::string& path, const StructuredGrid<3>& grid, UniformRefinementZone<3>& zone);
-template std::vector<Point<3>> parse_node_text<3>(const std::string& name, const std::string& text, std::int64_t expected);
+template void apply_selection<3>(const std::string& spec, bool on, const StructuredGrid<3>& grid,
+                                 UniformRefinementZone<3>& zone);
+template void apply_cell_text<3>(const std::string& name, const std::string& text, const StructuredGrid<3>& grid,
+                                 UniformRefinementZone<3>& zone);
+template void apply_cell_file<3>(const std::string& path, const StructuredGrid<3>& grid,
+                                 UniformRefinementZone<3>& zone);
+template std::vector<Point<3>> parse_node_text<3>(const std::string& name, const std::string& text,
+                                                  std::int64_t expected);
 template std::vector<Point<3>> read_node_file<3>(const std::string& path, std::int64_t expected);
-template std::pair<StructuredGrid<3>, UniformRefinementZone<3>> build_problem<3>(const RefineRequest& q, bool require_selection);
+template std::pair<StructuredGrid<3>, UniformRefinementZone<3>> build_problem<3>(const RefineRequest& q,
+                                                                                 bool require_selection);
 template RefinementOptions refinement_options<3>(const RefineRequest& q);
 template int run_refine<3>(const RefineRequest& q, std::ostream& out);
-template std::vector<char> original_selection<3>(const CheckRequest& q, const io::ReadMesh& o, const check::CubeMesh<3>& om);
+template std::vector<char> original_selection<3>(const CheckRequest& q, const io::ReadMesh& o,
+                                                 const check::CubeMesh<3>& om);
 template check::MeshCheckReport check_report_d<3>(const CheckRequest& q, const io::ReadMesh& m);
 template int run_quality_d<3>(const QualityRequest& q, const io::ReadMesh& m, std::ostream& out);
 

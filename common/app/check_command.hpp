@@ -14,8 +14,8 @@
 #include <vector>
 
 #include "../check/external/mesh_check.hpp"
-#include "../io/output_file.hpp"
 #include "../io/mesh_reader.hpp"
+#include "../io/output_file.hpp"
 #include "input_mesh.hpp"
 #include "refine_command.hpp"
 
@@ -49,8 +49,10 @@ check::MeshCheckReport check_report(const CheckRequest& q);
 /// `pillowref check`: the report printed. @return 0 when every check passes, 3 otherwise.
 int run_check(const CheckRequest& q, std::ostream& out);
 
-extern template std::vector<char> original_selection<2>(const CheckRequest& q, const io::ReadMesh& o, const check::CubeMesh<2>& om);
-extern template std::vector<char> original_selection<3>(const CheckRequest& q, const io::ReadMesh& o, const check::CubeMesh<3>& om);
+extern template std::vector<char> original_selection<2>(const CheckRequest& q, const io::ReadMesh& o,
+                                                        const check::CubeMesh<2>& om);
+extern template std::vector<char> original_selection<3>(const CheckRequest& q, const io::ReadMesh& o,
+                                                        const check::CubeMesh<3>& om);
 extern template check::MeshCheckReport check_report_d<2>(const CheckRequest& q, const io::ReadMesh& m);
 extern template check::MeshCheckReport check_report_d<3>(const CheckRequest& q, const io::ReadMesh& m);
 

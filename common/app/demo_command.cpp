@@ -15,7 +15,8 @@ namespace {
 /// "48 selected cells, each 8 elements; every check passes" from a check report.
 std::string check_summary(const check::MeshCheckReport& r) {
   std::string s;
-  for (const auto& [elements, cells] : r.selected_histogram) s += (s.empty() ? "" : ", ") + std::to_string(cells) + " selected cells hold " + std::to_string(elements);
+  for (const auto& [elements, cells] : r.selected_histogram)
+    s += (s.empty() ? "" : ", ") + std::to_string(cells) + " selected cells hold " + std::to_string(elements);
   return s + "; " + (r.ok() ? std::string("every check passes") : std::to_string(r.violations.size()) + " violations");
 }
 }  // namespace
@@ -48,7 +49,8 @@ int run_demo(const std::string& dir, std::ostream& out) {
   steps.shape = "example-2d";
   out << "== example-2d step by step -> " << dir << "/demo2d/\n";
   status = std::max(status, run_demo2d(steps, (fs::path(dir) / "demo2d").string(), out));
-  out << "\nwrote meshes, JSON summaries and check reports to " << dir << "/; open " << dir << "/demo2d/index.html to step through the 2D algorithm\n";
+  out << "\nwrote meshes, JSON summaries and check reports to " << dir << "/; open " << dir
+      << "/demo2d/index.html to step through the 2D algorithm\n";
   return status;
 }
 

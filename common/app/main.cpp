@@ -38,16 +38,20 @@ int refine(const RefineRequest& q) {
 /// against `names` (its message names the choices), then `parse` turns the
 /// name into the value, once.
 template <class E, class Parse>
-CLI::Option* add_choice(CLI::App* cmd, const std::string& flag, E& target, Parse parse, const std::vector<std::string>& names, const std::string& help,
+CLI::Option* add_choice(CLI::App* cmd, const std::string& flag, E& target, Parse parse,
+                        const std::vector<std::string>& names, const std::string& help,
                         const std::string& shown_default = "") {
-  CLI::Option* o = cmd->add_option_function<std::string>(flag, [&target, parse](const std::string& s) { target = *parse(s); }, help)->check(CLI::IsMember(names));
+  CLI::Option* o = cmd->add_option_function<std::string>(
+                          flag, [&target, parse](const std::string& s) { target = *parse(s); }, help)
+                       ->check(CLI::IsMember(names));
   if (!shown_default.empty()) o->default_str(shown_default);
   return o;
 }
 
 /// --grid NxM[xK], turned into extents as it is parsed.
 void add_grid_option(CLI::App* cmd, std::vector<int>& extents, const std::string& help) {
-  cmd->add_option_function<std::string>("--grid", [&extents](const std::string& s) { extents = pillow::app::parse_grid_extents(s); }, help);
+  cmd->add_option_function<std::string>(
+      "--grid", [&extents](const std::string& s) { extents = pillow::app::parse_grid_extents(s); }, help);
 }
 
 /// The options that say which grid and which cells: shared by refine and demo2d.
@@ -55,9 +59,12 @@ void add_region_options(CLI::App* cmd, RefineRequest& q) {
   add_grid_option(cmd, q.grid, "cells per axis, e.g. 12x12x12 (two extents: 2D)");
   cmd->add_option("--select", q.select, "box:a:b,c:d[,e:f] (half-open cell ranges) or sphere:cx,cy[,cz],r; repeatable");
   cmd->add_option("--unselect", q.unselect, "remove a box or sphere from the selection; repeatable");
-  cmd->add_option("--shape", q.shape, "a built-in region: cube, stair, tripod, chopped-odd, chopped-even, fig-1-3, fig-1-4, fig-1-5, example-2d");
-  add_choice(cmd, "--alternative", q.alternative, [](const std::string& s) { return pillow::parse_alternative(s); }, {"A", "B", "C", "D", "a", "b", "c", "d"},
-             "A, B, C or D (thesis §3.1)", "D");
+  cmd->add_option(
+      "--shape", q.shape,
+      "a built-in region: cube, stair, tripod, chopped-odd, chopped-even, fig-1-3, fig-1-4, fig-1-5, example-2d");
+  add_choice(
+      cmd, "--alternative", q.alternative, [](const std::string& s) { return pillow::parse_alternative(s); },
+      {"A", "B", "C", "D", "a", "b", "c", "d"}, "A, B, C or D (thesis §3.1)", "D");
 }
 
 /// A subcommand: its parser and what to run once it parsed.
@@ -79,47 +86,65 @@ Command refine_command(CLI::App& app, Requests& r) {
   RefineRequest& q = r.refine;
   auto* cmd = app.add_subcommand("refine", "refine a structured grid on a selected region (Ω_URZ)");
   add_region_options(cmd, q);
-  cmd->add_option("--nodes", q.nodes_file, "node coordinates, one 'x y [z]' a line, axis 1 fastest (default: unit spacing)");
+  cmd->add_option("--nodes", q.nodes_file,
+                  "node coordinates, one 'x y [z]' a line, axis 1 fastest (default: unit spacing)");
   cmd->add_option("--select-file", q.select_files, "file of cells, one 'i j [k]' a line; repeatable");
   cmd->add_option_function<std::string>(
       "--axes",
       [&q](const std::string& axes) {
-        for (const auto& a : pillow::app::split(axes, ',')) q.axes.push_back(static_cast<int>(pillow::app::parse_integer(a, "--axes " + axes)));
+        for (const auto& a : pillow::app::split(axes, ','))
+          q.axes.push_back(static_cast<int>(pillow::app::parse_integer(a, "--axes " + axes)));
       },
       "pass axes in order, e.g. 1,2,3 (one axis: 1-to-2 refinement)");
-  cmd->add_option("--pair-offset", q.pair_offset, "0: slice pairs {0,1},{2,3},... from the origin; 1: {0},{1,2},...")->capture_default_str();
-  cmd->add_flag("--whole-cell", q.whole_cell, "gather shrink sets from whole original cells (SPEC §2 option)");
-  add_choice(cmd, "--saddle-repair", q.saddle_repair, [](const std::string& s) { return std::optional<bool>(s == "on"); }, {"on", "off"}, "on or off", "on");
-  add_choice(cmd, "--smooth", q.smooth, [](const std::string& s) { return pillow::parse_smooth_method(s); }, pillow::smooth_method_names(),
-             "none, laplace or optimize (after refinement; README \"Smoothing\")", "optimize");
-  add_choice(cmd, "--smooth-scope", q.smooth_scope, [](const std::string& s) { return pillow::parse_smooth_scope(s); }, pillow::smooth_scope_names(),
-             "created (refinement's nodes) or all; default: created for laplace, all for optimize");
-  add_choice(cmd, "--smooth-objective", q.smooth_objective, [](const std::string& s) { return pillow::parse_smooth_objective(s); },
-             pillow::smooth_objective_names(), "optimize: min-sj (maximise the minimum scaled Jacobian) or mean-ratio", "min-sj");
-  cmd->add_option("--smooth-iterations", q.smooth_iterations, "sweeps over the movable nodes at most")->capture_default_str();
-  cmd->add_option("--smooth-tolerance", q.smooth_tolerance,
-                  "laplace: stop when no node moved more than this times the mean edge length; optimize: when the minimum scaled Jacobian rose less than this over 3 sweeps")
+  cmd->add_option("--pair-offset", q.pair_offset, "0: slice pairs {0,1},{2,3},... from the origin; 1: {0},{1,2},...")
       ->capture_default_str();
-  cmd->add_flag("--metrics", q.metrics, "print every quality metric (min, mean, max, histogram) and write them as cell data");
-  cmd->add_option("-o,--output", q.output, "output mesh: .vtu, .vtk, .msh (Gmsh 4.1), .inp (Abaqus) or .exo (Exodus II)");
+  cmd->add_flag("--whole-cell", q.whole_cell, "gather shrink sets from whole original cells (SPEC §2 option)");
+  add_choice(
+      cmd, "--saddle-repair", q.saddle_repair, [](const std::string& s) { return std::optional<bool>(s == "on"); },
+      {"on", "off"}, "on or off", "on");
+  add_choice(
+      cmd, "--smooth", q.smooth, [](const std::string& s) { return pillow::parse_smooth_method(s); },
+      pillow::smooth_method_names(), "none, laplace or optimize (after refinement; README \"Smoothing\")", "optimize");
+  add_choice(
+      cmd, "--smooth-scope", q.smooth_scope, [](const std::string& s) { return pillow::parse_smooth_scope(s); },
+      pillow::smooth_scope_names(),
+      "created (refinement's nodes) or all; default: created for laplace, all for optimize");
+  add_choice(
+      cmd, "--smooth-objective", q.smooth_objective,
+      [](const std::string& s) { return pillow::parse_smooth_objective(s); }, pillow::smooth_objective_names(),
+      "optimize: min-sj (maximise the minimum scaled Jacobian) or mean-ratio", "min-sj");
+  cmd->add_option("--smooth-iterations", q.smooth_iterations, "sweeps over the movable nodes at most")
+      ->capture_default_str();
+  cmd->add_option("--smooth-tolerance", q.smooth_tolerance,
+                  "laplace: stop when no node moved more than this times the mean edge length; optimize: when the "
+                  "minimum scaled Jacobian rose less than this over 3 sweeps")
+      ->capture_default_str();
+  cmd->add_flag("--metrics", q.metrics,
+                "print every quality metric (min, mean, max, histogram) and write them as cell data");
+  cmd->add_option("-o,--output", q.output,
+                  "output mesh: .vtu, .vtk, .msh (Gmsh 4.1), .inp (Abaqus) or .exo (Exodus II)");
   cmd->add_flag("--binary", q.binary, "binary VTK data (.vtk: big-endian blocks; .vtu: inline base64)");
   cmd->add_option("--summary", q.summary, "write the summary as JSON");
   cmd->add_flag("-q,--quiet", q.quiet, "do not print the summary table");
-  cmd->add_option("--max-memory", q.max_memory, "refuse a run estimated to need more, e.g. 4G (default: the memory available; README \"Memory\")");
+  cmd->add_option("--max-memory", q.max_memory,
+                  "refuse a run estimated to need more, e.g. 4G (default: the memory available; README \"Memory\")");
   return {cmd, [&q] { return refine(q); }};
 }
 
 /// --max-memory and --allow-special-files of the commands that read a mesh file.
 void add_reading_options(CLI::App* cmd, std::string& max_memory, bool& allow_special_files) {
-  cmd->add_option("--max-memory", max_memory, "refuse a file estimated to need more, e.g. 4G (default: the memory available)");
-  cmd->add_flag("--allow-special-files", allow_special_files, "also read a FIFO or device (normally refused: it may never end)");
+  cmd->add_option("--max-memory", max_memory,
+                  "refuse a file estimated to need more, e.g. 4G (default: the memory available)");
+  cmd->add_flag("--allow-special-files", allow_special_files,
+                "also read a FIFO or device (normally refused: it may never end)");
 }
 
 Command quality_command(CLI::App& app, Requests& r) {
   auto& q = r.quality;
   auto* cmd = app.add_subcommand("quality", "every quality metric of a quad or hex mesh (.vtk, .vtu or .msh)");
   cmd->add_option("MESH", q.mesh, "the mesh to measure")->required();
-  cmd->add_option("-o,--output", q.output, "write the mesh back with the metrics as cell data (.vtu, .vtk, .msh, .inp, .exo)");
+  cmd->add_option("-o,--output", q.output,
+                  "write the mesh back with the metrics as cell data (.vtu, .vtk, .msh, .inp, .exo)");
   cmd->add_option("--json", q.json, "write the report as JSON");
   add_reading_options(cmd, q.max_memory, q.allow_special_files);
   return {cmd, [&q] { return pillow::app::run_quality(q, std::cout); }};
@@ -128,18 +153,25 @@ Command quality_command(CLI::App& app, Requests& r) {
 Command check_command(CLI::App& app, Requests& r) {
   auto& q = r.check;
   auto* cmd = app.add_subcommand("check",
-                                 "check a refined quad or hex mesh from any program: conformity, hanging nodes, inverted corners, volume, boundary, elements per selected cell");
+                                 "check a refined quad or hex mesh from any program: conformity, hanging nodes, "
+                                 "inverted corners, volume, boundary, elements per selected cell");
   cmd->add_option("MESH", q.mesh, "the refined mesh (.vtk, .vtu or .msh)")->required();
   add_grid_option(cmd, q.region.grid, "the original structured grid, cells per axis, e.g. 12x12x12");
-  cmd->add_option("--shape", q.region.shape, "the original grid and selection of a built-in region (as refine --shape)");
+  cmd->add_option("--shape", q.region.shape,
+                  "the original grid and selection of a built-in region (as refine --shape)");
   cmd->add_option("--nodes", q.region.nodes_file, "node coordinates of the original grid (as refine --nodes)");
   cmd->add_option("--original", q.original, "the original mesh as a file instead of --grid");
-  cmd->add_option("--select", q.region.select, "the selected cells: box:/sphere: with --grid; cells:0-4,9 or sphere: with --original; repeatable");
+  cmd->add_option("--select", q.region.select,
+                  "the selected cells: box:/sphere: with --grid; cells:0-4,9 or sphere: with --original; repeatable");
   cmd->add_option("--unselect", q.region.unselect, "remove cells from the selection; repeatable");
-  cmd->add_option("--select-file", q.region.select_files, "file of selected cells ('i j [k]' with --grid, one position with --original)");
-  cmd->add_option("--expect", q.expect, "2: two-refinement (2^D elements per selected cell), 3: three-refinement (3^D)")->capture_default_str();
-  cmd->add_option("--tolerance", q.options.tolerance, "length tolerance, relative to the mean edge length")->capture_default_str();
-  cmd->add_option("--volume-tolerance", q.options.volume_tolerance, "relative tolerance of the total volume")->capture_default_str();
+  cmd->add_option("--select-file", q.region.select_files,
+                  "file of selected cells ('i j [k]' with --grid, one position with --original)");
+  cmd->add_option("--expect", q.expect, "2: two-refinement (2^D elements per selected cell), 3: three-refinement (3^D)")
+      ->capture_default_str();
+  cmd->add_option("--tolerance", q.options.tolerance, "length tolerance, relative to the mean edge length")
+      ->capture_default_str();
+  cmd->add_option("--volume-tolerance", q.options.volume_tolerance, "relative tolerance of the total volume")
+      ->capture_default_str();
   cmd->add_option("--list", q.listed, "violations printed (the JSON report has all)")->capture_default_str();
   cmd->add_option("--json", q.json, "write the report as JSON, one entry per violation");
   add_reading_options(cmd, q.max_memory, q.allow_special_files);
@@ -147,12 +179,14 @@ Command check_command(CLI::App& app, Requests& r) {
 }
 
 Command demo2d_command(CLI::App& app, Requests& r) {
-  auto* cmd = app.add_subcommand("demo2d", "the 2D algorithm step by step: one SVG per step and an index.html to step through them");
+  auto* cmd = app.add_subcommand(
+      "demo2d", "the 2D algorithm step by step: one SVG per step and an index.html to step through them");
   add_region_options(cmd, r.demo2d);  // a 2D grid or shape; example-2d when nothing is selected
   cmd->add_option("-o,--output", r.demo2d_dir, "folder for the pictures and index.html")->required();
   return {cmd, [&r] {
             RefineRequest& q = r.demo2d;
-            if (q.grid.size() != 0 && q.grid.size() != 2) throw std::invalid_argument("demo2d: --grid needs two extents (a 2D grid)");
+            if (q.grid.size() != 0 && q.grid.size() != 2)
+              throw std::invalid_argument("demo2d: --grid needs two extents (a 2D grid)");
             if (q.shape.empty() && q.select.empty()) q.shape = "example-2d";
             return pillow::app::run_demo2d(q, r.demo2d_dir, std::cout);
           }};
@@ -164,19 +198,23 @@ Command render_command(CLI::App& app, Requests& r) {
   cmd->add_option("MESH", q.mesh, "the mesh (.vtu, .vtk or .msh)")->required();
   cmd->add_option("-o,--output", q.output, "the SVG to write")->required();
   cmd->add_option("--cut", q.cut, "keep the elements whose centroid satisfies e.g. x<6 or z>2.5");
-  cmd->add_option("--color", q.colour, "quality (scaled Jacobian) or zone (Ω_URZ, transition, original)")->check(CLI::IsMember({"quality", "zone"}))->capture_default_str();
+  cmd->add_option("--color", q.colour, "quality (scaled Jacobian) or zone (Ω_URZ, transition, original)")
+      ->check(CLI::IsMember({"quality", "zone"}))
+      ->capture_default_str();
   cmd->add_option("--png", q.png, "also write a PNG through rsvg-convert, when it is installed");
   add_reading_options(cmd, q.max_memory, q.allow_special_files);
   return {cmd, [&q] { return pillow::app::run_render(q, std::cout); }};
 }
 
 Command table_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("table", "thesis Table 3-1 beside our counts and minimum scaled Jacobians before and after smoothing");
+  auto* cmd = app.add_subcommand(
+      "table", "thesis Table 3-1 beside our counts and minimum scaled Jacobians before and after smoothing");
   return {cmd, [] { return pillow::app::run_table(std::cout); }};
 }
 
 Command demo_command(CLI::App& app, Requests& r) {
-  auto* cmd = app.add_subcommand("demo", "refine the thesis's 2D figures and 3D shapes into a folder, printing the summaries");
+  auto* cmd =
+      app.add_subcommand("demo", "refine the thesis's 2D figures and 3D shapes into a folder, printing the summaries");
   cmd->add_option("-o,--output", r.demo_dir, "folder for the meshes and summaries")->capture_default_str();
   return {cmd, [&r] { return pillow::app::run_demo(r.demo_dir, std::cout); }};
 }
@@ -201,8 +239,9 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("pillowref ") + PILLOW_VERSION + " (" + PILLOW_BUILD + " build)");
   app.require_subcommand(1);
   Requests r;
-  const std::vector<Command> commands{refine_command(app, r),  quality_command(app, r), check_command(app, r), table_command(app),
-                                      demo2d_command(app, r), render_command(app, r),  demo_command(app, r)};
+  const std::vector<Command> commands{refine_command(app, r), quality_command(app, r), check_command(app, r),
+                                      table_command(app),     demo2d_command(app, r),  render_command(app, r),
+                                      demo_command(app, r)};
   int parsed = 0;
   const int status = reporting_errors([&] {
     try {
@@ -218,4 +257,3 @@ int main(int argc, char** argv) {
     if (c.cli->parsed()) return reporting_errors(c.run);
   return 0;
 }
-

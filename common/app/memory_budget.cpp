@@ -70,7 +70,10 @@ std::uint64_t available_memory() {
 }
 
 std::uint64_t parse_memory_size(const std::string& text, const std::string& option) {
-  auto bad = [&] { return std::invalid_argument(option + " " + io::printable(text, 80) + ": expected a size such as 4G, 512M or 2000000 (bytes)"); };
+  auto bad = [&] {
+    return std::invalid_argument(option + " " + io::printable(text, 80) +
+                                 ": expected a size such as 4G, 512M or 2000000 (bytes)");
+  };
   std::size_t used = 0;
   const auto number = io::parse_double_prefix(text, used);
   if (!number) throw bad();
@@ -80,11 +83,16 @@ std::uint64_t parse_memory_size(const std::string& text, const std::string& opti
   if (unit.size() > 1 && unit.back() == 'B') unit.pop_back();  // "GB", "GIB"
   if (unit.size() > 1 && unit.back() == 'I') unit.pop_back();
   double scale = 1;
-  if (unit == "K") scale = 1024.0;
-  else if (unit == "M") scale = 1024.0 * 1024;
-  else if (unit == "G") scale = 1024.0 * 1024 * 1024;
-  else if (unit == "T") scale = 1024.0 * 1024 * 1024 * 1024;
-  else if (!unit.empty() && unit != "B") throw bad();
+  if (unit == "K")
+    scale = 1024.0;
+  else if (unit == "M")
+    scale = 1024.0 * 1024;
+  else if (unit == "G")
+    scale = 1024.0 * 1024 * 1024;
+  else if (unit == "T")
+    scale = 1024.0 * 1024 * 1024 * 1024;
+  else if (!unit.empty() && unit != "B")
+    throw bad();
   const double bytes = v * scale;
   if (!(bytes >= 1) || !(bytes < 1.8e19)) throw bad();
   return static_cast<std::uint64_t>(bytes);
@@ -96,8 +104,10 @@ std::string format_bytes(std::uint64_t b) {
   int u = 0;
   while (v >= 1024 && u < 4) v /= 1024, ++u;
   char buf[32];
-  if (u == 0) std::snprintf(buf, sizeof buf, "%llu bytes", static_cast<unsigned long long>(b));
-  else std::snprintf(buf, sizeof buf, v < 10 ? "%.1f %s" : "%.0f %s", v, units[u]);
+  if (u == 0)
+    std::snprintf(buf, sizeof buf, "%llu bytes", static_cast<unsigned long long>(b));
+  else
+    std::snprintf(buf, sizeof buf, v < 10 ? "%.1f %s" : "%.0f %s", v, units[u]);
   return buf;
 }
 
@@ -119,8 +129,10 @@ MemoryLimit memory_limit(const std::string& max_memory_option) {
 
 void require_memory(const std::string& what, std::uint64_t estimate, const MemoryLimit& limit) {
   if (estimate <= limit.bytes) return;
-  throw std::runtime_error(what + " needs about " + format_bytes(estimate) + ", more than " + limit.describe() +
-                           (limit.given ? "; raise --max-memory or do less at once" : "; free memory, do less at once, or set --max-memory if the estimate is too cautious"));
+  throw std::runtime_error(
+      what + " needs about " + format_bytes(estimate) + ", more than " + limit.describe() +
+      (limit.given ? "; raise --max-memory or do less at once"
+                   : "; free memory, do less at once, or set --max-memory if the estimate is too cautious"));
 }
 
 }  // namespace pillow::app

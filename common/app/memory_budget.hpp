@@ -27,7 +27,7 @@ std::string format_bytes(std::uint64_t bytes);
 /// The limit a run works under: `--max-memory` when given, else available_memory().
 struct MemoryLimit {
   std::uint64_t bytes = 0;
-  bool given = false;  ///< from --max-memory
+  bool given = false;            ///< from --max-memory
   std::string describe() const;  ///< "the 3.9 GiB available" or "--max-memory 2 GiB"
 };
 MemoryLimit memory_limit(const std::string& max_memory_option);

@@ -10,12 +10,12 @@
 #include <string>
 #include <vector>
 
-#include "../io/output_file.hpp"
-#include "input_mesh.hpp"
-#include "memory_budget.hpp"
 #include "../io/mesh_reader.hpp"
 #include "../io/mesh_writer.hpp"
+#include "../io/output_file.hpp"
 #include "../quality/quality_report.hpp"
+#include "input_mesh.hpp"
+#include "memory_budget.hpp"
 
 namespace pillow::app {
 

@@ -28,7 +28,8 @@ int run_quality_d(const QualityRequest& q, const io::ReadMesh& m, std::ostream& 
   std::vector<io::OutputFile*> outputs;
   if (mesh_file) {
     io::CellFields fields;
-    for (std::size_t k = 0; k < all_metrics.size(); ++k) fields.push_back({std::string(metric_name(all_metrics[k])), false, r.values[k]});
+    for (std::size_t k = 0; k < all_metrics.size(); ++k)
+      fields.push_back({std::string(metric_name(all_metrics[k])), false, r.values[k]});
     in_phase("writing " + q.output, [&] { io::write_mesh<D>(*mesh_file, io::MeshArrays<D>{points, cells}, fields); });
     outputs.push_back(mesh_file.get());
   }
@@ -37,7 +38,8 @@ int run_quality_d(const QualityRequest& q, const io::ReadMesh& m, std::ostream& 
     outputs.push_back(json_file.get());
   }
   io::commit_together(outputs);
-  out << q.mesh << ": " << cells.size() << (D == 2 ? " quads" : " hexes") << ", " << points.size() << " nodes\n" << to_table(r);
+  out << q.mesh << ": " << cells.size() << (D == 2 ? " quads" : " hexes") << ", " << points.size() << " nodes\n"
+      << to_table(r);
   return 0;
 }
 

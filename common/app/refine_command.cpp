@@ -10,7 +10,8 @@ SmoothOptions smooth_options(const RefineRequest& q) {
   o.method = q.smooth;
   o.scope = q.smooth_scope.value_or(o.method == SmoothMethod::Laplace ? SmoothScope::Created : SmoothScope::All);
   o.objective = q.smooth_objective;
-  if (q.smooth_iterations < 0 || q.smooth_iterations > 100000) throw std::invalid_argument("--smooth-iterations must be between 0 and 100000");
+  if (q.smooth_iterations < 0 || q.smooth_iterations > 100000)
+    throw std::invalid_argument("--smooth-iterations must be between 0 and 100000");
   if (!(q.smooth_tolerance >= 0)) throw std::invalid_argument("--smooth-tolerance must be a non-negative number");
   o.iterations = q.smooth_iterations;
   o.tolerance = q.smooth_tolerance;

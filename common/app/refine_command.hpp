@@ -14,16 +14,16 @@
 #include "../check/input_grid.hpp"
 #include "../check/jacobian.hpp"
 #include "../check/smoothing.hpp"
+#include "../io/mesh_writer.hpp"
 #include "../io/output_file.hpp"
 #include "../kernel/memory_estimate.hpp"
-#include "memory_budget.hpp"
-#include "../io/mesh_writer.hpp"
+#include "../kernel/two_refinement.hpp"
 #include "../quality/quality_report.hpp"
 #include "../smooth/smooth.hpp"
-#include "summary.hpp"
-#include "../kernel/two_refinement.hpp"
+#include "memory_budget.hpp"
 #include "named_shapes.hpp"
 #include "selection_spec.hpp"
+#include "summary.hpp"
 
 namespace pillow::app {
 
@@ -60,7 +60,8 @@ SmoothOptions smooth_options(const RefineRequest& q);
 /// Build the grid and Ω_URZ of a request.
 /// @param require_selection  throw when no cell is selected (refine); `check` may run without a selection.
 template <int D>
-std::pair<StructuredGrid<D>, UniformRefinementZone<D>> build_problem(const RefineRequest& q, bool require_selection = true);
+std::pair<StructuredGrid<D>, UniformRefinementZone<D>> build_problem(const RefineRequest& q,
+                                                                     bool require_selection = true);
 
 template <int D>
 RefinementOptions refinement_options(const RefineRequest& q);
@@ -72,8 +73,10 @@ RefinementOptions refinement_options(const RefineRequest& q);
 template <int D>
 int run_refine(const RefineRequest& q, std::ostream& out);
 
-extern template std::pair<StructuredGrid<2>, UniformRefinementZone<2>> build_problem<2>(const RefineRequest& q, bool require_selection);
-extern template std::pair<StructuredGrid<3>, UniformRefinementZone<3>> build_problem<3>(const RefineRequest& q, bool require_selection);
+extern template std::pair<StructuredGrid<2>, UniformRefinementZone<2>> build_problem<2>(const RefineRequest& q,
+                                                                                        bool require_selection);
+extern template std::pair<StructuredGrid<3>, UniformRefinementZone<3>> build_problem<3>(const RefineRequest& q,
+                                                                                        bool require_selection);
 extern template RefinementOptions refinement_options<2>(const RefineRequest& q);
 extern template RefinementOptions refinement_options<3>(const RefineRequest& q);
 extern template int run_refine<2>(const RefineRequest& q, std::ostream& out);

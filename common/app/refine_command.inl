@@ -15,11 +15,15 @@ std::pair<StructuredGrid<D>, UniformRefinementZone<D>> build_problem(const Refin
       names += (names.empty() ? "" : ", ") + s.name;
       if (s.name == q.shape) shape = s;
     }
-    if (!shape) throw std::invalid_argument("--shape " + q.shape + ": no such " + std::to_string(D) + "D shape (known: " + names + ")");
+    if (!shape)
+      throw std::invalid_argument("--shape " + q.shape + ": no such " + std::to_string(D) + "D shape (known: " + names +
+                                  ")");
   }
   Index<D> ext{};
   if (!q.grid.empty()) {
-    if (static_cast<int>(q.grid.size()) != D) throw std::invalid_argument("--grid has " + std::to_string(q.grid.size()) + " extents, the mesh is " + std::to_string(D) + "D");
+    if (static_cast<int>(q.grid.size()) != D)
+      throw std::invalid_argument("--grid has " + std::to_string(q.grid.size()) + " extents, the mesh is " +
+                                  std::to_string(D) + "D");
     for (int d = 0; d < D; ++d) ext[d] = q.grid[d];
   } else if (shape) {
     ext = shape->grid;
@@ -29,7 +33,9 @@ std::pair<StructuredGrid<D>, UniformRefinementZone<D>> build_problem(const Refin
   if (shape)
     for (const auto& b : shape->boxes)
       for (int d = 0; d < D; ++d)
-        if (b.hi[d] > ext[d]) throw std::invalid_argument("--shape " + q.shape + " needs a grid of at least " + std::to_string(shape->grid[d]) + " cells on axis " + std::to_string(d + 1));
+        if (b.hi[d] > ext[d])
+          throw std::invalid_argument("--shape " + q.shape + " needs a grid of at least " +
+                                      std::to_string(shape->grid[d]) + " cells on axis " + std::to_string(d + 1));
   StructuredGrid<D> grid = q.nodes_file.empty() ? StructuredGrid<D>(ext) : [&] {
     StructuredGrid<D> g0(ext);
     return StructuredGrid<D>(ext, read_node_file<D>(q.nodes_file, g0.node_count()));
@@ -44,7 +50,8 @@ std::pair<StructuredGrid<D>, UniformRefinementZone<D>> build_problem(const Refin
   for (const auto& s : q.select) apply_selection(s, true, grid, zone);
   for (const auto& f : q.select_files) apply_cell_file(f, grid, zone);
   for (const auto& s : q.unselect) apply_selection(s, false, grid, zone);
-  if (require_selection && zone.empty()) throw std::invalid_argument("refine: the selection is empty (no cell of the grid is selected)");
+  if (require_selection && zone.empty())
+    throw std::invalid_argument("refine: the selection is empty (no cell of the grid is selected)");
   return {std::move(grid), std::move(zone)};
 }
 
@@ -67,13 +74,16 @@ int run_refine(const RefineRequest& q, std::ostream& out) {
   const auto grid = std::make_shared<const StructuredGrid<D>>(std::move(built_grid));
   const RefinementOptions opt = refinement_options<D>(q);
   const SmoothOptions sopt = smooth_options(q);
-  require_memory("refine of " + std::to_string(grid->cell_count()) + " cells (" + std::to_string(zone.size()) + " selected)",
-                 refinement_memory_estimate(*grid, zone, sopt.method != SmoothMethod::None), limit);
+  require_memory(
+      "refine of " + std::to_string(grid->cell_count()) + " cells (" + std::to_string(zone.size()) + " selected)",
+      refinement_memory_estimate(*grid, zone, sopt.method != SmoothMethod::None), limit);
   // Open the outputs first: a path that cannot be written fails before the work.
   std::unique_ptr<io::OutputFile> mesh_file = q.output.empty() ? nullptr : io::open_mesh_output(q.output);
-  std::unique_ptr<io::OutputFile> summary_file = q.summary.empty() ? nullptr : std::make_unique<io::OutputFile>(q.summary);
+  std::unique_ptr<io::OutputFile> summary_file =
+      q.summary.empty() ? nullptr : std::make_unique<io::OutputFile>(q.summary);
 
-  check::CheckedRefinement<D> checked = in_phase("refining", [&] { return check::refine_and_check<D>(grid, zone, opt); });
+  check::CheckedRefinement<D> checked =
+      in_phase("refining", [&] { return check::refine_and_check<D>(grid, zone, opt); });
   Mesh<D>& mesh = checked.result.mesh;
   Summary s = in_phase("summarising", [&] { return summarize(checked.result, zone, opt.alternative); });
   s.claims = checked.reports;
@@ -96,14 +106,18 @@ int run_refine(const RefineRequest& q, std::ostream& out) {
       for (ElementId e = 0; e < mesh.element_count(); ++e) corners.push_back(corner_points(mesh, e));
       QualityReport qr = quality_report<D>(corners);
       for (std::size_t k = 0; k < all_metrics.size(); ++k)
-        if (all_metrics[k] != Metric::ScaledJacobian) fields.push_back({std::string(metric_name(all_metrics[k])), false, qr.values[k]});
+        if (all_metrics[k] != Metric::ScaledJacobian)
+          fields.push_back({std::string(metric_name(all_metrics[k])), false, qr.values[k]});
       qr.values.clear();
       s.quality = std::move(qr);
     });
   }
   std::vector<io::OutputFile*> outputs;
   if (mesh_file) {
-    in_phase("writing " + q.output, [&] { io::write_mesh<D>(*mesh_file, io::MeshArrays<D>{mesh.points(), mesh.elements()}, fields, q.binary ? io::Encoding::Binary : io::Encoding::Ascii); });
+    in_phase("writing " + q.output, [&] {
+      io::write_mesh<D>(*mesh_file, io::MeshArrays<D>{mesh.points(), mesh.elements()}, fields,
+                        q.binary ? io::Encoding::Binary : io::Encoding::Ascii);
+    });
     outputs.push_back(mesh_file.get());
   }
   if (summary_file) {

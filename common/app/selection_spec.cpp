@@ -29,11 +29,13 @@ double parse_real(const std::string& s, const std::string& what) {
 std::vector<int> parse_grid_extents(const std::string& s) {
   const std::string shown = io::printable(s, 80);  // for messages
   const auto parts = split(s, 'x');
-  if (parts.size() != 2 && parts.size() != 3) throw std::invalid_argument("--grid " + shown + ": give two (2D) or three (3D) extents, e.g. 12x12x12");
+  if (parts.size() != 2 && parts.size() != 3)
+    throw std::invalid_argument("--grid " + shown + ": give two (2D) or three (3D) extents, e.g. 12x12x12");
   std::vector<int> out;
   for (const auto& p : parts) {
     const long v = parse_integer(p, "--grid " + shown);
-    if (v < 1 || v > 100000) throw std::invalid_argument("--grid " + shown + ": every extent must be between 1 and 100000");
+    if (v < 1 || v > 100000)
+      throw std::invalid_argument("--grid " + shown + ": every extent must be between 1 and 100000");
     out.push_back(static_cast<int>(v));
   }
   return out;

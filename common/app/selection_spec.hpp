@@ -60,7 +60,8 @@ void for_each_data_line(const std::string& path, const std::string& what, Fn fn)
 /// Select the cells listed in `text` (a cell file named `name`), one
 /// "i j [k]" a line ('#' starts a comment).
 template <int D>
-void apply_cell_text(const std::string& name, const std::string& text, const StructuredGrid<D>& grid, UniformRefinementZone<D>& zone);
+void apply_cell_text(const std::string& name, const std::string& text, const StructuredGrid<D>& grid,
+                     UniformRefinementZone<D>& zone);
 
 /// Select the cells listed in a file.
 template <int D>
@@ -76,14 +77,22 @@ std::vector<Point<D>> parse_node_text(const std::string& name, const std::string
 template <int D>
 std::vector<Point<D>> read_node_file(const std::string& path, std::int64_t expected);
 
-extern template void apply_selection<2>(const std::string& spec, bool on, const StructuredGrid<2>& grid, UniformRefinementZone<2>& zone);
-extern template void apply_selection<3>(const std::string& spec, bool on, const StructuredGrid<3>& grid, UniformRefinementZone<3>& zone);
-extern template void apply_cell_text<2>(const std::string& name, const std::string& text, const StructuredGrid<2>& grid, UniformRefinementZone<2>& zone);
-extern template void apply_cell_text<3>(const std::string& name, const std::string& text, const StructuredGrid<3>& grid, UniformRefinementZone<3>& zone);
-extern template void apply_cell_file<2>(const std::string& path, const StructuredGrid<2>& grid, UniformRefinementZone<2>& zone);
-extern template void apply_cell_file<3>(const std::string& path, const StructuredGrid<3>& grid, UniformRefinementZone<3>& zone);
-extern template std::vector<Point<2>> parse_node_text<2>(const std::string& name, const std::string& text, std::int64_t expected);
-extern template std::vector<Point<3>> parse_node_text<3>(const std::string& name, const std::string& text, std::int64_t expected);
+extern template void apply_selection<2>(const std::string& spec, bool on, const StructuredGrid<2>& grid,
+                                        UniformRefinementZone<2>& zone);
+extern template void apply_selection<3>(const std::string& spec, bool on, const StructuredGrid<3>& grid,
+                                        UniformRefinementZone<3>& zone);
+extern template void apply_cell_text<2>(const std::string& name, const std::string& text, const StructuredGrid<2>& grid,
+                                        UniformRefinementZone<2>& zone);
+extern template void apply_cell_text<3>(const std::string& name, const std::string& text, const StructuredGrid<3>& grid,
+                                        UniformRefinementZone<3>& zone);
+extern template void apply_cell_file<2>(const std::string& path, const StructuredGrid<2>& grid,
+                                        UniformRefinementZone<2>& zone);
+extern template void apply_cell_file<3>(const std::string& path, const StructuredGrid<3>& grid,
+                                        UniformRefinementZone<3>& zone);
+extern template std::vector<Point<2>> parse_node_text<2>(const std::string& name, const std::string& text,
+                                                         std::int64_t expected);
+extern template std::vector<Point<3>> parse_node_text<3>(const std::string& name, const std::string& text,
+                                                         std::int64_t expected);
 extern template std::vector<Point<2>> read_node_file<2>(const std::string& path, std::int64_t expected);
 extern template std::vector<Point<3>> read_node_file<3>(const std::string& path, std::int64_t expected);
 

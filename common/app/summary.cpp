@@ -35,15 +35,21 @@ nlohmann::ordered_json to_json(const Summary& s) {
   if (!s.conformal) j["conformal_first_violation"] = s.conformal_first_violation;
   if (s.smoothing) {
     const SmoothReport& m = *s.smoothing;
-    j["smoothing"] = {{"method", std::string(to_string(m.method))}, {"scope", m.scope == SmoothScope::All ? "all" : "created"}, {"sweeps", m.sweeps},
-                      {"movable_nodes", m.movable_nodes}, {"moved_nodes", m.moved_nodes}, {"untangle_left", m.untangle_left},
-                      {"min_scaled_jacobian_before", m.min_scaled_jacobian_before}, {"min_scaled_jacobian_after", m.min_scaled_jacobian_after}};
+    j["smoothing"] = {{"method", std::string(to_string(m.method))},
+                      {"scope", m.scope == SmoothScope::All ? "all" : "created"},
+                      {"sweeps", m.sweeps},
+                      {"movable_nodes", m.movable_nodes},
+                      {"moved_nodes", m.moved_nodes},
+                      {"untangle_left", m.untangle_left},
+                      {"min_scaled_jacobian_before", m.min_scaled_jacobian_before},
+                      {"min_scaled_jacobian_after", m.min_scaled_jacobian_after}};
   }
   if (s.quality) j["metrics"] = to_json(*s.quality);
   if (!s.claims.empty()) {
     nlohmann::ordered_json c = nlohmann::ordered_json::array();
     for (const auto& r : s.claims) {
-      nlohmann::ordered_json k{{"claim", std::string(check::claim_name(r.claim))}, {"holds", r.ok}, {"violations", r.violations}};
+      nlohmann::ordered_json k{
+          {"claim", std::string(check::claim_name(r.claim))}, {"holds", r.ok}, {"violations", r.violations}};
       if (!r.ok) k["first_violation"] = r.first;
       c.push_back(k);
     }
@@ -82,20 +88,24 @@ std::string to_table(const Summary& s) {
   for (int b = 0; b < 20; ++b)
     if (s.scaled_jacobian_histogram[b]) {
       std::ostringstream t;
-      t << std::fixed << std::setprecision(1) << "[" << -1.0 + 0.1 * b << "," << -0.9 + 0.1 * b << "): " << s.scaled_jacobian_histogram[b];
+      t << std::fixed << std::setprecision(1) << "[" << -1.0 + 0.1 * b << "," << -0.9 + 0.1 * b
+        << "): " << s.scaled_jacobian_histogram[b];
       hist += (hist.empty() ? "" : ", ") + t.str();
     }
   row("scaled_jacobian_hist", hist);
   row("conformal", s.conformal ? "true" : "false (" + s.conformal_first_violation + ")");
   if (s.smoothing) {
     std::ostringstream t;
-    t << to_string(s.smoothing->method) << " (" << (s.smoothing->scope == SmoothScope::All ? "all" : "created") << " nodes, " << s.smoothing->sweeps
-      << " sweeps, " << s.smoothing->moved_nodes << " of " << s.smoothing->movable_nodes << " movable nodes moved): min scaled Jacobian " << std::fixed
-      << std::setprecision(4) << s.smoothing->min_scaled_jacobian_before << " -> " << s.smoothing->min_scaled_jacobian_after;
+    t << to_string(s.smoothing->method) << " (" << (s.smoothing->scope == SmoothScope::All ? "all" : "created")
+      << " nodes, " << s.smoothing->sweeps << " sweeps, " << s.smoothing->moved_nodes << " of "
+      << s.smoothing->movable_nodes << " movable nodes moved): min scaled Jacobian " << std::fixed
+      << std::setprecision(4) << s.smoothing->min_scaled_jacobian_before << " -> "
+      << s.smoothing->min_scaled_jacobian_after;
     row("smoothing", t.str());
   }
   for (const auto& r : s.claims)
-    row(std::string(check::claim_name(r.claim)), r.ok ? "holds" : "FAILS, " + std::to_string(r.violations) + " violation(s); first: " + r.first);
+    row(std::string(check::claim_name(r.claim)),
+        r.ok ? "holds" : "FAILS, " + std::to_string(r.violations) + " violation(s); first: " + r.first);
   if (s.quality) o << "metrics (final mesh; definitions: common/quality/metrics.hpp)\n" << to_table(*s.quality);
   return o.str();
 }

@@ -15,10 +15,10 @@
 #include <vector>
 
 #include "../check/conformity.hpp"
+#include "../kernel/two_refinement.hpp"
 #include "../quality/element_quality.hpp"
 #include "../quality/quality_report.hpp"
 #include "../smooth/smooth.hpp"
-#include "../kernel/two_refinement.hpp"
 
 namespace pillow {
 
@@ -28,10 +28,10 @@ struct Summary {
   std::int64_t original_cells = 0;
   std::int64_t urz_cells = 0;
   std::int64_t elements = 0;
-  std::int64_t urz_elements = 0;        ///< elements descending from Ω_URZ cells ("replacing", Table 3-1)
+  std::int64_t urz_elements = 0;           ///< elements descending from Ω_URZ cells ("replacing", Table 3-1)
   std::int64_t urz_cells_not_refined = 0;  ///< Ω_URZ cells not holding exactly 2^passes elements
-  std::int64_t tz_cells = 0;            ///< non-Ω_URZ cells ever in a shrink set
-  std::int64_t tz_increase = 0;         ///< elements from non-Ω_URZ cells minus those cells (Table 3-1 "increase")
+  std::int64_t tz_cells = 0;               ///< non-Ω_URZ cells ever in a shrink set
+  std::int64_t tz_increase = 0;            ///< elements from non-Ω_URZ cells minus those cells (Table 3-1 "increase")
   std::map<int, std::int64_t> tz_histogram;  ///< elements per transition-zone cell -> cells
   std::vector<int> new_elements_per_pass;
   int manifold_repairs = 0;
@@ -43,7 +43,7 @@ struct Summary {
   std::int64_t nonpositive_corners = 0;
   bool conformal = false;
   std::string conformal_first_violation;
-  std::vector<check::Report> claims;  ///< every claim of the register, when checked (check/claims.hpp)
+  std::vector<check::Report> claims;      ///< every claim of the register, when checked (check/claims.hpp)
   std::optional<SmoothReport> smoothing;  ///< when a smoother ran (the other figures are before it)
   std::optional<QualityReport> quality;   ///< --metrics: every metric, on the final mesh
 };
@@ -57,7 +57,9 @@ nlohmann::ordered_json to_json(const Summary& s);
 /// The summary as an aligned two-column table.
 std::string to_table(const Summary& s);
 
-extern template Summary summarize<2>(const RefinementResult<2>& r, const UniformRefinementZone<2>& urz, Alternative alt);
-extern template Summary summarize<3>(const RefinementResult<3>& r, const UniformRefinementZone<3>& urz, Alternative alt);
+extern template Summary summarize<2>(const RefinementResult<2>& r, const UniformRefinementZone<2>& urz,
+                                     Alternative alt);
+extern template Summary summarize<3>(const RefinementResult<3>& r, const UniformRefinementZone<3>& urz,
+                                     Alternative alt);
 
 }  // namespace pillow

@@ -5,18 +5,18 @@
 #include "conformity.inl"
 #include "determinism.inl"
 #include "element_counts.inl"
+#include "external/cube_mesh.inl"
+#include "external/domain_checks.inl"
+#include "external/geometric_conformity.inl"
+#include "external/mesh_check.inl"
+#include "external/original_domain.inl"
+#include "external/point_location.inl"
 #include "geometry.inl"
 #include "input_grid.inl"
 #include "jacobian.inl"
 #include "pairing_rule.inl"
 #include "parametric.inl"
 #include "smoothing.inl"
-#include "external/cube_mesh.inl"
-#include "external/point_location.inl"
-#include "external/geometric_conformity.inl"
-#include "external/domain_checks.inl"
-#include "external/original_domain.inl"
-#include "external/mesh_check.inl"
 
 namespace pillow::check {
 
@@ -28,12 +28,16 @@ template Report geometry_preserved<2>(const Mesh<2>& mesh, const UniformRefineme
 template CellLocality cell_locality<2>(const Mesh<2>& mesh, const UniformRefinementZone<2>& urz);
 template Report positively_oriented<2>(const StructuredGrid<2>& grid);
 template Report positive_jacobians<2>(const Mesh<2>& mesh);
-template void pairing_rule<2>(const Mesh<2>& mesh, const UniformRefinementZone<2>& urz, const ShrinkSet& s, const PairingContext& ctx, Report& r);
+template void pairing_rule<2>(const Mesh<2>& mesh, const UniformRefinementZone<2>& urz, const ShrinkSet& s,
+                              const PairingContext& ctx, Report& r);
 template Report smoothing_preserved<2>(const std::vector<Point<2>>& before, const Mesh<2>& mesh);
 template CornerPoints<2> parametric_corners<2>(const Mesh<2>& mesh, ElementId e);
 template bool centroid_in_cell<2>(const CornerPoints<2>& u, const Index<2>& cell);
-template std::vector<Report> check_result<2>(const RefinementResult<2>& r, const UniformRefinementZone<2>& urz, Report pairing, const Report& pillows);
-template CheckedRefinement<2> refine_and_check<2>(std::shared_ptr<const StructuredGrid<2>>, const UniformRefinementZone<2>&, const RefinementOptions&, const RefinementObserver<2>&);
+template std::vector<Report> check_result<2>(const RefinementResult<2>& r, const UniformRefinementZone<2>& urz,
+                                             Report pairing, const Report& pillows);
+template CheckedRefinement<2> refine_and_check<2>(std::shared_ptr<const StructuredGrid<2>>,
+                                                  const UniformRefinementZone<2>&, const RefinementOptions&,
+                                                  const RefinementObserver<2>&);
 
 template CubeMesh<2> cube_mesh<2>(const io::ReadMesh& m);
 template double mean_edge_length<2>(const CubeMesh<2>& m);
@@ -42,9 +46,12 @@ template double bucket_size<2>(const std::vector<Point<2>>& lo, const std::vecto
 template class BoxBuckets<2>;
 template MeshTopology<2> check_conformity<2>(const CubeMesh<2>& m, double tol, MeshCheckReport& r);
 template void check_inverted<2>(const CubeMesh<2>& m, const MeshTopology<2>& t, MeshCheckReport& r);
-template void check_against_domain<2>(const CubeMesh<2>& m, const MeshTopology<2>& t, const OriginalDomain<2>& o, double tol, double volume_tol, int expect, MeshCheckReport& r);
+template void check_against_domain<2>(const CubeMesh<2>& m, const MeshTopology<2>& t, const OriginalDomain<2>& o,
+                                      double tol, double volume_tol, int expect, MeshCheckReport& r);
 template OriginalDomain<2> original_from_grid<2>(const StructuredGrid<2>& grid, const UniformRefinementZone<2>* zone);
-template OriginalDomain<2> original_from_mesh<2>(const CubeMesh<2>& mesh, std::vector<char> selected, double tol, const std::string& file);
-template MeshCheckReport check_mesh<2>(const io::ReadMesh& read, const std::string& file, const std::optional<OriginalDomain<2>>& domain, const MeshCheckOptions& opt);
+template OriginalDomain<2> original_from_mesh<2>(const CubeMesh<2>& mesh, std::vector<char> selected, double tol,
+                                                 const std::string& file);
+template MeshCheckReport check_mesh<2>(const io::ReadMesh& read, const std::string& file,
+                                       const std::optional<OriginalDomain<2>>& domain, const MeshCheckOptions& opt);
 
 }  // namespace pillow::check

@@ -5,18 +5,18 @@
 #include "conformity.inl"
 #include "determinism.inl"
 #include "element_counts.inl"
+#include "external/cube_mesh.inl"
+#include "external/domain_checks.inl"
+#include "external/geometric_conformity.inl"
+#include "external/mesh_check.inl"
+#include "external/original_domain.inl"
+#include "external/point_location.inl"
 #include "geometry.inl"
 #include "input_grid.inl"
 #include "jacobian.inl"
 #include "pairing_rule.inl"
 #include "parametric.inl"
 #include "smoothing.inl"
-#include "external/cube_mesh.inl"
-#include "external/point_location.inl"
-#include "external/geometric_conformity.inl"
-#include "external/domain_checks.inl"
-#include "external/original_domain.inl"
-#include "external/mesh_check.inl"
 
 namespace pillow::check {
 
@@ -28,12 +28,16 @@ template Report geometry_preserved<3>(const Mesh<3>& mesh, const UniformRefineme
 template CellLocality cell_locality<3>(const Mesh<3>& mesh, const UniformRefinementZone<3>& urz);
 template Report positively_oriented<3>(const StructuredGrid<3>& grid);
 template Report positive_jacobians<3>(const Mesh<3>& mesh);
-template void pairing_rule<3>(const Mesh<3>& mesh, const UniformRefinementZone<3>& urz, const ShrinkSet& s, const PairingContext& ctx, Report& r);
+template void pairing_rule<3>(const Mesh<3>& mesh, const UniformRefinementZone<3>& urz, const ShrinkSet& s,
+                              const PairingContext& ctx, Report& r);
 template Report smoothing_preserved<3>(const std::vector<Point<3>>& before, const Mesh<3>& mesh);
 template CornerPoints<3> parametric_corners<3>(const Mesh<3>& mesh, ElementId e);
 template bool centroid_in_cell<3>(const CornerPoints<3>& u, const Index<3>& cell);
-template std::vector<Report> check_result<3>(const RefinementResult<3>& r, const UniformRefinementZone<3>& urz, Report pairing, const Report& pillows);
-template CheckedRefinement<3> refine_and_check<3>(std::shared_ptr<const StructuredGrid<3>>, const UniformRefinementZone<3>&, const RefinementOptions&, const RefinementObserver<3>&);
+template std::vector<Report> check_result<3>(const RefinementResult<3>& r, const UniformRefinementZone<3>& urz,
+                                             Report pairing, const Report& pillows);
+template CheckedRefinement<3> refine_and_check<3>(std::shared_ptr<const StructuredGrid<3>>,
+                                                  const UniformRefinementZone<3>&, const RefinementOptions&,
+                                                  const RefinementObserver<3>&);
 
 template CubeMesh<3> cube_mesh<3>(const io::ReadMesh& m);
 template double mean_edge_length<3>(const CubeMesh<3>& m);
@@ -42,9 +46,12 @@ template double bucket_size<3>(const std::vector<Point<3>>& lo, const std::vecto
 template class BoxBuckets<3>;
 template MeshTopology<3> check_conformity<3>(const CubeMesh<3>& m, double tol, MeshCheckReport& r);
 template void check_inverted<3>(const CubeMesh<3>& m, const MeshTopology<3>& t, MeshCheckReport& r);
-template void check_against_domain<3>(const CubeMesh<3>& m, const MeshTopology<3>& t, const OriginalDomain<3>& o, double tol, double volume_tol, int expect, MeshCheckReport& r);
+template void check_against_domain<3>(const CubeMesh<3>& m, const MeshTopology<3>& t, const OriginalDomain<3>& o,
+                                      double tol, double volume_tol, int expect, MeshCheckReport& r);
 template OriginalDomain<3> original_from_grid<3>(const StructuredGrid<3>& grid, const UniformRefinementZone<3>* zone);
-template OriginalDomain<3> original_from_mesh<3>(const CubeMesh<3>& mesh, std::vector<char> selected, double tol, const std::string& file);
-template MeshCheckReport check_mesh<3>(const io::ReadMesh& read, const std::string& file, const std::optional<OriginalDomain<3>>& domain, const MeshCheckOptions& opt);
+template OriginalDomain<3> original_from_mesh<3>(const CubeMesh<3>& mesh, std::vector<char> selected, double tol,
+                                                 const std::string& file);
+template MeshCheckReport check_mesh<3>(const io::ReadMesh& read, const std::string& file,
+                                       const std::optional<OriginalDomain<3>>& domain, const MeshCheckOptions& opt);
 
 }  // namespace pillow::check

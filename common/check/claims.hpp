@@ -46,28 +46,34 @@ struct CheckedRefinement {
 ///                 gathered during the sweep (part of C4).
 /// @return the six reports in register order.
 template <int D>
-std::vector<Report> check_result(const RefinementResult<D>& r, const UniformRefinementZone<D>& urz, Report pairing, const Report& pillows);
+std::vector<Report> check_result(const RefinementResult<D>& r, const UniformRefinementZone<D>& urz, Report pairing,
+                                 const Report& pillows);
 
 /// Two-refine and check every claim (thesis §2.2–2.3 through two_refine()).
 /// @param grid      shared with the result (two_refine()).
 /// @param observer  called as well, after this function's own callbacks.
 /// @post reports holds C1–C6 in register order; C7 needs two runs (same_mesh()).
 template <int D>
-CheckedRefinement<D> refine_and_check(std::shared_ptr<const StructuredGrid<D>> grid, const UniformRefinementZone<D>& urz, const RefinementOptions& opt,
+CheckedRefinement<D> refine_and_check(std::shared_ptr<const StructuredGrid<D>> grid,
+                                      const UniformRefinementZone<D>& urz, const RefinementOptions& opt,
                                       const RefinementObserver<D>& observer = {});
 
 /// The same on a copy of `grid`, which the result then owns.
 template <int D>
-CheckedRefinement<D> refine_and_check(const StructuredGrid<D>& grid, const UniformRefinementZone<D>& urz, const RefinementOptions& opt,
-                                      const RefinementObserver<D>& observer = {}) {
+CheckedRefinement<D> refine_and_check(const StructuredGrid<D>& grid, const UniformRefinementZone<D>& urz,
+                                      const RefinementOptions& opt, const RefinementObserver<D>& observer = {}) {
   return refine_and_check<D>(std::make_shared<const StructuredGrid<D>>(grid), urz, opt, observer);
 }
 
-extern template CheckedRefinement<2> refine_and_check<2>(std::shared_ptr<const StructuredGrid<2>>, const UniformRefinementZone<2>&, const RefinementOptions&,
-                                                          const RefinementObserver<2>&);
-extern template CheckedRefinement<3> refine_and_check<3>(std::shared_ptr<const StructuredGrid<3>>, const UniformRefinementZone<3>&, const RefinementOptions&,
-                                                          const RefinementObserver<3>&);
-extern template std::vector<Report> check_result<2>(const RefinementResult<2>& r, const UniformRefinementZone<2>& urz, Report pairing, const Report& pillows);
-extern template std::vector<Report> check_result<3>(const RefinementResult<3>& r, const UniformRefinementZone<3>& urz, Report pairing, const Report& pillows);
+extern template CheckedRefinement<2> refine_and_check<2>(std::shared_ptr<const StructuredGrid<2>>,
+                                                         const UniformRefinementZone<2>&, const RefinementOptions&,
+                                                         const RefinementObserver<2>&);
+extern template CheckedRefinement<3> refine_and_check<3>(std::shared_ptr<const StructuredGrid<3>>,
+                                                         const UniformRefinementZone<3>&, const RefinementOptions&,
+                                                         const RefinementObserver<3>&);
+extern template std::vector<Report> check_result<2>(const RefinementResult<2>& r, const UniformRefinementZone<2>& urz,
+                                                    Report pairing, const Report& pillows);
+extern template std::vector<Report> check_result<3>(const RefinementResult<3>& r, const UniformRefinementZone<3>& urz,
+                                                    Report pairing, const Report& pillows);
 
 }  // namespace pillow::check

@@ -7,7 +7,8 @@
 namespace pillow::check {
 
 template <int D>
-std::vector<Report> check_result(const RefinementResult<D>& r, const UniformRefinementZone<D>& urz, Report pairing, const Report& pillows) {
+std::vector<Report> check_result(const RefinementResult<D>& r, const UniformRefinementZone<D>& urz, Report pairing,
+                                 const Report& pillows) {
   std::vector<Report> out;
   out.push_back(all_cubes(r.mesh));
   out.push_back(conformal(r.mesh));
@@ -22,13 +23,18 @@ std::vector<Report> check_result(const RefinementResult<D>& r, const UniformRefi
 }
 
 template <int D>
-CheckedRefinement<D> refine_and_check(std::shared_ptr<const StructuredGrid<D>> grid, const UniformRefinementZone<D>& urz, const RefinementOptions& opt,
+CheckedRefinement<D> refine_and_check(std::shared_ptr<const StructuredGrid<D>> grid,
+                                      const UniformRefinementZone<D>& urz, const RefinementOptions& opt,
                                       const RefinementObserver<D>& observer) {
   Report pairing, pillows;
   std::int64_t before = 0;
   RefinementObserver<D> obs;
   obs.selected = [&](const Mesh<D>& mesh, const ShrinkSet& s, int pass, RefinementRule rule) {
-    const PairingContext ctx{pass, rule, opt.pair_offset, uses_congruence(opt.alternative), opt.saddle_repair,
+    const PairingContext ctx{pass,
+                             rule,
+                             opt.pair_offset,
+                             uses_congruence(opt.alternative),
+                             opt.saddle_repair,
                              opt.selection == ShrinkSetSelection::Element};
     pairing_rule(mesh, urz, s, ctx, pairing);
     before = mesh.element_count();
@@ -36,8 +42,9 @@ CheckedRefinement<D> refine_and_check(std::shared_ptr<const StructuredGrid<D>> g
   };
   obs.pillowed = [&](const Mesh<D>& mesh, const ShrinkSet& s, const PairRecord& rec) {
     if (mesh.element_count() - before != static_cast<std::int64_t>(s.surface.size()))
-      pillows.fail("the pillow of pass X" + std::to_string(rec.pass + 1) + ", layer " + std::to_string(rec.pair.first_layer) + " added " +
-                   std::to_string(mesh.element_count() - before) + " elements for |F| = " + std::to_string(s.surface.size()));
+      pillows.fail("the pillow of pass X" + std::to_string(rec.pass + 1) + ", layer " +
+                   std::to_string(rec.pair.first_layer) + " added " + std::to_string(mesh.element_count() - before) +
+                   " elements for |F| = " + std::to_string(s.surface.size()));
     if (observer.pillowed) observer.pillowed(mesh, s, rec);
   };
   CheckedRefinement<D> out{two_refine<D>(grid, urz, opt, obs), {}};

@@ -23,7 +23,6 @@ namespace pillow::check {
 template <int D>
 Report all_cubes(const Mesh<D>& mesh);
 
-
 /// Claim C2 (thesis §1.2) on a mesh made from a structured grid (domain
 /// boundary known from the grid's parametric planes).
 /// @param mesh  elements in the Cube<D> bit order.

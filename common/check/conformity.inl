@@ -67,7 +67,9 @@ Report conformal(const Mesh<D>& mesh) {
   for (std::size_t i = 0; i < all.size();) {
     std::size_t j = i;
     while (j < all.size() && all[j].key == all[i].key) ++j;
-    const auto where = [&](std::size_t k) { return "element " + std::to_string(all[k].e) + " facet " + std::to_string(all[k].f); };
+    const auto where = [&](std::size_t k) {
+      return "element " + std::to_string(all[k].e) + " facet " + std::to_string(all[k].f);
+    };
     if (j - i > 2) {
       r.fail(where(i) + " is shared by " + std::to_string(j - i) + " elements");
     } else if (j - i == 1) {
@@ -77,7 +79,8 @@ Report conformal(const Mesh<D>& mesh) {
       const auto a = detail::oriented_facet(mesh, all[i].e, all[i].f);
       const auto b = detail::oriented_facet(mesh, all[i + 1].e, all[i + 1].f);
       if (!detail::opposite_cycles(a, b))
-        r.fail(where(i) + " and element " + std::to_string(all[i + 1].e) + " induce the same orientation on their shared facet");
+        r.fail(where(i) + " and element " + std::to_string(all[i + 1].e) +
+               " induce the same orientation on their shared facet");
     }
     i = j;
   }

@@ -17,7 +17,8 @@ Report element_counts(const RefinementResult<D>& r, const UniformRefinementZone<
     const auto n = static_cast<std::int64_t>(m.elements_of_cell(c).size());
     if (urz.contains(c)) {
       if (n != per_cell)
-        rep.fail(cell_name(grid, c) + " is in the uniform refinement zone and holds " + std::to_string(n) + " elements, not " + std::to_string(per_cell));
+        rep.fail(cell_name(grid, c) + " is in the uniform refinement zone and holds " + std::to_string(n) +
+                 " elements, not " + std::to_string(per_cell));
     } else if (!r.ever_in_shrink_set[static_cast<std::size_t>(c)] && n != 1) {
       rep.fail(cell_name(grid, c) + " was never in a shrink set but holds " + std::to_string(n) + " elements");
     }
@@ -25,7 +26,8 @@ Report element_counts(const RefinementResult<D>& r, const UniformRefinementZone<
   std::int64_t added = 0;
   for (const PairRecord& p : r.pairs) added += p.surface_faces;
   if (m.element_count() != grid.cell_count() + added)
-    rep.fail("the mesh has " + std::to_string(m.element_count()) + " elements, but the " + std::to_string(grid.cell_count()) + " cells plus |F| of every pillow make " +
+    rep.fail("the mesh has " + std::to_string(m.element_count()) + " elements, but the " +
+             std::to_string(grid.cell_count()) + " cells plus |F| of every pillow make " +
              std::to_string(grid.cell_count() + added));
   return rep;
 }

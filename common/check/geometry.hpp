@@ -23,8 +23,8 @@
 #include <string>
 
 #include "../kernel/mesh.hpp"
-#include "../numerics/multilinear.hpp"
 #include "../kernel/uniform_refinement_zone.hpp"
+#include "../numerics/multilinear.hpp"
 #include "parametric.hpp"
 #include "report.hpp"
 
@@ -42,9 +42,9 @@ Report geometry_preserved(const Mesh<D>& mesh, const UniformRefinementZone<D>& u
 /// How far the descendants of the original cells are from tiling them
 /// exactly (not a claim: proofs/geometry.md).
 struct CellLocality {
-  double tiling_defect = 0;             ///< max over cells of |sum of its elements' parametric measures - 1|
-  std::int64_t untiled_cells = 0;       ///< cells whose defect exceeds kParametricTolerance
-  std::int64_t centroids_outside = 0;   ///< elements whose parametric centroid lies outside their own cell
+  double tiling_defect = 0;                ///< max over cells of |sum of its elements' parametric measures - 1|
+  std::int64_t untiled_cells = 0;          ///< cells whose defect exceeds kParametricTolerance
+  std::int64_t centroids_outside = 0;      ///< elements whose parametric centroid lies outside their own cell
   std::int64_t urz_centroids_outside = 0;  ///< of those, elements of Ω_URZ cells
 };
 

@@ -17,7 +17,8 @@ Report geometry_preserved(const Mesh<D>& mesh, const UniformRefinementZone<D>& u
     const CornerPoints<D> u = parametric_corners(mesh, e);
     total += element_measure<D>(u);
     if (urz.contains(mesh.info(e).cell) && !centroid_in_cell<D>(u, grid.cell_index(mesh.info(e).cell)))
-      r.fail("the centroid of element " + std::to_string(e) + " lies outside " + cell_name(grid, mesh.info(e).cell) + ", the Ω_URZ cell it descends from");
+      r.fail("the centroid of element " + std::to_string(e) + " lies outside " + cell_name(grid, mesh.info(e).cell) +
+             ", the Ω_URZ cell it descends from");
     for (int f = 0; f < Cube<D>::facets; ++f) {
       if (mesh.across(e, f)) continue;
       // Some domain plane must hold every node of the facet. (Not necessarily
@@ -25,11 +26,13 @@ Report geometry_preserved(const Mesh<D>& mesh, const UniformRefinementZone<D>& u
       // a facet onto another plane.)
       int axis = -1, side = 0;
       if (!on_one_domain_plane(mesh, mesh.facet_nodes(e, f), kParametricTolerance, axis, side))
-        r.fail("facet " + std::to_string(f) + " of element " + std::to_string(e) + " has no neighbour but does not lie on a domain boundary plane");
+        r.fail("facet " + std::to_string(f) + " of element " + std::to_string(e) +
+               " has no neighbour but does not lie on a domain boundary plane");
     }
   }
   if (!(std::abs(total - domain) <= kParametricTolerance * domain))
-    r.fail("the elements' parametric measure is " + std::to_string(total) + ", the domain's " + std::to_string(domain) + ": the boundary moved");
+    r.fail("the elements' parametric measure is " + std::to_string(total) + ", the domain's " + std::to_string(domain) +
+           ": the boundary moved");
   return r;
 }
 

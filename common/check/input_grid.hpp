@@ -10,8 +10,8 @@
 #include <cmath>
 #include <string>
 
-#include "../numerics/corner_jacobian.hpp"
 #include "../kernel/structured_grid.hpp"
+#include "../numerics/corner_jacobian.hpp"
 #include "report.hpp"
 
 namespace pillow::check {

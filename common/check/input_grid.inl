@@ -15,7 +15,8 @@ Report positively_oriented(const StructuredGrid<D>& grid) {
     for (int k = 0; k < Cube<D>::corners; ++k) {
       const double det = corner_determinant<D>(x, k);
       if (std::isinf(det) || !std::isfinite(scaled_corner_jacobian<D>(x, k))) {
-        r.fail(cell_name(grid, id) + ": its corner Jacobian at corner " + std::to_string(k) + " overflows (node spacing too large for double precision)");
+        r.fail(cell_name(grid, id) + ": its corner Jacobian at corner " + std::to_string(k) +
+               " overflows (node spacing too large for double precision)");
         break;
       }
       if (!(det > 0) || !std::isnormal(det)) {

@@ -15,8 +15,9 @@ Report positive_jacobians(const Mesh<D>& mesh) {
     for (int c = 0; c < Cube<D>::corners; ++c) {
       const double det = corner_determinant<D>(x, c);
       if (!(det > 0)) {
-        r.fail("element " + std::to_string(e) + " (in " + cell_name(mesh.grid(), mesh.info(e).cell) + ") has Jacobian determinant " + std::to_string(det) +
-               " at its corner " + std::to_string(c) + " (node " + std::to_string(mesh.element(e)[c]) + ")");
+        r.fail("element " + std::to_string(e) + " (in " + cell_name(mesh.grid(), mesh.info(e).cell) +
+               ") has Jacobian determinant " + std::to_string(det) + " at its corner " + std::to_string(c) + " (node " +
+               std::to_string(mesh.element(e)[c]) + ")");
         break;
       }
     }

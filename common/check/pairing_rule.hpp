@@ -35,14 +35,13 @@ namespace pillow::check {
 
 /// What the pairing rule of one shrink set is checked against.
 struct PairingContext {
-  int pass = 0;                ///< 0-based
+  int pass = 0;  ///< 0-based
   RefinementRule rule = RefinementRule::B;
   int pair_offset = 0;
-  bool congruence = true;      ///< Alternatives B, C, D
-  bool saddle_free = true;     ///< saddle repair on
-  bool element_level = true;   ///< ShrinkSetSelection::Element (the closure is then recomputed exactly)
+  bool congruence = true;     ///< Alternatives B, C, D
+  bool saddle_free = true;    ///< saddle repair on
+  bool element_level = true;  ///< ShrinkSetSelection::Element (the closure is then recomputed exactly)
 };
-
 
 /// Add the pairing-rule violations of shrink set s to `r` (it stops at the
 /// first one found for this shrink set).
@@ -51,9 +50,12 @@ struct PairingContext {
 /// @param s     the shrink set with its closure, repair nodes, F and residual saddles.
 /// @param ctx   pass, rule, pair offset and options the selection ran with.
 template <int D>
-void pairing_rule(const Mesh<D>& mesh, const UniformRefinementZone<D>& urz, const ShrinkSet& s, const PairingContext& ctx, Report& r);
+void pairing_rule(const Mesh<D>& mesh, const UniformRefinementZone<D>& urz, const ShrinkSet& s,
+                  const PairingContext& ctx, Report& r);
 
-extern template void pairing_rule<2>(const Mesh<2>& mesh, const UniformRefinementZone<2>& urz, const ShrinkSet& s, const PairingContext& ctx, Report& r);
-extern template void pairing_rule<3>(const Mesh<3>& mesh, const UniformRefinementZone<3>& urz, const ShrinkSet& s, const PairingContext& ctx, Report& r);
+extern template void pairing_rule<2>(const Mesh<2>& mesh, const UniformRefinementZone<2>& urz, const ShrinkSet& s,
+                                     const PairingContext& ctx, Report& r);
+extern template void pairing_rule<3>(const Mesh<3>& mesh, const UniformRefinementZone<3>& urz, const ShrinkSet& s,
+                                     const PairingContext& ctx, Report& r);
 
 }  // namespace pillow::check

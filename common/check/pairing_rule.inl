@@ -22,7 +22,8 @@ ElementId other_side(const Mesh<D>& mesh, ElementId e, int f) {
   for (ElementId o : mesh.elements_of_node(key[0])) {
     if (o == e) continue;
     const auto& v = mesh.element(o);
-    if (std::all_of(key.begin(), key.end(), [&](NodeId n) { return std::find(v.begin(), v.end(), n) != v.end(); })) return o;
+    if (std::all_of(key.begin(), key.end(), [&](NodeId n) { return std::find(v.begin(), v.end(), n) != v.end(); }))
+      return o;
   }
   return -1;
 }
@@ -50,18 +51,23 @@ struct PairingCheck {
     const ElementInfo& i = mesh.info(e);
     return urz.contains(i.cell) || (ctx.rule == RefinementRule::C && i.shrink_pass >= 0 && i.shrink_pass < ctx.pass);
   }
-  std::string name(ElementId e) const { return "element " + std::to_string(e) + " (in " + cell_name(mesh.grid(), mesh.info(e).cell) + ")"; }
+  std::string name(ElementId e) const {
+    return "element " + std::to_string(e) + " (in " + cell_name(mesh.grid(), mesh.info(e).cell) + ")";
+  }
   std::string where() const {
     const SlicePair& p = pair();
-    return "pass X" + std::to_string(ctx.pass + 1) + ", pair of layers " + std::to_string(p.first_layer) + (p.layers == 2 ? "-" + std::to_string(p.first_layer + 1) : "") +
-           " on axis " + std::to_string(axis() + 1) + ": ";
+    return "pass X" + std::to_string(ctx.pass + 1) + ", pair of layers " + std::to_string(p.first_layer) +
+           (p.layers == 2 ? "-" + std::to_string(p.first_layer + 1) : "") + " on axis " + std::to_string(axis() + 1) +
+           ": ";
   }
   /// A facet's other element, from node sets alone (independent of the kernel's Mesh::across).
   ElementId across(ElementId e, int f) const { return other_side(mesh, e, f); }
 
   std::string aligned_and_sorted() const {
-    if (!(pair() == slice_pair_of_layer(axis(), mesh.grid().extent(axis()), ctx.pair_offset, pair().first_layer))) return "is not an aligned slice pair";
-    if (!std::is_sorted(s.elements.begin(), s.elements.end()) || std::adjacent_find(s.elements.begin(), s.elements.end()) != s.elements.end())
+    if (!(pair() == slice_pair_of_layer(axis(), mesh.grid().extent(axis()), ctx.pair_offset, pair().first_layer)))
+      return "is not an aligned slice pair";
+    if (!std::is_sorted(s.elements.begin(), s.elements.end()) ||
+        std::adjacent_find(s.elements.begin(), s.elements.end()) != s.elements.end())
       return "the shrink set's elements are not distinct and sorted";
     return "";
   }
@@ -83,7 +89,8 @@ struct PairingCheck {
       if (!in_s(e)) return name(e) + " is in R but not in the shrink set";
       for (NodeId n : mesh.element(e))
         for (ElementId o : mesh.elements_of_node(n))
-          if (in_pair(o) && !in_s(o)) return name(o) + " shares node " + std::to_string(n) + " with R but is not in the shrink set";
+          if (in_pair(o) && !in_s(o))
+            return name(o) + " shares node " + std::to_string(n) + " with R but is not in the shrink set";
     }
     return "";
   }
@@ -94,7 +101,8 @@ struct PairingCheck {
   /// selection), or at least be closed (whole-cell selection).
   std::string congruent() const {
     const int d = axis();
-    if (!std::includes(s.elements.begin(), s.elements.end(), s.closure.begin(), s.closure.end())) return "the congruence closure is not contained in the shrink set";
+    if (!std::includes(s.elements.begin(), s.elements.end(), s.closure.begin(), s.closure.end()))
+      return "the congruence closure is not contained in the shrink set";
     if (ctx.element_level) {
       std::vector<char> member(static_cast<std::size_t>(mesh.element_count()), 0);
       std::vector<ElementId> work;
@@ -126,7 +134,8 @@ struct PairingCheck {
       std::sort(closure.begin(), closure.end());
       if (closure != s.closure) {
         for (ElementId o : closure)
-          if (!in_closure(o)) return "not congruent: " + name(o) + " belongs to the congruence closure of R but not to the shrink set's";
+          if (!in_closure(o))
+            return "not congruent: " + name(o) + " belongs to the congruence closure of R but not to the shrink set's";
         return "the shrink set's closure holds elements that neither R, their node neighbours nor congruence put there";
       }
     } else if (ctx.congruence) {
@@ -134,7 +143,8 @@ struct PairingCheck {
         for (int side = 0; side < 2; ++side) {
           const ElementId o = across(e, Cube<D>::facet(d, side));
           if (o >= 0 && in_pair(o) && (mesh.info(o).sheet_mask >> d & 1) && !in_closure(o))
-            return "not congruent: " + name(o) + " lies across the axis-" + std::to_string(d + 1) + " face of " + name(e) + " but is not in the shrink set";
+            return "not congruent: " + name(o) + " lies across the axis-" + std::to_string(d + 1) + " face of " +
+                   name(e) + " but is not in the shrink set";
         }
     }
     return "";
@@ -145,7 +155,8 @@ struct PairingCheck {
     for (ElementId e : s.elements) {
       if (in_closure(e)) continue;
       const auto& v = mesh.element(e);
-      if (std::none_of(s.repair_nodes.begin(), s.repair_nodes.end(), [&](NodeId n) { return std::find(v.begin(), v.end(), n) != v.end(); }))
+      if (std::none_of(s.repair_nodes.begin(), s.repair_nodes.end(),
+                       [&](NodeId n) { return std::find(v.begin(), v.end(), n) != v.end(); }))
         return name(e) + " is in the shrink set, but neither in the closure nor at a repaired node";
     }
     return "";
@@ -166,12 +177,14 @@ struct PairingCheck {
         }
         int plane_axis = -1, side = 0;
         if (!on_one_domain_plane(mesh, mesh.facet_nodes(e, k), 0.0, plane_axis, side))
-          return "facet " + std::to_string(k) + " of " + name(e) + " has no neighbour and is not on the domain boundary";
+          return "facet " + std::to_string(k) + " of " + name(e) +
+                 " has no neighbour and is not on the domain boundary";
         if (plane_axis == axis() && (pair().layers == 2 || (extent == 1 && side == 1))) f.push_back({e, k});
       }
     std::sort(f.begin(), f.end());
     if (f != s.surface)
-      return "the pillowed surface (" + std::to_string(s.surface.size()) + " faces) is not F rebuilt from the shrink set (" + std::to_string(f.size()) + " faces)";
+      return "the pillowed surface (" + std::to_string(s.surface.size()) +
+             " faces) is not F rebuilt from the shrink set (" + std::to_string(f.size()) + " faces)";
     return "";
   }
 
@@ -195,14 +208,16 @@ struct PairingCheck {
     std::sort(at_node.begin(), at_node.end());
     UnionFind fans(at_node.size());  // over (node, face) pairs: the faces of F at a node joined through ridges
     auto slot = [&](NodeId n, int face) {
-      return static_cast<std::size_t>(std::lower_bound(at_node.begin(), at_node.end(), std::make_pair(n, face)) - at_node.begin());
+      return static_cast<std::size_t>(std::lower_bound(at_node.begin(), at_node.end(), std::make_pair(n, face)) -
+                                      at_node.begin());
     };
     for (std::size_t i = 0; i < ridges.size();) {
       std::size_t j = i;
       while (j < ridges.size() && ridges[j].first == ridges[i].first) ++j;
       int plane_axis = -1, side = 0;
       if (!(j - i == 2 || (j - i == 1 && on_one_domain_plane(mesh, ridges[i].first, 0.0, plane_axis, side))))
-        return "F is not a manifold: a ridge at node " + std::to_string(ridges[i].first.front()) + " lies in " + std::to_string(j - i) + " faces of F";
+        return "F is not a manifold: a ridge at node " + std::to_string(ridges[i].first.front()) + " lies in " +
+               std::to_string(j - i) + " faces of F";
       if (j - i == 2)
         for (NodeId n : ridges[i].first) fans.unite(slot(n, ridges[i].second), slot(n, ridges[i + 1].second));
       i = j;
@@ -211,7 +226,9 @@ struct PairingCheck {
       std::size_t j = i;
       while (j < at_node.size() && at_node[j].first == at_node[i].first) ++j;
       for (std::size_t k = i + 1; k < j; ++k)
-        if (fans.find(k) != fans.find(i)) return "F is not a manifold: its faces at node " + std::to_string(at_node[i].first) + " form more than one fan";
+        if (fans.find(k) != fans.find(i))
+          return "F is not a manifold: its faces at node " + std::to_string(at_node[i].first) +
+                 " form more than one fan";
       i = j;
     }
     return "";
@@ -224,13 +241,16 @@ struct PairingCheck {
   std::string saddles_reported(const std::vector<Facet>& f) const {
     const SurfaceDefects defects = surface_defects(mesh, f, true);
     if (static_cast<int>(defects.saddle.size()) > s.residual_saddles)
-      return "F has a saddle at node " + std::to_string(defects.saddle.front()) + " that the repair neither removed nor reported";
+      return "F has a saddle at node " + std::to_string(defects.saddle.front()) +
+             " that the repair neither removed nor reported";
     for (NodeId n : defects.saddle)
       for (ElementId o : mesh.elements_of_node(n))
         if (in_pair(o))
           for (NodeId m : mesh.element(o))
             for (ElementId q : mesh.elements_of_node(m))
-              if (in_pair(q) && !in_s(q)) return "F has a saddle at node " + std::to_string(n) + " although " + name(q) + ", two rings away, could still have been added";
+              if (in_pair(q) && !in_s(q))
+                return "F has a saddle at node " + std::to_string(n) + " although " + name(q) +
+                       ", two rings away, could still have been added";
     return "";
   }
 };
@@ -238,7 +258,8 @@ struct PairingCheck {
 }  // namespace detail
 
 template <int D>
-void pairing_rule(const Mesh<D>& mesh, const UniformRefinementZone<D>& urz, const ShrinkSet& s, const PairingContext& ctx, Report& r) {
+void pairing_rule(const Mesh<D>& mesh, const UniformRefinementZone<D>& urz, const ShrinkSet& s,
+                  const PairingContext& ctx, Report& r) {
   r.claim = Claim::PairingRule;
   detail::PairingCheck<D> c{mesh, urz, s, ctx, {}};
   std::vector<Facet> f;

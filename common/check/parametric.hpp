@@ -26,7 +26,9 @@ bool on_one_domain_plane(const Mesh<D>& mesh, const Nodes& nodes, double toleran
   for (axis = 0; axis < D; ++axis)
     for (side = 0; side < 2; ++side) {
       const double want = side ? mesh.grid().extent(axis) : 0.0;
-      if (std::all_of(nodes.begin(), nodes.end(), [&](NodeId n) { return std::abs(mesh.param(n)[axis] - want) <= tolerance; })) return true;
+      if (std::all_of(nodes.begin(), nodes.end(),
+                      [&](NodeId n) { return std::abs(mesh.param(n)[axis] - want) <= tolerance; }))
+        return true;
     }
   return false;
 }

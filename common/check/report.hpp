@@ -17,16 +17,16 @@ namespace pillow::check {
 /// checks the command line adds: C5 again after smoothing, and the input
 /// grid's orientation.
 enum class Claim {
-  AllCubes,                          ///< C1
-  Conformal,                         ///< C2
-  PairingRule,                       ///< C3
-  ElementCounts,                     ///< C4
-  PositiveJacobians,                 ///< C5
-  GeometryPreserved,                 ///< C6
-  Deterministic,                     ///< C7
-  SmoothingKeptDomainAndQuality,     ///< S1
-  PositiveJacobiansAfterSmoothing,   ///< C5 on the smoothed mesh
-  InputGridOriented,                 ///< the user's node coordinates
+  AllCubes,                         ///< C1
+  Conformal,                        ///< C2
+  PairingRule,                      ///< C3
+  ElementCounts,                    ///< C4
+  PositiveJacobians,                ///< C5
+  GeometryPreserved,                ///< C6
+  Deterministic,                    ///< C7
+  SmoothingKeptDomainAndQuality,    ///< S1
+  PositiveJacobiansAfterSmoothing,  ///< C5 on the smoothed mesh
+  InputGridOriented,                ///< the user's node coordinates
 };
 
 /// The claim's name in reports and JSON, e.g. "C2-conformal" (the one table of names).
@@ -38,7 +38,7 @@ struct Report {
   Claim claim = Claim::AllCubes;
   bool ok = true;
   long violations = 0;
-  std::string first;      ///< first violation, empty when ok
+  std::string first;  ///< first violation, empty when ok
 
   void fail(const std::string& what) {
     if (ok) first = what;

@@ -26,8 +26,8 @@
 #include <vector>
 
 #include "../kernel/mesh.hpp"
-#include "../quality/element_quality.hpp"
 #include "../numerics/multilinear.hpp"
+#include "../quality/element_quality.hpp"
 #include "../smooth/smoothing_problem.hpp"
 #include "report.hpp"
 

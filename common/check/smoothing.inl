@@ -17,9 +17,11 @@ Report smoothing_preserved(const std::vector<Point<D>>& before, const Mesh<D>& m
       for (int side = 0; side < 2; ++side)
         if (grid.on_boundary(mesh.param(n), a, side)) {
           ++planes;
-          if (mesh.x(n)[a] != before[n][a]) r.fail("boundary node " + std::to_string(n) + " left its boundary plane on axis " + std::to_string(a + 1));
+          if (mesh.x(n)[a] != before[n][a])
+            r.fail("boundary node " + std::to_string(n) + " left its boundary plane on axis " + std::to_string(a + 1));
         }
-    if (planes >= 2 && mesh.x(n) != before[n]) r.fail("node " + std::to_string(n) + " on a boundary edge or corner moved");
+    if (planes >= 2 && mesh.x(n) != before[n])
+      r.fail("node " + std::to_string(n) + " on a boundary edge or corner moved");
   }
   auto corners_before = [&](ElementId e) {
     CornerPoints<D> x0;
@@ -27,7 +29,8 @@ Report smoothing_preserved(const std::vector<Point<D>>& before, const Mesh<D>& m
     return x0;
   };
   bool valid_before = true;
-  for (ElementId e = 0; e < mesh.element_count() && valid_before; ++e) valid_before = nonpositive_corners<D>(corners_before(e)) == 0;
+  for (ElementId e = 0; e < mesh.element_count() && valid_before; ++e)
+    valid_before = nonpositive_corners<D>(corners_before(e)) == 0;
   double measure_before = 0, measure_after = 0, sj_before = 2, sj_after = 2;
   for (ElementId e = 0; e < mesh.element_count(); ++e) {
     const CornerPoints<D> x0 = corners_before(e);
@@ -36,7 +39,8 @@ Report smoothing_preserved(const std::vector<Point<D>>& before, const Mesh<D>& m
     measure_after += element_measure<D>(x1);
     sj_before = std::min(sj_before, scaled_jacobian<D>(x0));
     sj_after = std::min(sj_after, scaled_jacobian<D>(x1));
-    if (nonpositive_corners<D>(x1) > nonpositive_corners<D>(x0) || (valid_before && nonpositive_corners<D>(x1) > 0)) r.fail("smoothing inverted a corner of element " + std::to_string(e));
+    if (nonpositive_corners<D>(x1) > nonpositive_corners<D>(x0) || (valid_before && nonpositive_corners<D>(x1) > 0))
+      r.fail("smoothing inverted a corner of element " + std::to_string(e));
   }
   std::vector<double> shortest(static_cast<std::size_t>(mesh.node_count()), INFINITY);
   auto for_each_edge = [&](auto&& visit) {
@@ -52,7 +56,9 @@ Report smoothing_preserved(const std::vector<Point<D>>& before, const Mesh<D>& m
   });
   for_each_edge([&](ElementId e, NodeId a, NodeId b) {
     const double floor = kEdgeFloor * std::max(shortest[a], shortest[b]) * (1 - 1e-12);
-    if ((mesh.x(a) - mesh.x(b)).norm() < floor) r.fail("the edge from node " + std::to_string(a) + " to node " + std::to_string(b) + " of element " + std::to_string(e) + " collapsed below half the shortest edge its nodes had");
+    if ((mesh.x(a) - mesh.x(b)).norm() < floor)
+      r.fail("the edge from node " + std::to_string(a) + " to node " + std::to_string(b) + " of element " +
+             std::to_string(e) + " collapsed below half the shortest edge its nodes had");
   });
   for (ElementId e = 0; e < mesh.element_count(); ++e) {
     const CornerPoints<D> cell = grid_cell_corners(grid, mesh.info(e).cell);
@@ -62,8 +68,10 @@ Report smoothing_preserved(const std::vector<Point<D>>& before, const Mesh<D>& m
       return m;
     };
     const double tol = 1e-12 * (cell[Cube<D>::corners - 1] - cell[0]).norm();
-    if (inside_element<D>(cell, centroid(corners_before(e)), tol, 0.0) && !inside_element<D>(cell, centroid(corner_points(mesh, e)), tol, 0.0))
-      r.fail("smoothing moved the centroid of element " + std::to_string(e) + " out of its original " + cell_name(grid, mesh.info(e).cell));
+    if (inside_element<D>(cell, centroid(corners_before(e)), tol, 0.0) &&
+        !inside_element<D>(cell, centroid(corner_points(mesh, e)), tol, 0.0))
+      r.fail("smoothing moved the centroid of element " + std::to_string(e) + " out of its original " +
+             cell_name(grid, mesh.info(e).cell));
   }
   if (std::abs(measure_after - measure_before) > 1e-9 * std::abs(measure_before))
     r.fail("the total measure changed from " + number(measure_before) + " to " + number(measure_after));

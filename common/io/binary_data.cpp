@@ -10,7 +10,8 @@ std::string base64_encode(const unsigned char* data, std::size_t n) {
   std::string out;
   out.reserve((n + 2) / 3 * 4);
   for (std::size_t i = 0; i < n; i += 3) {
-    const std::uint32_t b = (std::uint32_t{data[i]} << 16) | (i + 1 < n ? std::uint32_t{data[i + 1]} << 8 : 0) | (i + 2 < n ? data[i + 2] : 0);
+    const std::uint32_t b = (std::uint32_t{data[i]} << 16) | (i + 1 < n ? std::uint32_t{data[i + 1]} << 8 : 0) |
+                            (i + 2 < n ? data[i + 2] : 0);
     out += alphabet[(b >> 18) & 63];
     out += alphabet[(b >> 12) & 63];
     out += i + 1 < n ? alphabet[(b >> 6) & 63] : '=';
@@ -62,7 +63,8 @@ Bytes base64_decode(const std::string& text) {
 Bytes zlib_compress(const unsigned char* data, std::size_t n) {
   uLongf size = compressBound(static_cast<uLong>(n));
   Bytes out(size);
-  if (compress(out.data(), &size, data, static_cast<uLong>(n)) != Z_OK) throw std::runtime_error("zlib compression failed");
+  if (compress(out.data(), &size, data, static_cast<uLong>(n)) != Z_OK)
+    throw std::runtime_error("zlib compression failed");
   out.resize(size);
   return out;
 }
@@ -71,13 +73,16 @@ Bytes zlib_uncompress(const unsigned char* data, std::size_t n, std::size_t expe
   Bytes out(expected);
   uLongf size = static_cast<uLongf>(expected);
   const int rc = uncompress(out.data(), &size, data, static_cast<uLong>(n));
-  if (rc != Z_OK || size != expected) throw std::invalid_argument("a zlib block does not inflate to its announced " + std::to_string(expected) + " bytes");
+  if (rc != Z_OK || size != expected)
+    throw std::invalid_argument("a zlib block does not inflate to its announced " + std::to_string(expected) +
+                                " bytes");
   return out;
 }
 
 double decode_number(const unsigned char* p, NumberType t, bool big_endian) {
   unsigned char b[8];
-  for (int i = 0; i < t.size; ++i) b[i] = big_endian == (std::endian::native == std::endian::big) ? p[i] : p[t.size - 1 - i];
+  for (int i = 0; i < t.size; ++i)
+    b[i] = big_endian == (std::endian::native == std::endian::big) ? p[i] : p[t.size - 1 - i];
   switch (t.kind) {
     case NumberType::Real:
       if (t.size == 4) {
@@ -91,17 +96,46 @@ double decode_number(const unsigned char* p, NumberType t, bool big_endian) {
       }
     case NumberType::Signed:
       switch (t.size) {
-        case 1: { std::int8_t v; std::memcpy(&v, b, 1); return v; }
-        case 2: { std::int16_t v; std::memcpy(&v, b, 2); return v; }
-        case 4: { std::int32_t v; std::memcpy(&v, b, 4); return v; }
-        default: { std::int64_t v; std::memcpy(&v, b, 8); return static_cast<double>(v); }
+        case 1: {
+          std::int8_t v;
+          std::memcpy(&v, b, 1);
+          return v;
+        }
+        case 2: {
+          std::int16_t v;
+          std::memcpy(&v, b, 2);
+          return v;
+        }
+        case 4: {
+          std::int32_t v;
+          std::memcpy(&v, b, 4);
+          return v;
+        }
+        default: {
+          std::int64_t v;
+          std::memcpy(&v, b, 8);
+          return static_cast<double>(v);
+        }
       }
     case NumberType::Unsigned:
       switch (t.size) {
-        case 1: return b[0];
-        case 2: { std::uint16_t v; std::memcpy(&v, b, 2); return v; }
-        case 4: { std::uint32_t v; std::memcpy(&v, b, 4); return v; }
-        default: { std::uint64_t v; std::memcpy(&v, b, 8); return static_cast<double>(v); }
+        case 1:
+          return b[0];
+        case 2: {
+          std::uint16_t v;
+          std::memcpy(&v, b, 2);
+          return v;
+        }
+        case 4: {
+          std::uint32_t v;
+          std::memcpy(&v, b, 4);
+          return v;
+        }
+        default: {
+          std::uint64_t v;
+          std::memcpy(&v, b, 8);
+          return static_cast<double>(v);
+        }
       }
   }
   return 0;
@@ -113,8 +147,11 @@ std::uint64_t decode_unsigned(const unsigned char* p, int size, bool big_endian)
   return v;
 }
 
-std::vector<double> decode_numbers(const unsigned char* p, std::size_t available, std::size_t n, NumberType t, bool big_endian) {
-  if (n > available / static_cast<std::size_t>(t.size)) throw std::invalid_argument(std::to_string(n) + " values announced, " + std::to_string(available) + " bytes present");
+std::vector<double> decode_numbers(const unsigned char* p, std::size_t available, std::size_t n, NumberType t,
+                                   bool big_endian) {
+  if (n > available / static_cast<std::size_t>(t.size))
+    throw std::invalid_argument(std::to_string(n) + " values announced, " + std::to_string(available) +
+                                " bytes present");
   std::vector<double> v(n);
   for (std::size_t k = 0; k < n; ++k) v[k] = decode_number(p + k * static_cast<std::size_t>(t.size), t, big_endian);
   return v;

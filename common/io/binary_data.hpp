@@ -11,9 +11,9 @@
 #include <cstdint>
 #include <cstring>
 #include <ostream>
-#include <utility>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace pillow::io {
@@ -49,8 +49,10 @@ class Base64Writer {
  private:
   void emit() {
     static constexpr char alphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    const std::uint32_t b = (std::uint32_t{pending_[0]} << 16) | (have_ > 1 ? std::uint32_t{pending_[1]} << 8 : 0) | (have_ > 2 ? pending_[2] : 0);
-    const char c[4] = {alphabet[(b >> 18) & 63], alphabet[(b >> 12) & 63], have_ > 1 ? alphabet[(b >> 6) & 63] : '=', have_ > 2 ? alphabet[b & 63] : '='};
+    const std::uint32_t b = (std::uint32_t{pending_[0]} << 16) | (have_ > 1 ? std::uint32_t{pending_[1]} << 8 : 0) |
+                            (have_ > 2 ? pending_[2] : 0);
+    const char c[4] = {alphabet[(b >> 18) & 63], alphabet[(b >> 12) & 63], have_ > 1 ? alphabet[(b >> 6) & 63] : '=',
+                       have_ > 2 ? alphabet[b & 63] : '='};
     out_.write(c, 4);
     have_ = 0;
   }
@@ -96,21 +98,24 @@ double decode_number(const unsigned char* p, NumberType t, bool big_endian);
 std::uint64_t decode_unsigned(const unsigned char* p, int size, bool big_endian);
 
 /// Decode n values of type t from bytes; @throws when there are too few.
-std::vector<double> decode_numbers(const unsigned char* p, std::size_t available, std::size_t n, NumberType t, bool big_endian);
+std::vector<double> decode_numbers(const unsigned char* p, std::size_t available, std::size_t n, NumberType t,
+                                   bool big_endian);
 
 /// Append the bytes of a value in little-endian order.
 template <class T>
 void append_little_endian(Bytes& out, T value) {
   unsigned char b[sizeof(T)];
   std::memcpy(b, &value, sizeof(T));
-  for (std::size_t i = 0; i < sizeof(T); ++i) out.push_back(b[std::endian::native == std::endian::little ? i : sizeof(T) - 1 - i]);
+  for (std::size_t i = 0; i < sizeof(T); ++i)
+    out.push_back(b[std::endian::native == std::endian::little ? i : sizeof(T) - 1 - i]);
 }
 /// Append the bytes of a value in big-endian order (VTK legacy binary).
 template <class T>
 void append_big_endian(Bytes& out, T value) {
   unsigned char b[sizeof(T)];
   std::memcpy(b, &value, sizeof(T));
-  for (std::size_t i = 0; i < sizeof(T); ++i) out.push_back(b[std::endian::native == std::endian::big ? i : sizeof(T) - 1 - i]);
+  for (std::size_t i = 0; i < sizeof(T); ++i)
+    out.push_back(b[std::endian::native == std::endian::big ? i : sizeof(T) - 1 - i]);
 }
 
 }  // namespace pillow::io

@@ -10,7 +10,8 @@ namespace pillow::io {
 
 bool exodus_available() { return false; }
 
-void write_exodus_file(const std::string& path, const std::string&, int, const std::vector<double>&, const std::vector<int>&, const CellFields&) {
+void write_exodus_file(const std::string& path, const std::string&, int, const std::vector<double>&,
+                       const std::vector<int>&, const CellFields&) {
   throw std::runtime_error(path + ": this pillowref was built without Exodus II (install libexodusii-dev and rebuild)");
 }
 

@@ -16,8 +16,8 @@ namespace pillow::io {
 
 bool exodus_available() { return true; }
 
-void write_exodus_file(const std::string& path, const std::string& tmp, int dimension, const std::vector<double>& xyz, const std::vector<int>& connectivity,
-                       const CellFields& fields) {
+void write_exodus_file(const std::string& path, const std::string& tmp, int dimension, const std::vector<double>& xyz,
+                       const std::vector<int>& connectivity, const CellFields& fields) {
   int cpu = sizeof(double), io = sizeof(double);
   const int id = ex_create(tmp.c_str(), EX_CLOBBER, &cpu, &io);
   if (id < 0) throw std::runtime_error(path + ": Exodus II cannot create the file");
@@ -46,7 +46,8 @@ void write_exodus_file(const std::string& path, const std::string& tmp, int dime
     std::vector<char*> ptrs;
     for (const auto& f : fields) names.push_back(f.name);
     for (auto& n : names) ptrs.push_back(n.data());
-    check(ex_put_variable_names(id, EX_ELEM_BLOCK, static_cast<int>(fields.size()), ptrs.data()), "ex_put_variable_names");
+    check(ex_put_variable_names(id, EX_ELEM_BLOCK, static_cast<int>(fields.size()), ptrs.data()),
+          "ex_put_variable_names");
     const double time = 0;
     check(ex_put_time(id, 1, &time), "ex_put_time");
     for (std::size_t k = 0; k < fields.size(); ++k) {

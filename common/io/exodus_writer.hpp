@@ -23,13 +23,15 @@ bool exodus_available();
 /// @param xyz         3 coordinates per node
 /// @param connectivity 2^dimension 1-based node numbers per element, Exodus order
 /// @throws std::runtime_error naming the path when the library fails or is absent.
-void write_exodus_file(const std::string& path, const std::string& file, int dimension, const std::vector<double>& xyz, const std::vector<int>& connectivity,
-                       const CellFields& fields);
+void write_exodus_file(const std::string& path, const std::string& file, int dimension, const std::vector<double>& xyz,
+                       const std::vector<int>& connectivity, const CellFields& fields);
 
 template <int D>
 void write_exodus(const std::string& path, const std::string& file, const MeshArrays<D>& mesh, const CellFields& f);
 
-extern template void write_exodus<2>(const std::string& path, const std::string& file, const MeshArrays<2>& mesh, const CellFields& f);
-extern template void write_exodus<3>(const std::string& path, const std::string& file, const MeshArrays<3>& mesh, const CellFields& f);
+extern template void write_exodus<2>(const std::string& path, const std::string& file, const MeshArrays<2>& mesh,
+                                     const CellFields& f);
+extern template void write_exodus<3>(const std::string& path, const std::string& file, const MeshArrays<3>& mesh,
+                                     const CellFields& f);
 
 }  // namespace pillow::io

@@ -56,8 +56,8 @@ void skip_section(Tokens& t, const std::string& section) {
   }
 }
 
-void read_gmsh_element_data(Tokens& t, const std::unordered_map<std::int64_t, std::size_t>& element_index, std::map<std::string, std::vector<double>>& data,
-                                   std::size_t cells) {
+void read_gmsh_element_data(Tokens& t, const std::unordered_map<std::int64_t, std::size_t>& element_index,
+                            std::map<std::string, std::vector<double>>& data, std::size_t cells) {
   const std::size_t strings = t.count("string tags", 1);
   std::string name = "element_data";
   for (std::size_t k = 0; k < strings; ++k) {
@@ -74,7 +74,8 @@ void read_gmsh_element_data(Tokens& t, const std::unordered_map<std::int64_t, st
   std::vector<std::int64_t> it;
   for (std::size_t k = 0; k < ints; ++k) it.push_back(t.integer("an integer tag"));
   const std::int64_t comps = ints > 1 ? it[1] : 1, n = ints > 2 ? it[2] : 0;
-  if (comps < 1 || n < 0 || static_cast<std::size_t>(n) > t.left() / (1 + static_cast<std::size_t>(comps))) read_error(t.file, t.where() + ": $ElementData " + name + " announces more values than the file holds");
+  if (comps < 1 || n < 0 || static_cast<std::size_t>(n) > t.left() / (1 + static_cast<std::size_t>(comps)))
+    read_error(t.file, t.where() + ": $ElementData " + name + " announces more values than the file holds");
   std::vector<double> values(cells, std::nan(""));  // elements the view leaves out have no value
   for (std::int64_t k = 0; k < n; ++k) {
     const int l = t.line();
@@ -82,7 +83,9 @@ void read_gmsh_element_data(Tokens& t, const std::unordered_map<std::int64_t, st
     std::vector<double> v;
     for (std::int64_t j = 0; j < comps; ++j) v.push_back(t.real("a value of " + name));
     const auto it2 = element_index.find(tag);
-    if (it2 == element_index.end()) read_error(t.file, "line " + std::to_string(l) + ": $ElementData " + name + " for element " + std::to_string(tag) + ", which is not in $Elements");
+    if (it2 == element_index.end())
+      read_error(t.file, "line " + std::to_string(l) + ": $ElementData " + name + " for element " +
+                             std::to_string(tag) + ", which is not in $Elements");
     values[it2->second] = v[0];
   }
   t.expect("$EndElementData");
@@ -115,24 +118,34 @@ struct GmshFile {
     const std::string version = t.next("the MSH version");
     const auto file_type = t.small_integer("the file type");
     t.small_integer("the data size");
-    if (file_type != 0) read_error(file, "line " + std::to_string(vline) + ": binary MSH files are not read (write ASCII: gmsh -format msh41 or Mesh.Binary = 0)");
+    if (file_type != 0)
+      read_error(file, "line " + std::to_string(vline) +
+                           ": binary MSH files are not read (write ASCII: gmsh -format msh41 or Mesh.Binary = 0)");
     v4 = version.rfind("4.1", 0) == 0;
-    if (!v4 && version.rfind("2.", 0) != 0) read_error(file, "line " + std::to_string(vline) + ": MSH version " + version + " is not read (4.1 and 2.2 are)");
+    if (!v4 && version.rfind("2.", 0) != 0)
+      read_error(file, "line " + std::to_string(vline) + ": MSH version " + version + " is not read (4.1 and 2.2 are)");
     t.expect("$EndMeshFormat");
   }
 
   void add_node(std::int64_t tag, const Eigen::Vector3d& x, int line) {
-    if (!node_index.emplace(tag, points.size()).second) read_error(file, "line " + std::to_string(line) + ": node " + std::to_string(tag) + " is defined twice");
+    if (!node_index.emplace(tag, points.size()).second)
+      read_error(file, "line " + std::to_string(line) + ": node " + std::to_string(tag) + " is defined twice");
     node_tags.push_back(tag);
     points.push_back(x);
   }
 
   void add_element(std::int64_t tag, int type, int line) {
     const GmshElementType et = gmsh_element_type(type);
-    if (!et.nodes) read_error(file, "line " + std::to_string(line) + ": element " + std::to_string(tag) + " has Gmsh type " + std::to_string(type) + ", which is not read (types 1-19 are)");
+    if (!et.nodes)
+      read_error(file, "line " + std::to_string(line) + ": element " + std::to_string(tag) + " has Gmsh type " +
+                           std::to_string(type) + ", which is not read (types 1-19 are)");
     std::vector<std::int64_t> nodes;
     for (int k = 0; k < et.nodes; ++k) nodes.push_back(t.integer("a node tag of element " + std::to_string(tag)));
-    cells.push_back({tag, et.dimension, type == 3 || type == 5, std::string("Gmsh ") + et.name + " (type " + std::to_string(type) + ")", {}});
+    cells.push_back({tag,
+                     et.dimension,
+                     type == 3 || type == 5,
+                     std::string("Gmsh ") + et.name + " (type " + std::to_string(type) + ")",
+                     {}});
     cell_tags.push_back(std::move(nodes));
   }
 
@@ -214,8 +227,10 @@ struct GmshFile {
     while (!t.done()) {
       const int sline = t.line();
       const std::string section = t.next("a section");
-      if (section == "$Nodes") v4 ? nodes_v4() : nodes_v2();
-      else if (section == "$Elements") v4 ? elements_v4() : elements_v2();
+      if (section == "$Nodes")
+        v4 ? nodes_v4() : nodes_v2();
+      else if (section == "$Elements")
+        v4 ? elements_v4() : elements_v2();
       else if (section == "$ElementData") {
         pending_data.emplace_back(t.at, sline);
         skip_section(t, section);
@@ -232,12 +247,15 @@ struct GmshFile {
     for (std::size_t e = 0; e < cells.size(); ++e)
       for (std::int64_t tag : cell_tags[e]) {
         const auto it = node_index.find(tag);
-        if (it == node_index.end()) read_error(file, "element " + std::to_string(cells[e].id) + " refers to node " + std::to_string(tag) + ", which is not in $Nodes");
+        if (it == node_index.end())
+          read_error(file, "element " + std::to_string(cells[e].id) + " refers to node " + std::to_string(tag) +
+                               ", which is not in $Nodes");
         cells[e].nodes.push_back(static_cast<std::int64_t>(it->second));
       }
     std::unordered_map<std::int64_t, std::size_t> element_index;
     for (std::size_t e = 0; e < cells.size(); ++e)
-      if (!element_index.emplace(cells[e].id, e).second) read_error(file, "element " + std::to_string(cells[e].id) + " is defined twice");
+      if (!element_index.emplace(cells[e].id, e).second)
+        read_error(file, "element " + std::to_string(cells[e].id) + " is defined twice");
     std::map<std::string, std::vector<double>> cell_data;
     for (const auto& [at, line] : pending_data) {
       t.at = at;
@@ -254,7 +272,8 @@ ReadMesh read_gmsh(const std::string& file, const std::string& text) {
   g.format();
   g.sections();
   const auto cell_data = g.resolve();
-  return finish_read(file, std::move(g.points), std::move(g.node_tags), g.cells, cell_data, corners_2d(VertexOrder::Gmsh), corners_3d(VertexOrder::Gmsh));
+  return finish_read(file, std::move(g.points), std::move(g.node_tags), g.cells, cell_data,
+                     corners_2d(VertexOrder::Gmsh), corners_3d(VertexOrder::Gmsh));
 }
 
 }  // namespace pillow::io

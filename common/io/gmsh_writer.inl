@@ -20,7 +20,9 @@ void write_gmsh(std::ostream& o, const MeshArrays<D>& mesh, const CellFields& f)
   o << "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n";
   // $Entities: numPoints numCurves numSurfaces numVolumes, then our one entity
   // (tag 1, bounding box, no physical tags, no bounding entities).
-  o << "$Entities\n" << (D == 2 ? "0 0 1 0\n" : "0 0 0 1\n") << "1 " << lo[0] << " " << lo[1] << " " << lo[2] << " " << hi[0] << " " << hi[1] << " " << hi[2] << " 0 0\n$EndEntities\n";
+  o << "$Entities\n"
+    << (D == 2 ? "0 0 1 0\n" : "0 0 0 1\n") << "1 " << lo[0] << " " << lo[1] << " " << lo[2] << " " << hi[0] << " "
+    << hi[1] << " " << hi[2] << " 0 0\n$EndEntities\n";
   o << "$Nodes\n1 " << nn << " 1 " << nn << "\n" << D << " 1 0 " << nn << "\n";
   for (std::int64_t k = 0; k < nn; ++k) o << k + 1 << "\n";
   for (const auto& x : mesh.points) write_point<D>(o, x);
@@ -37,8 +39,10 @@ void write_gmsh(std::ostream& o, const MeshArrays<D>& mesh, const CellFields& f)
     for (std::int64_t e = 0; e < ne; ++e) {
       const double v = a.values[static_cast<std::size_t>(e)];
       o << e + 1 << " ";
-      if (a.integer) o << static_cast<std::int64_t>(v);
-      else o << (std::isinf(v) ? (v > 0 ? 1e30 : -1e30) : v);
+      if (a.integer)
+        o << static_cast<std::int64_t>(v);
+      else
+        o << (std::isinf(v) ? (v > 0 ? 1e30 : -1e30) : v);
       o << "\n";
     }
     o << "$EndElementData\n";

@@ -14,7 +14,8 @@ template void write_vtu<3>(std::ostream& o, const MeshArrays<3>& mesh, const Cel
 template void write_legacy_vtk<3>(std::ostream& o, const MeshArrays<3>& mesh, const CellFields& f, Encoding enc);
 template void write_gmsh<3>(std::ostream& o, const MeshArrays<3>& mesh, const CellFields& f);
 template void write_abaqus<3>(std::ostream& o, const MeshArrays<3>& mesh, const CellFields& f);
-template void write_exodus<3>(const std::string& path, const std::string& file, const MeshArrays<3>& mesh, const CellFields& f);
+template void write_exodus<3>(const std::string& path, const std::string& file, const MeshArrays<3>& mesh,
+                              const CellFields& f);
 template void write_mesh<3>(OutputFile&, const MeshArrays<3>&, const CellFields&, Encoding);
 template void write_mesh<3>(const std::string&, const MeshArrays<3>&, const CellFields&, Encoding);
 template void write_mesh<3>(const std::string&, const Mesh<3>&, const CellFields&, Encoding);

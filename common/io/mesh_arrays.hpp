@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "../numerics/cube.hpp"
 #include "../kernel/mesh.hpp"
+#include "../numerics/cube.hpp"
 
 namespace pillow::io {
 

@@ -12,7 +12,8 @@ bool has_extension(const std::string& path, const std::string& ext) {
 std::string header_problem(InputFormat f, std::string_view head) {
   auto skip_space = [&](std::string_view s) {
     if (s.substr(0, 3) == "\xef\xbb\xbf") s.remove_prefix(3);  // a UTF-8 byte order mark
-    while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '\r' || s.front() == '\n')) s.remove_prefix(1);
+    while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '\r' || s.front() == '\n'))
+      s.remove_prefix(1);
     return s;
   };
   switch (f) {
@@ -26,7 +27,8 @@ std::string header_problem(InputFormat f, std::string_view head) {
       return "";
     }
     case InputFormat::Gmsh:
-      if (skip_space(head).substr(0, 11) != "$MeshFormat") return "line 1: not a Gmsh file (it does not start with $MeshFormat)";
+      if (skip_space(head).substr(0, 11) != "$MeshFormat")
+        return "line 1: not a Gmsh file (it does not start with $MeshFormat)";
       return "";
   }
   return "";
@@ -47,12 +49,14 @@ InputFormat input_format(const std::string& file) {
   read_error(file, "unknown mesh format (read: .vtk, .vtu, .msh)");
 }
 
-ReadMesh parse_mesh(const std::string& file, InputFormat f, const std::string& text,
-                           std::uint64_t max_inflated) {
+ReadMesh parse_mesh(const std::string& file, InputFormat f, const std::string& text, std::uint64_t max_inflated) {
   switch (f) {
-    case InputFormat::LegacyVtk: return read_legacy_vtk(file, text);
-    case InputFormat::Vtu: return read_vtu(file, text, max_inflated);
-    case InputFormat::Gmsh: return read_gmsh(file, text);
+    case InputFormat::LegacyVtk:
+      return read_legacy_vtk(file, text);
+    case InputFormat::Vtu:
+      return read_vtu(file, text, max_inflated);
+    case InputFormat::Gmsh:
+      return read_gmsh(file, text);
   }
   read_error(file, "unknown mesh format");
 }

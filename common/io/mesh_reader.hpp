@@ -46,7 +46,7 @@ InputFormat input_format(const std::string& file);
 /// Parse a mesh from its text.
 /// @param max_inflated  bytes that compressed data may inflate to (VTU with zlib)
 ReadMesh parse_mesh(const std::string& file, InputFormat f, const std::string& text,
-                           std::uint64_t max_inflated = std::numeric_limits<std::uint64_t>::max());
+                    std::uint64_t max_inflated = std::numeric_limits<std::uint64_t>::max());
 
 /// @throws std::runtime_error with a one-line message naming the file.
 ReadMesh read_mesh(const std::string& file, const ReadOptions& opt = {});

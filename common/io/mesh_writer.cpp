@@ -20,7 +20,8 @@ std::unique_ptr<OutputFile> open_mesh_output(const std::string& path) {
   const MeshFormat f = output_format(path);
   if (f == MeshFormat::Exodus && !exodus_available())
     throw std::runtime_error(path + ": this build has no Exodus II writer (install libexodusii-dev and rebuild)");
-  return std::make_unique<OutputFile>(path, f == MeshFormat::Exodus ? OutputFile::Temporary::Named : OutputFile::Temporary::Unnamed);
+  return std::make_unique<OutputFile>(
+      path, f == MeshFormat::Exodus ? OutputFile::Temporary::Named : OutputFile::Temporary::Unnamed);
 }
 
 }  // namespace pillow::io

@@ -41,7 +41,8 @@ void write_mesh(OutputFile& out, const MeshArrays<D>& mesh, const CellFields& f,
 /// Write and commit one mesh file.
 /// @throws std::runtime_error naming the path on an unknown extension or a failed write.
 template <int D>
-void write_mesh(const std::string& path, const MeshArrays<D>& mesh, const CellFields& f, Encoding enc = Encoding::Ascii);
+void write_mesh(const std::string& path, const MeshArrays<D>& mesh, const CellFields& f,
+                Encoding enc = Encoding::Ascii);
 template <int D>
 void write_mesh(const std::string& path, const Mesh<D>& mesh, const CellFields& f, Encoding enc = Encoding::Ascii);
 

@@ -13,11 +13,21 @@ namespace pillow::io {
 template <int D>
 void write_mesh(OutputFile& out, const MeshArrays<D>& mesh, const CellFields& f, Encoding enc) {
   switch (output_format(out.path())) {
-    case MeshFormat::Vtu: write_vtu<D>(out.stream(), mesh, f, enc); break;
-    case MeshFormat::LegacyVtk: write_legacy_vtk<D>(out.stream(), mesh, f, enc); break;
-    case MeshFormat::Gmsh: write_gmsh<D>(out.stream(), mesh, f); break;
-    case MeshFormat::Abaqus: write_abaqus<D>(out.stream(), mesh, f); break;
-    case MeshFormat::Exodus: write_exodus<D>(out.path(), out.temporary_path(), mesh, f); break;
+    case MeshFormat::Vtu:
+      write_vtu<D>(out.stream(), mesh, f, enc);
+      break;
+    case MeshFormat::LegacyVtk:
+      write_legacy_vtk<D>(out.stream(), mesh, f, enc);
+      break;
+    case MeshFormat::Gmsh:
+      write_gmsh<D>(out.stream(), mesh, f);
+      break;
+    case MeshFormat::Abaqus:
+      write_abaqus<D>(out.stream(), mesh, f);
+      break;
+    case MeshFormat::Exodus:
+      write_exodus<D>(out.path(), out.temporary_path(), mesh, f);
+      break;
   }
 }
 

@@ -88,25 +88,28 @@ const char* file_kind(mode_t m) {
 std::string temporary_name(const std::string& base) {
   static std::atomic<unsigned> counter{0};
   const auto t = std::chrono::steady_clock::now().time_since_epoch().count();
-  return "." + base + ".pillowref-" + std::to_string(::getpid()) + "-" + std::to_string(t % 1000000007) + "-" + std::to_string(counter++);
+  return "." + base + ".pillowref-" + std::to_string(::getpid()) + "-" + std::to_string(t % 1000000007) + "-" +
+         std::to_string(counter++);
 }
 
 }  // namespace
 
 struct OutputFile::State {
-  std::string path;    ///< as given
-  std::string dir;     ///< the target's directory
-  std::string base;    ///< the target's name in dir
+  std::string path;  ///< as given
+  std::string dir;   ///< the target's directory
+  std::string base;  ///< the target's name in dir
   int dirfd = -1;
   int fd = -1;
-  std::string temp;    ///< the temporary's name in dir, once it has one
+  std::string temp;  ///< the temporary's name in dir, once it has one
   bool keep_mode = false;
   mode_t mode = 0;
   bool published = false;
   FdStreamBuf buf;
   std::ostream out{&buf};
 
-  [[noreturn]] void fail(const std::string& what, int err) const { throw std::runtime_error(path + ": " + what + ": " + reason(err)); }
+  [[noreturn]] void fail(const std::string& what, int err) const {
+    throw std::runtime_error(path + ": " + what + ": " + reason(err));
+  }
 };
 
 OutputFile::OutputFile(std::string path, Temporary kind) : state_(std::make_unique<State>()) {
@@ -123,7 +126,8 @@ OutputFile::OutputFile(std::string path, Temporary kind) : state_(std::make_uniq
   }
   if (::stat(target.c_str(), &st) == 0) {
     if (!S_ISREG(st.st_mode))
-      throw std::runtime_error(s.path + ": exists and is " + file_kind(st.st_mode) + "; refusing to replace it (give the path of a regular file)");
+      throw std::runtime_error(s.path + ": exists and is " + file_kind(st.st_mode) +
+                               "; refusing to replace it (give the path of a regular file)");
     s.keep_mode = true;
     s.mode = st.st_mode & 07777;
   }
@@ -133,12 +137,15 @@ OutputFile::OutputFile(std::string path, Temporary kind) : state_(std::make_uniq
   s.dirfd = ::open(s.dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (s.dirfd < 0) s.fail("cannot write in directory " + s.dir, errno);
   if (kind == Temporary::Unnamed) s.fd = ::openat(s.dirfd, ".", O_TMPFILE | O_WRONLY | O_CLOEXEC, 0666);
-  if (kind == Temporary::Named || (s.fd < 0 && (errno == EOPNOTSUPP || errno == EISDIR || errno == EINVAL || errno == ENOENT))) {
+  if (kind == Temporary::Named ||
+      (s.fd < 0 && (errno == EOPNOTSUPP || errno == EISDIR || errno == EINVAL || errno == ENOENT))) {
     for (int tries = 0; s.fd < 0 && tries < 100; ++tries) {  // no O_TMPFILE here: a named, exclusive temporary
       const std::string name = temporary_name(s.base);
       s.fd = ::openat(s.dirfd, name.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-      if (s.fd >= 0) s.temp = name;
-      else if (errno != EEXIST) break;
+      if (s.fd >= 0)
+        s.temp = name;
+      else if (errno != EEXIST)
+        break;
     }
   }
   if (s.fd < 0) {
@@ -206,7 +213,8 @@ void OutputFile::stage() {
 void OutputFile::publish() {
   State& s = *state_;
   if (s.temp.empty()) throw std::logic_error(s.path + ": published before it was staged");
-  if (::renameat(s.dirfd, s.temp.c_str(), s.dirfd, s.base.c_str()) != 0) s.fail("cannot move the finished file into place", errno);
+  if (::renameat(s.dirfd, s.temp.c_str(), s.dirfd, s.base.c_str()) != 0)
+    s.fail("cannot move the finished file into place", errno);
   s.temp.clear();
   s.published = true;
   ::fsync(s.dirfd);  // the rename itself durable; a file system without directory fsync is no error

@@ -29,7 +29,8 @@ std::optional<double> parse_double_prefix(std::string_view s, std::size_t& used)
   s.remove_prefix(plus);
   double v = 0;
   const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec == std::errc::result_out_of_range) {  // from_chars leaves v alone: overflow is +-inf, underflow 0, as strtod gives
+  if (ec ==
+      std::errc::result_out_of_range) {  // from_chars leaves v alone: overflow is +-inf, underflow 0, as strtod gives
     used = plus + static_cast<std::size_t>(end - s.data());
     const bool negative = !s.empty() && s[0] == '-';
     std::string_view digits = s.substr(negative ? 1 : 0);

@@ -10,10 +10,14 @@ std::size_t utf8_sequence(std::string_view s, std::size_t i) {
   std::size_t n = 0;
   unsigned minimum = 0;
   unsigned code = 0;
-  if (b >= 0xc2 && b <= 0xdf) n = 2, code = b & 0x1f, minimum = 0x80;
-  else if (b >= 0xe0 && b <= 0xef) n = 3, code = b & 0x0f, minimum = 0x800;
-  else if (b >= 0xf0 && b <= 0xf4) n = 4, code = b & 0x07, minimum = 0x10000;
-  else return 0;
+  if (b >= 0xc2 && b <= 0xdf)
+    n = 2, code = b & 0x1f, minimum = 0x80;
+  else if (b >= 0xe0 && b <= 0xef)
+    n = 3, code = b & 0x0f, minimum = 0x800;
+  else if (b >= 0xf0 && b <= 0xf4)
+    n = 4, code = b & 0x07, minimum = 0x10000;
+  else
+    return 0;
   if (i + n > s.size()) return 0;
   for (std::size_t k = 1; k < n; ++k) {
     const auto c = static_cast<unsigned char>(s[i + k]);

@@ -12,15 +12,15 @@
 #include <Eigen/Dense>
 #include <array>
 #include <cmath>
-#include <cstdio>
 #include <cstdint>
+#include <cstdio>
 #include <map>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-#include "../numerics/cube.hpp"
 #include "../kernel/structured_grid.hpp"
+#include "../numerics/cube.hpp"
 #include "printable.hpp"
 #include "vertex_order.hpp"
 
@@ -28,19 +28,19 @@ namespace pillow::io {
 
 /// An unstructured quad or hex mesh as read.
 struct ReadMesh {
-  int dimension = 0;                                ///< 2: quads, 3: hexes
+  int dimension = 0;  ///< 2: quads, 3: hexes
   std::vector<Eigen::Vector3d> points;
-  std::vector<std::int64_t> node_ids;               ///< the file's id of each point (VTK: its index; Gmsh: its tag)
-  std::vector<std::vector<std::int64_t>> cells;     ///< quads or hexes, internal Cube<D> order, indices into points
-  std::vector<std::int64_t> cell_ids;               ///< the file's id of each cell (VTK: index among all cells; Gmsh: element tag)
+  std::vector<std::int64_t> node_ids;            ///< the file's id of each point (VTK: its index; Gmsh: its tag)
+  std::vector<std::vector<std::int64_t>> cells;  ///< quads or hexes, internal Cube<D> order, indices into points
+  std::vector<std::int64_t> cell_ids;  ///< the file's id of each cell (VTK: index among all cells; Gmsh: element tag)
   /// A cell of the mesh's dimension that is not a quad or hex.
   struct OtherCell {
     std::int64_t id;
     std::string type;
   };
   std::vector<OtherCell> other_cells;
-  std::int64_t lower_dimensional_cells = 0;         ///< points, edges or faces beside the cells (ignored)
-  bool single_precision_points = false;             ///< the file stores the points as 32-bit floats
+  std::int64_t lower_dimensional_cells = 0;              ///< points, edges or faces beside the cells (ignored)
+  bool single_precision_points = false;                  ///< the file stores the points as 32-bit floats
   std::map<std::string, std::vector<double>> cell_data;  ///< one value per entry of cells, by name
 };
 
@@ -62,20 +62,21 @@ void require_only_cubes(const ReadMesh& m, const std::string& file);
 
 /// One cell as a format describes it, before sorting.
 struct FileCell {
-  std::int64_t id;                   ///< the file's element id
-  int dimension;                     ///< 0..3
-  bool cube;                         ///< a linear quad (dimension 2) or hex (dimension 3)
-  std::string type;                  ///< the format's name for the type, for messages
-  std::vector<std::int64_t> nodes;   ///< indices into points, in the format's vertex order
-  bool bit_order = false;            ///< nodes already in the internal bit order (VTK pixel and voxel)
+  std::int64_t id;                  ///< the file's element id
+  int dimension;                    ///< 0..3
+  bool cube;                        ///< a linear quad (dimension 2) or hex (dimension 3)
+  std::string type;                 ///< the format's name for the type, for messages
+  std::vector<std::int64_t> nodes;  ///< indices into points, in the format's vertex order
+  bool bit_order = false;           ///< nodes already in the internal bit order (VTK pixel and voxel)
 };
 
 /// The reader's common end (see the file comment).
 /// @param cells      every cell of the file, in file order
 /// @param cell_data  arrays over `cells` (one value each); kept for the quads or hexes
-/// @param to_internal_2d, to_internal_3d  the format's named permutations: entry v is the internal corner of format vertex v
-ReadMesh finish_read(const std::string& file, std::vector<Eigen::Vector3d> points, std::vector<std::int64_t> node_ids, const std::vector<FileCell>& cells,
-                            const std::map<std::string, std::vector<double>>& cell_data, const std::array<int, 4>& to_internal_2d,
-                            const std::array<int, 8>& to_internal_3d);
+/// @param to_internal_2d, to_internal_3d  the format's named permutations: entry v is the internal corner of format
+/// vertex v
+ReadMesh finish_read(const std::string& file, std::vector<Eigen::Vector3d> points, std::vector<std::int64_t> node_ids,
+                     const std::vector<FileCell>& cells, const std::map<std::string, std::vector<double>>& cell_data,
+                     const std::array<int, 4>& to_internal_2d, const std::array<int, 8>& to_internal_3d);
 
 }  // namespace pillow::io

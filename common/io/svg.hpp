@@ -20,8 +20,8 @@ class Svg {
   Svg(double width, double height);
 
   /// A filled polygon through (x_i, y_i) in pixels; `extra` is added to the element (data-* attributes).
-  void polygon(const std::vector<std::pair<double, double>>& points, const std::string& fill, const std::string& stroke, double stroke_width,
-               const std::string& extra = "");
+  void polygon(const std::vector<std::pair<double, double>>& points, const std::string& fill, const std::string& stroke,
+               double stroke_width, const std::string& extra = "");
   void rect(double x, double y, double w, double h, const std::string& fill, const std::string& stroke);
   void text(double x, double y, const std::string& s, double size = 14, const std::string& weight = "normal");
   /// The document; `attributes` are added to the root element.

@@ -5,13 +5,18 @@
 
 namespace pillow::io {
 
-bool detail::open_checks(const std::string& file, const std::string& what, const ReadOptions& opt, const HeaderCheck& header, std::string* head_out) {
+bool detail::open_checks(const std::string& file, const std::string& what, const ReadOptions& opt,
+                         const HeaderCheck& header, std::string* head_out) {
   struct stat st {};
   if (::stat(file.c_str(), &st) != 0) read_error(file, std::string("cannot open (") + std::strerror(errno) + ")");
   if (S_ISDIR(st.st_mode)) read_error(file, "is a directory, not " + what);
   const bool regular = S_ISREG(st.st_mode);
   if (!regular && !opt.allow_special_files)
-    read_error(file, std::string("is ") + (S_ISCHR(st.st_mode) ? "a character device" : S_ISBLK(st.st_mode) ? "a block device" : S_ISFIFO(st.st_mode) ? "a FIFO" : "a socket") +
+    read_error(file, std::string("is ") +
+                         (S_ISCHR(st.st_mode)    ? "a character device"
+                          : S_ISBLK(st.st_mode)  ? "a block device"
+                          : S_ISFIFO(st.st_mode) ? "a FIFO"
+                                                 : "a socket") +
                          ", not a regular file (--allow-special-files reads it anyway)");
   if (!regular || !header) return regular;  // a FIFO's first bytes cannot be read twice: checked as they arrive
   const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
@@ -31,16 +36,19 @@ bool detail::open_checks(const std::string& file, const std::string& what, const
   return regular;
 }
 
-void check_before_reading(const std::string& file, const std::string& what, const ReadOptions& opt, const HeaderCheck& header) {
+void check_before_reading(const std::string& file, const std::string& what, const ReadOptions& opt,
+                          const HeaderCheck& header) {
   detail::open_checks(file, what, opt, header, nullptr);
 }
 
-std::string read_whole_file(const std::string& file, const std::string& what, const ReadOptions& opt, const HeaderCheck& header) {
+std::string read_whole_file(const std::string& file, const std::string& what, const ReadOptions& opt,
+                            const HeaderCheck& header) {
   const bool regular = detail::open_checks(file, what, opt, header, nullptr);
   struct stat st {};
   if (::stat(file.c_str(), &st) != 0) read_error(file, std::string("cannot open (") + std::strerror(errno) + ")");
   if (regular && static_cast<std::uint64_t>(st.st_size) > opt.max_bytes)
-    read_error(file, "is " + std::to_string(st.st_size) + " bytes, more than the " + std::to_string(opt.max_bytes) + " bytes --max-memory allows to read");
+    read_error(file, "is " + std::to_string(st.st_size) + " bytes, more than the " + std::to_string(opt.max_bytes) +
+                         " bytes --max-memory allows to read");
   const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) read_error(file, std::string("cannot open (") + std::strerror(errno) + ")");
   struct Closer {
@@ -61,7 +69,8 @@ std::string read_whole_file(const std::string& file, const std::string& what, co
     }
     if (n < 0) read_error(file, std::string("read failed (") + std::strerror(errno) + ")");
     text.resize(at + static_cast<std::size_t>(n));
-    if (text.size() > opt.max_bytes) read_error(file, "is longer than the " + std::to_string(opt.max_bytes) + " bytes --max-memory allows to read");
+    if (text.size() > opt.max_bytes)
+      read_error(file, "is longer than the " + std::to_string(opt.max_bytes) + " bytes --max-memory allows to read");
     if (!header_checked && (text.size() >= kHeaderBytes || n == 0)) {
       header_checked = true;
       if (const std::string p = header(std::string_view(text).substr(0, kHeaderBytes)); !p.empty()) read_error(file, p);
@@ -71,6 +80,8 @@ std::string read_whole_file(const std::string& file, const std::string& what, co
   return text;
 }
 
-std::string read_text_file(const std::string& file, const std::string& what, const ReadOptions& opt) { return read_whole_file(file, "a " + what, opt); }
+std::string read_text_file(const std::string& file, const std::string& what, const ReadOptions& opt) {
+  return read_whole_file(file, "a " + what, opt);
+}
 
 }  // namespace pillow::io

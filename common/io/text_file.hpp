@@ -39,17 +39,20 @@ namespace detail {
 /// The checks made before a file is read: it exists, is not a directory,
 /// is a regular file (or allowed), and its first bytes pass `header`.
 /// @return whether it is a regular file.
-bool open_checks(const std::string& file, const std::string& what, const ReadOptions& opt, const HeaderCheck& header, std::string* head_out);
+bool open_checks(const std::string& file, const std::string& what, const ReadOptions& opt, const HeaderCheck& header,
+                 std::string* head_out);
 }  // namespace detail
 
 /// Check a file as read_whole_file() would before reading it (existence,
 /// kind, first bytes), without reading the rest: the command line does this
 /// before it estimates the memory the file will take.
-void check_before_reading(const std::string& file, const std::string& what, const ReadOptions& opt = {}, const HeaderCheck& header = {});
+void check_before_reading(const std::string& file, const std::string& what, const ReadOptions& opt = {},
+                          const HeaderCheck& header = {});
 
 /// @param what  the file's kind for messages ("a mesh file", "a node file").
 /// @throws std::runtime_error with a one-line message naming the file.
-std::string read_whole_file(const std::string& file, const std::string& what, const ReadOptions& opt = {}, const HeaderCheck& header = {});
+std::string read_whole_file(const std::string& file, const std::string& what, const ReadOptions& opt = {},
+                            const HeaderCheck& header = {});
 
 /// A text input of the command line (node file, cell file), bounded as above.
 std::string read_text_file(const std::string& file, const std::string& what, const ReadOptions& opt = {});

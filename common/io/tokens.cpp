@@ -51,7 +51,8 @@ std::size_t Tokens::count(const std::string& what, std::size_t tokens_each) {
   const int l = line();
   const auto n = integer(what);
   if (n < 0 || (tokens_each && static_cast<std::size_t>(n) > left() / tokens_each))
-    read_error(file, "line " + std::to_string(l) + ": " + std::to_string(n) + " " + what + " announced, the file is shorter");
+    read_error(file,
+               "line " + std::to_string(l) + ": " + std::to_string(n) + " " + what + " announced, the file is shorter");
   return static_cast<std::size_t>(n);
 }
 

@@ -43,7 +43,9 @@ constexpr std::array<int, Cube<D>::corners> format_vertex_of_corner(VertexOrder 
 }
 
 template <int D>
-constexpr int vtk_cell_type() { return D == 2 ? 9 : 12; }
+constexpr int vtk_cell_type() {
+  return D == 2 ? 9 : 12;
+}
 
 static_assert(corner_of_format_vertex<3>(VertexOrder::Vtk) == std::array<int, 8>{0, 1, 3, 2, 4, 5, 7, 6});
 static_assert(corner_of_format_vertex<2>(VertexOrder::Gmsh) == std::array<int, 4>{0, 1, 3, 2});

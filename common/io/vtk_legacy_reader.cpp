@@ -33,7 +33,9 @@ class LegacyCursor {
     return pos_ >= text_.size();
   }
   int line() const { return line_; }
-  [[noreturn]] void fail(const std::string& what) const { read_error(file_, "line " + std::to_string(line_) + ": " + what); }
+  [[noreturn]] void fail(const std::string& what) const {
+    read_error(file_, "line " + std::to_string(line_) + ": " + what);
+  }
 
   /// The rest of the current line (without its newline), consumed.
   std::string line_text() {
@@ -53,7 +55,8 @@ class LegacyCursor {
   }
   /// a * b for two counts, or an error when the product cannot be in the file.
   std::size_t product(std::size_t a, std::size_t b, const std::string& what) {
-    if (b && a > (text_.size() + 1) / b) fail(what + ": " + std::to_string(a) + " x " + std::to_string(b) + " values announced, the file is shorter");
+    if (b && a > (text_.size() + 1) / b)
+      fail(what + ": " + std::to_string(a) + " x " + std::to_string(b) + " values announced, the file is shorter");
     return a * b;
   }
   std::int64_t integer(const std::string& what) {
@@ -80,7 +83,9 @@ class LegacyCursor {
     const auto t = vtk_legacy_type(type);
     if (!t) fail("data type '" + type + "' of " + what + " is not read");
     if (!binary) {
-      if (n > (text_.size() - pos_ + 1) / 2) fail(std::to_string(n) + " values of " + what + " announced, the file is shorter");  // each takes a digit and a space
+      if (n > (text_.size() - pos_ + 1) / 2)
+        fail(std::to_string(n) + " values of " + what +
+             " announced, the file is shorter");  // each takes a digit and a space
       std::vector<double> v(n);
       for (std::size_t k = 0; k < n; ++k) {
         const std::string s = word("the values of " + what);
@@ -94,7 +99,8 @@ class LegacyCursor {
     if (e == std::string::npos) read_error(file_, what + ": no binary data after its header line");
     pos_ = e + 1;
     try {
-      std::vector<double> v = decode_numbers(reinterpret_cast<const unsigned char*>(text_.data()) + pos_, text_.size() - pos_, n, *t, true);
+      std::vector<double> v =
+          decode_numbers(reinterpret_cast<const unsigned char*>(text_.data()) + pos_, text_.size() - pos_, n, *t, true);
       pos_ += n * static_cast<std::size_t>(t->size);
       return v;
     } catch (const std::invalid_argument& ex) {
@@ -124,7 +130,8 @@ class LegacyCursor {
 /// Attribute arrays after CELL_DATA or POINT_DATA: one-component SCALARS and
 /// FIELD arrays go into `out` (n values each); the rest is read past.
 /// @return false when an unknown keyword ends the attributes (it is left unread: caller decides).
-bool read_legacy_attributes(LegacyCursor& c, std::size_t n, std::map<std::string, std::vector<double>>* out, std::string& next) {
+bool read_legacy_attributes(LegacyCursor& c, std::size_t n, std::map<std::string, std::vector<double>>* out,
+                            std::string& next) {
   while (!c.at_end()) {
     next = c.word("a section");
     if (next == "SCALARS") {
@@ -185,14 +192,17 @@ bool read_legacy_attributes(LegacyCursor& c, std::size_t n, std::map<std::string
 ReadMesh read_legacy_vtk(const std::string& file, const std::string& text) {
   LegacyCursor c(file, text);
   const std::string version = c.line_text();
-  if (version.rfind("# vtk DataFile", 0) != 0) read_error(file, "line 1: not a legacy VTK file (no '# vtk DataFile' header)");
+  if (version.rfind("# vtk DataFile", 0) != 0)
+    read_error(file, "line 1: not a legacy VTK file (no '# vtk DataFile' header)");
   const bool v5 = version.find("Version 5") != std::string::npos;
   if (c.at_end()) read_error(file, "ends after line 1");
   c.line_text();  // title
   if (c.at_end()) read_error(file, "ends after its title");
   const std::string format = c.word("ASCII or BINARY");
-  if (format == "BINARY") c.binary = true;
-  else if (format != "ASCII") c.fail("expected ASCII or BINARY, found " + excerpt(format));
+  if (format == "BINARY")
+    c.binary = true;
+  else if (format != "ASCII")
+    c.fail("expected ASCII or BINARY, found " + excerpt(format));
   std::vector<Eigen::Vector3d> points;
   std::vector<FileCell> cells;
   std::vector<std::vector<std::int64_t>> connectivity;
@@ -219,11 +229,14 @@ ReadMesh read_legacy_vtk(const std::string& file, const std::string& text) {
       const auto v = c.values(size, "int", "CELLS");
       std::size_t at = 0;
       for (std::size_t e = 0; e < n; ++e) {
-        if (at >= v.size()) c.fail("CELLS: the cell list ends at cell " + std::to_string(e) + " of " + std::to_string(n));
+        if (at >= v.size())
+          c.fail("CELLS: the cell list ends at cell " + std::to_string(e) + " of " + std::to_string(n));
         const std::int64_t k = integer_value(v[at++], file, "CELLS: the node count of cell " + std::to_string(e));
-        if (k < 0 || static_cast<std::size_t>(k) > v.size() - at) c.fail("CELLS: cell " + std::to_string(e) + " announces " + std::to_string(k) + " nodes, past the list");
+        if (k < 0 || static_cast<std::size_t>(k) > v.size() - at)
+          c.fail("CELLS: cell " + std::to_string(e) + " announces " + std::to_string(k) + " nodes, past the list");
         std::vector<std::int64_t> ids;
-        for (std::size_t j = at; j < at + static_cast<std::size_t>(k); ++j) ids.push_back(integer_value(v[j], file, "CELLS: a node of cell " + std::to_string(e)));
+        for (std::size_t j = at; j < at + static_cast<std::size_t>(k); ++j)
+          ids.push_back(integer_value(v[j], file, "CELLS: a node of cell " + std::to_string(e)));
         connectivity.push_back(std::move(ids));
         at += static_cast<std::size_t>(k);
       }
@@ -235,18 +248,22 @@ ReadMesh read_legacy_vtk(const std::string& file, const std::string& text) {
       const auto con = c.values(nc, c.word("the connectivity type"), "CONNECTIVITY");
       for (std::size_t e = 0; e + 1 < off.size(); ++e) {
         const std::int64_t a = integer_value(off[e], file, "OFFSETS"), b = integer_value(off[e + 1], file, "OFFSETS");
-        if (a < 0 || b < a || b > static_cast<std::int64_t>(con.size())) c.fail("OFFSETS: offsets of cell " + std::to_string(e) + " out of order or past CONNECTIVITY");
+        if (a < 0 || b < a || b > static_cast<std::int64_t>(con.size()))
+          c.fail("OFFSETS: offsets of cell " + std::to_string(e) + " out of order or past CONNECTIVITY");
         std::vector<std::int64_t> ids;
-        for (std::int64_t j = a; j < b; ++j) ids.push_back(integer_value(con[static_cast<std::size_t>(j)], file, "CONNECTIVITY"));
+        for (std::int64_t j = a; j < b; ++j)
+          ids.push_back(integer_value(con[static_cast<std::size_t>(j)], file, "CONNECTIVITY"));
         connectivity.push_back(std::move(ids));
       }
     } else if (key == "CELL_TYPES") {
       const std::size_t n = c.count("cell types", 1);
-      for (double t : c.values(n, "int", "CELL_TYPES")) types.push_back(static_cast<int>(std::clamp<std::int64_t>(integer_value(t, file, "CELL_TYPES"), -1, 1000)));
+      for (double t : c.values(n, "int", "CELL_TYPES"))
+        types.push_back(static_cast<int>(std::clamp<std::int64_t>(integer_value(t, file, "CELL_TYPES"), -1, 1000)));
     } else if (key == "CELL_DATA" || key == "POINT_DATA") {
       const bool cell = key == "CELL_DATA";
       const std::size_t n = c.count(cell ? "cell values" : "point values", 1);
-      if (cell && n != connectivity.size()) c.fail("CELL_DATA " + std::to_string(n) + " for " + std::to_string(connectivity.size()) + " cells");
+      if (cell && n != connectivity.size())
+        c.fail("CELL_DATA " + std::to_string(n) + " for " + std::to_string(connectivity.size()) + " cells");
       if (!read_legacy_attributes(c, n, cell ? &cell_data : nullptr, key)) have_key = true;
     } else if (key == "FIELD") {  // dataset-level field data (e.g. TimeValue): read past
       have_key = false;
@@ -263,20 +280,28 @@ ReadMesh read_legacy_vtk(const std::string& file, const std::string& text) {
     } else {
       bool printable = !key.empty() && key.size() < 64;
       for (char ch : key) printable = printable && std::isprint(static_cast<unsigned char>(ch));
-      c.fail(printable ? "unexpected '" + key + "'" : std::string("unexpected data where a section keyword should be (a binary block of the wrong length?)"));
+      c.fail(
+          printable
+              ? "unexpected '" + key + "'"
+              : std::string("unexpected data where a section keyword should be (a binary block of the wrong length?)"));
     }
   }
   if (!grid) read_error(file, "no DATASET UNSTRUCTURED_GRID");
   if (connectivity.size() != types.size())
-    read_error(file, std::to_string(connectivity.size()) + " cells but " + std::to_string(types.size()) + " cell types");
+    read_error(file,
+               std::to_string(connectivity.size()) + " cells but " + std::to_string(types.size()) + " cell types");
   for (std::size_t e = 0; e < connectivity.size(); ++e) {
     const auto info = vtk_cell_type_info(types[e]);
-    if (!info) read_error(file, "cell " + std::to_string(e) + " has VTK type " + std::to_string(types[e]) + ", which VTK does not define");
+    if (!info)
+      read_error(file, "cell " + std::to_string(e) + " has VTK type " + std::to_string(types[e]) +
+                           ", which VTK does not define");
     const int t = types[e];
-    cells.push_back({static_cast<std::int64_t>(e), info->dimension, t == 9 || t == 12 || t == 8 || t == 11, std::string("VTK ") + info->name + " (type " + std::to_string(t) + ")", connectivity[e],
+    cells.push_back({static_cast<std::int64_t>(e), info->dimension, t == 9 || t == 12 || t == 8 || t == 11,
+                     std::string("VTK ") + info->name + " (type " + std::to_string(t) + ")", connectivity[e],
                      t == 8 || t == 11});
   }
-  ReadMesh m = finish_read(file, std::move(points), {}, cells, cell_data, corners_2d(VertexOrder::Vtk), corners_3d(VertexOrder::Vtk));
+  ReadMesh m = finish_read(file, std::move(points), {}, cells, cell_data, corners_2d(VertexOrder::Vtk),
+                           corners_3d(VertexOrder::Vtk));
   m.single_precision_points = single;
   return m;
 }

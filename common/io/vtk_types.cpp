@@ -7,30 +7,54 @@ namespace pillow::io {
 
 std::optional<VtkCellType> vtk_cell_type_info(int t) {
   switch (t) {
-    case 1: return VtkCellType{0, "vertex"};
-    case 2: return VtkCellType{0, "poly-vertex"};
-    case 3: return VtkCellType{1, "line"};
-    case 4: return VtkCellType{1, "poly-line"};
-    case 5: return VtkCellType{2, "triangle"};
-    case 6: return VtkCellType{2, "triangle strip"};
-    case 7: return VtkCellType{2, "polygon"};
-    case 8: return VtkCellType{2, "pixel"};
-    case 9: return VtkCellType{2, "quad"};
-    case 10: return VtkCellType{3, "tetrahedron"};
-    case 11: return VtkCellType{3, "voxel"};
-    case 12: return VtkCellType{3, "hexahedron"};
-    case 13: return VtkCellType{3, "wedge"};
-    case 14: return VtkCellType{3, "pyramid"};
-    case 21: return VtkCellType{1, "quadratic edge"};
-    case 22: return VtkCellType{2, "quadratic triangle"};
-    case 23: return VtkCellType{2, "quadratic quad"};
-    case 24: return VtkCellType{3, "quadratic tetrahedron"};
-    case 25: return VtkCellType{3, "quadratic hexahedron"};
-    case 26: return VtkCellType{3, "quadratic wedge"};
-    case 27: return VtkCellType{3, "quadratic pyramid"};
-    case 28: return VtkCellType{2, "biquadratic quad"};
-    case 29: return VtkCellType{3, "triquadratic hexahedron"};
-    default: return std::nullopt;
+    case 1:
+      return VtkCellType{0, "vertex"};
+    case 2:
+      return VtkCellType{0, "poly-vertex"};
+    case 3:
+      return VtkCellType{1, "line"};
+    case 4:
+      return VtkCellType{1, "poly-line"};
+    case 5:
+      return VtkCellType{2, "triangle"};
+    case 6:
+      return VtkCellType{2, "triangle strip"};
+    case 7:
+      return VtkCellType{2, "polygon"};
+    case 8:
+      return VtkCellType{2, "pixel"};
+    case 9:
+      return VtkCellType{2, "quad"};
+    case 10:
+      return VtkCellType{3, "tetrahedron"};
+    case 11:
+      return VtkCellType{3, "voxel"};
+    case 12:
+      return VtkCellType{3, "hexahedron"};
+    case 13:
+      return VtkCellType{3, "wedge"};
+    case 14:
+      return VtkCellType{3, "pyramid"};
+    case 21:
+      return VtkCellType{1, "quadratic edge"};
+    case 22:
+      return VtkCellType{2, "quadratic triangle"};
+    case 23:
+      return VtkCellType{2, "quadratic quad"};
+    case 24:
+      return VtkCellType{3, "quadratic tetrahedron"};
+    case 25:
+      return VtkCellType{3, "quadratic hexahedron"};
+    case 26:
+      return VtkCellType{3, "quadratic wedge"};
+    case 27:
+      return VtkCellType{3, "quadratic pyramid"};
+    case 28:
+      return VtkCellType{2, "biquadratic quad"};
+    case 29:
+      return VtkCellType{3, "triquadratic hexahedron"};
+    default:
+      return std::nullopt;
   }
 }
 

@@ -13,8 +13,8 @@
 #include <string>
 
 #include "../kernel/mesh.hpp"
-#include "../quality/element_quality.hpp"
 #include "../kernel/uniform_refinement_zone.hpp"
+#include "../quality/element_quality.hpp"
 #include "binary_data.hpp"
 #include "mesh_arrays.hpp"
 #include "vertex_order.hpp"
@@ -25,7 +25,6 @@ namespace pillow::io {
 /// scaled_jacobian (issue 2).
 template <int D>
 CellFields cell_fields(const Mesh<D>& mesh, const UniformRefinementZone<D>& urz);
-
 
 /// Write a D-cube mesh as a VTK XML UnstructuredGrid document to `o`.
 template <int D>

@@ -17,8 +17,10 @@ namespace detail {
 inline double finite_value(double v) { return std::isinf(v) ? (v > 0 ? 1e30 : -1e30) : v; }
 
 inline void write_value(std::ostream& o, const CellField& f, double v) {
-  if (f.integer) o << static_cast<std::int64_t>(v);
-  else o << finite_value(v);
+  if (f.integer)
+    o << static_cast<std::int64_t>(v);
+  else
+    o << finite_value(v);
   o << "\n";
 }
 
@@ -38,7 +40,8 @@ void vtu_binary(std::ostream& o, std::uint64_t bytes, Fill&& fill) {
 
 template <int D>
 CellFields cell_fields(const Mesh<D>& mesh, const UniformRefinementZone<D>& urz) {
-  CellFields f{{"original_cell", true, {}}, {"in_urz", true, {}}, {"created_pass", true, {}}, {"scaled_jacobian", false, {}}};
+  CellFields f{
+      {"original_cell", true, {}}, {"in_urz", true, {}}, {"created_pass", true, {}}, {"scaled_jacobian", false, {}}};
   for (ElementId e = 0; e < mesh.element_count(); ++e) {
     f[0].values.push_back(static_cast<double>(mesh.info(e).cell));
     f[1].values.push_back(urz.contains(mesh.info(e).cell) ? 1 : 0);
@@ -55,7 +58,8 @@ void write_vtu(std::ostream& o, const MeshArrays<D>& mesh, const CellFields& f, 
   const bool bin = enc == Encoding::Binary;
   const char* format = bin ? "binary" : "ascii";
   const auto np = static_cast<std::uint64_t>(mesh.points.size()), ne = static_cast<std::uint64_t>(mesh.cells.size());
-  o << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
+  o << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
+       "header_type=\"UInt64\">\n"
     << "<UnstructuredGrid>\n<Piece NumberOfPoints=\"" << np << "\" NumberOfCells=\"" << ne << "\">\n";
   o << "<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"" << format << "\">\n";
   if (bin) {
@@ -66,7 +70,8 @@ void write_vtu(std::ostream& o, const MeshArrays<D>& mesh, const CellFields& f, 
   } else {
     for (const Point<D>& x : mesh.points) write_point<D>(o, x);
   }
-  o << "</DataArray>\n</Points>\n<Cells>\n<DataArray type=\"Int64\" Name=\"connectivity\" format=\"" << format << "\">\n";
+  o << "</DataArray>\n</Points>\n<Cells>\n<DataArray type=\"Int64\" Name=\"connectivity\" format=\"" << format
+    << "\">\n";
   if (bin) {
     detail::vtu_binary(o, ne * Cube<D>::corners * 8, [&](Base64Writer& b) {
       for (const auto& cell : mesh.cells)
@@ -74,11 +79,13 @@ void write_vtu(std::ostream& o, const MeshArrays<D>& mesh, const CellFields& f, 
     });
     o << "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"binary\">\n";
     detail::vtu_binary(o, ne * 8, [&](Base64Writer& b) {
-      for (std::uint64_t e = 0; e < ne; ++e) b.put_little_endian<std::int64_t>(static_cast<std::int64_t>(e + 1) * Cube<D>::corners);
+      for (std::uint64_t e = 0; e < ne; ++e)
+        b.put_little_endian<std::int64_t>(static_cast<std::int64_t>(e + 1) * Cube<D>::corners);
     });
     o << "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"binary\">\n";
     detail::vtu_binary(o, ne, [&](Base64Writer& b) {
-      for (std::uint64_t e = 0; e < ne; ++e) b.put_little_endian<std::uint8_t>(static_cast<std::uint8_t>(vtk_cell_type<D>()));
+      for (std::uint64_t e = 0; e < ne; ++e)
+        b.put_little_endian<std::uint8_t>(static_cast<std::uint8_t>(vtk_cell_type<D>()));
     });
   } else {
     for (const auto& cell : mesh.cells) {
@@ -92,12 +99,15 @@ void write_vtu(std::ostream& o, const MeshArrays<D>& mesh, const CellFields& f, 
   }
   o << "</DataArray>\n</Cells>\n<CellData" << (f.empty() ? "" : " Scalars=\"" + f.back().name + "\"") << ">\n";
   for (const CellField& a : f) {
-    o << "<DataArray type=\"" << (a.integer ? "Int64" : "Float64") << "\" Name=\"" << a.name << "\" format=\"" << format << "\">\n";
+    o << "<DataArray type=\"" << (a.integer ? "Int64" : "Float64") << "\" Name=\"" << a.name << "\" format=\"" << format
+      << "\">\n";
     if (bin) {
       detail::vtu_binary(o, static_cast<std::uint64_t>(a.values.size()) * 8, [&](Base64Writer& b) {
         for (double v : a.values) {
-          if (a.integer) b.put_little_endian<std::int64_t>(static_cast<std::int64_t>(v));
-          else b.put_little_endian<double>(detail::finite_value(v));
+          if (a.integer)
+            b.put_little_endian<std::int64_t>(static_cast<std::int64_t>(v));
+          else
+            b.put_little_endian<double>(detail::finite_value(v));
         }
       });
     } else {
@@ -114,7 +124,8 @@ void write_legacy_vtk(std::ostream& o, const MeshArrays<D>& mesh, const CellFiel
   const auto perm = corner_of_format_vertex<D>(VertexOrder::Vtk);
   const bool bin = enc == Encoding::Binary;
   const auto np = static_cast<std::int64_t>(mesh.points.size()), ne = static_cast<std::int64_t>(mesh.cells.size());
-  o << "# vtk DataFile Version 4.2\npillowref two-refinement by pillowing\n" << (bin ? "BINARY" : "ASCII") << "\nDATASET UNSTRUCTURED_GRID\n";
+  o << "# vtk DataFile Version 4.2\npillowref two-refinement by pillowing\n"
+    << (bin ? "BINARY" : "ASCII") << "\nDATASET UNSTRUCTURED_GRID\n";
   o << "POINTS " << np << " double\n";
   if (bin) {
     for (const Point<D>& x : mesh.points)
@@ -146,8 +157,10 @@ void write_legacy_vtk(std::ostream& o, const MeshArrays<D>& mesh, const CellFiel
     o << "SCALARS " << a.name << " " << (a.integer ? (bin ? "int" : "long") : "double") << " 1\nLOOKUP_TABLE default\n";
     if (bin) {
       for (double v : a.values) {
-        if (a.integer) write_big_endian<std::int32_t>(o, static_cast<std::int32_t>(v));
-        else write_big_endian<double>(o, detail::finite_value(v));
+        if (a.integer)
+          write_big_endian<std::int32_t>(o, static_cast<std::int32_t>(v));
+        else
+          write_big_endian<double>(o, detail::finite_value(v));
       }
       o << "\n";
     } else {

@@ -38,7 +38,8 @@ struct XmlTag {
 
 /// The first start tag <name ...> at or after `from` before `limit`.
 std::optional<XmlTag> find_tag(const std::string& text, const std::string& name, std::size_t from, std::size_t limit) {
-  for (std::size_t at = text.find("<" + name, from); at != std::string::npos && at < limit; at = text.find("<" + name, at + 1)) {
+  for (std::size_t at = text.find("<" + name, from); at != std::string::npos && at < limit;
+       at = text.find("<" + name, at + 1)) {
     const char after = at + 1 + name.size() < text.size() ? text[at + 1 + name.size()] : '\0';
     if (!(std::isspace(static_cast<unsigned char>(after)) || after == '>' || after == '/')) continue;
     XmlTag t;
@@ -51,7 +52,8 @@ std::optional<XmlTag> find_tag(const std::string& text, const std::string& name,
         continue;
       }
       const std::size_t k0 = i;
-      while (i < text.size() && text[i] != '=' && text[i] != '>' && !std::isspace(static_cast<unsigned char>(text[i]))) ++i;
+      while (i < text.size() && text[i] != '=' && text[i] != '>' && !std::isspace(static_cast<unsigned char>(text[i])))
+        ++i;
       const std::string key = text.substr(k0, i - k0);
       while (i < text.size() && (text[i] == '=' || std::isspace(static_cast<unsigned char>(text[i])))) ++i;
       if (i < text.size() && (text[i] == '"' || text[i] == '\'')) {
@@ -78,7 +80,7 @@ struct VtuContext {
   bool zlib = false;
   std::size_t appended = std::string::npos;  ///< first byte after '_'
   bool appended_base64 = false;
-  std::vector<std::size_t> offsets;          ///< every appended array's offset, sorted (base64 block ends)
+  std::vector<std::size_t> offsets;  ///< every appended array's offset, sorted (base64 block ends)
   std::uint64_t inflate_budget = std::numeric_limits<std::uint64_t>::max();  ///< bytes zlib blocks may still inflate to
 };
 
@@ -102,11 +104,14 @@ Bytes unpack_binary(VtuContext& c, const unsigned char* p, std::size_t n, const 
   };
   if (!c.zlib) {
     const std::size_t bytes = header_value(0);
-    if (bytes > n - h) read_error(c.file, what + ": " + std::to_string(bytes) + " bytes announced, " + std::to_string(n - h) + " present");
+    if (bytes > n - h)
+      read_error(c.file,
+                 what + ": " + std::to_string(bytes) + " bytes announced, " + std::to_string(n - h) + " present");
     return Bytes(p + h, p + h + bytes);
   }
   const std::size_t blocks = header_value(0), block = header_value(1), last = header_value(2);
-  if (blocks > n / h) read_error(c.file, what + ": " + std::to_string(blocks) + " compressed blocks announced, the data is shorter");
+  if (blocks > n / h)
+    read_error(c.file, what + ": " + std::to_string(blocks) + " compressed blocks announced, the data is shorter");
   std::size_t at = (3 + blocks) * h;
   if (at > n) read_error(c.file, what + ": the compression header is cut short");
   Bytes out;
@@ -115,8 +120,10 @@ Bytes unpack_binary(VtuContext& c, const unsigned char* p, std::size_t n, const 
     const std::size_t full = b + 1 == blocks && last ? last : block;
     if (size > n - at) read_error(c.file, what + ": compressed block " + std::to_string(b) + " runs past the data");
     if (full > 1032 * size + 64)  // zlib's deflate expands at most 1032:1
-      read_error(c.file, what + ": compressed block " + std::to_string(b) + " announces " + std::to_string(full) + " bytes from " + std::to_string(size) + ", more than zlib can");
-    if (full > c.inflate_budget) read_error(c.file, what + ": the compressed data inflate to more than --max-memory allows to read");
+      read_error(c.file, what + ": compressed block " + std::to_string(b) + " announces " + std::to_string(full) +
+                             " bytes from " + std::to_string(size) + ", more than zlib can");
+    if (full > c.inflate_budget)
+      read_error(c.file, what + ": the compressed data inflate to more than --max-memory allows to read");
     c.inflate_budget -= full;
     try {
       const Bytes part = zlib_uncompress(p + at, size, full);
@@ -152,7 +159,8 @@ std::vector<double> read_data_array(VtuContext& c, const XmlTag& tag, const std:
     return s;
   };
   if (format == "ascii") {
-    const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(tag.end), '\n'));
+    const int line =
+        1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(tag.end), '\n'));
     Tokens t = tokenize(c.file, content(), line);
     std::vector<double> v;
     v.reserve(t.items.size());
@@ -169,9 +177,12 @@ std::vector<double> read_data_array(VtuContext& c, const XmlTag& tag, const std:
   } else if (format == "appended") {
     if (c.appended == std::string::npos) read_error(c.file, what + ": format=\"appended\" but no <AppendedData>");
     const auto parsed = parse_offset(tag.attribute("offset"));
-    if (!parsed) read_error(c.file, what + ": appended DataArray without a valid offset (found " + excerpt(tag.attribute("offset")) + ")");
+    if (!parsed)
+      read_error(c.file,
+                 what + ": appended DataArray without a valid offset (found " + excerpt(tag.attribute("offset")) + ")");
     const std::size_t off = *parsed;
-    if (off > text.size() - c.appended) read_error(c.file, what + ": offset " + std::to_string(off) + " is past the appended data");
+    if (off > text.size() - c.appended)
+      read_error(c.file, what + ": offset " + std::to_string(off) + " is past the appended data");
     const std::size_t start = c.appended + off;
     if (c.appended_base64) {
       auto next = std::upper_bound(c.offsets.begin(), c.offsets.end(), off);
@@ -189,8 +200,10 @@ std::vector<double> read_data_array(VtuContext& c, const XmlTag& tag, const std:
     read_error(c.file, what + ": DataArray format '" + format + "' is not read");
   }
   const Bytes data = unpack_binary(c, packed.data(), packed.size(), what);
-  if (data.size() % static_cast<std::size_t>(type->size) != 0) read_error(c.file, what + ": " + std::to_string(data.size()) + " bytes is not a whole number of values");
-  return decode_numbers(data.data(), data.size(), data.size() / static_cast<std::size_t>(type->size), *type, c.big_endian);
+  if (data.size() % static_cast<std::size_t>(type->size) != 0)
+    read_error(c.file, what + ": " + std::to_string(data.size()) + " bytes is not a whole number of values");
+  return decode_numbers(data.data(), data.size(), data.size() / static_cast<std::size_t>(type->size), *type,
+                        c.big_endian);
 }
 
 }  // namespace
@@ -207,11 +220,15 @@ ReadMesh read_vtu(const std::string& file, const std::string& text, std::uint64_
   c.text = &text;
   c.big_endian = root->attribute("byte_order", "LittleEndian") == "BigEndian";
   const std::string ht = root->attribute("header_type", "UInt32");
-  if (ht == "UInt64") c.header = {8, NumberType::Unsigned};
-  else if (ht != "UInt32") read_error(file, "header_type " + ht + " is not read");
+  if (ht == "UInt64")
+    c.header = {8, NumberType::Unsigned};
+  else if (ht != "UInt32")
+    read_error(file, "header_type " + ht + " is not read");
   const std::string comp = root->attribute("compressor");
-  if (comp == "vtkZLibDataCompressor") c.zlib = true;
-  else if (!comp.empty()) read_error(file, "compressor " + comp + " is not read (only vtkZLibDataCompressor)");
+  if (comp == "vtkZLibDataCompressor")
+    c.zlib = true;
+  else if (!comp.empty())
+    read_error(file, "compressor " + comp + " is not read (only vtkZLibDataCompressor)");
   const auto app = find_tag(text, "AppendedData", 0, text.size());
   const std::size_t xml_end = app ? app->begin : text.size();
   if (app) {
@@ -222,7 +239,9 @@ ReadMesh read_vtu(const std::string& file, const std::string& text, std::uint64_
     for (auto t = find_tag(text, "DataArray", 0, xml_end); t; t = find_tag(text, "DataArray", t->end, xml_end))
       if (t->attribute("format") == "appended") {
         const auto off = parse_offset(t->attribute("offset"));
-        if (!off) read_error(file, "DataArray " + t->attribute("Name") + ": appended without a valid offset (found " + excerpt(t->attribute("offset")) + ")");
+        if (!off)
+          read_error(file, "DataArray " + t->attribute("Name") + ": appended without a valid offset (found " +
+                               excerpt(t->attribute("offset")) + ")");
         c.offsets.push_back(*off);
       }
     std::sort(c.offsets.begin(), c.offsets.end());
@@ -241,7 +260,8 @@ ReadMesh read_vtu(const std::string& file, const std::string& text, std::uint64_
   if (!cells_tag) read_error(file, "no <Cells>");
   const std::size_t cells_end = std::min(xml_end, text.find("</Cells>", cells_tag->end));
   std::map<std::string, std::vector<double>> arrays;
-  for (auto t = find_tag(text, "DataArray", cells_tag->end, cells_end); t; t = find_tag(text, "DataArray", t->end, cells_end)) {
+  for (auto t = find_tag(text, "DataArray", cells_tag->end, cells_end); t;
+       t = find_tag(text, "DataArray", t->end, cells_end)) {
     const std::string name = t->attribute("Name");
     if (name == "connectivity" || name == "offsets" || name == "types") arrays[name] = read_data_array(c, *t, name);
   }
@@ -250,20 +270,27 @@ ReadMesh read_vtu(const std::string& file, const std::string& text, std::uint64_
   const auto& con = arrays["connectivity"];
   const auto& off = arrays["offsets"];
   const auto& types = arrays["types"];
-  if (off.size() != types.size()) read_error(file, std::to_string(off.size()) + " offsets but " + std::to_string(types.size()) + " cell types");
+  if (off.size() != types.size())
+    read_error(file, std::to_string(off.size()) + " offsets but " + std::to_string(types.size()) + " cell types");
   std::vector<FileCell> cells;
   std::size_t previous = 0;
   for (std::size_t e = 0; e < off.size(); ++e) {
     const std::int64_t oi = integer_value(off[e], file, "offsets: offset of cell " + std::to_string(e));
     if (oi < static_cast<std::int64_t>(previous) || oi > static_cast<std::int64_t>(con.size()))
-      read_error(file, "offsets: offset " + std::to_string(oi) + " of cell " + std::to_string(e) + " out of order or past the connectivity");
+      read_error(file, "offsets: offset " + std::to_string(oi) + " of cell " + std::to_string(e) +
+                           " out of order or past the connectivity");
     const auto o = static_cast<std::size_t>(oi);
-    const auto t = static_cast<int>(std::clamp<std::int64_t>(integer_value(types[e], file, "types: cell " + std::to_string(e)), -1, 1000));
+    const auto t = static_cast<int>(
+        std::clamp<std::int64_t>(integer_value(types[e], file, "types: cell " + std::to_string(e)), -1, 1000));
     const auto info = vtk_cell_type_info(t);
-    if (!info) read_error(file, "cell " + std::to_string(e) + " has VTK type " + std::to_string(t) + ", which VTK does not define");
+    if (!info)
+      read_error(file,
+                 "cell " + std::to_string(e) + " has VTK type " + std::to_string(t) + ", which VTK does not define");
     std::vector<std::int64_t> nodes;
-    for (std::size_t k = previous; k < o; ++k) nodes.push_back(integer_value(con[k], file, "connectivity of cell " + std::to_string(e)));
-    cells.push_back({static_cast<std::int64_t>(e), info->dimension, t == 9 || t == 12 || t == 8 || t == 11, std::string("VTK ") + info->name + " (type " + std::to_string(t) + ")", std::move(nodes),
+    for (std::size_t k = previous; k < o; ++k)
+      nodes.push_back(integer_value(con[k], file, "connectivity of cell " + std::to_string(e)));
+    cells.push_back({static_cast<std::int64_t>(e), info->dimension, t == 9 || t == 12 || t == 8 || t == 11,
+                     std::string("VTK ") + info->name + " (type " + std::to_string(t) + ")", std::move(nodes),
                      t == 8 || t == 11});
     previous = o;
   }
@@ -276,7 +303,8 @@ ReadMesh read_vtu(const std::string& file, const std::string& text, std::uint64_
       cell_data[name] = read_data_array(c, *t, name);
     }
   }
-  ReadMesh m = finish_read(file, std::move(points), {}, cells, cell_data, corners_2d(VertexOrder::Vtk), corners_3d(VertexOrder::Vtk));
+  ReadMesh m = finish_read(file, std::move(points), {}, cells, cell_data, corners_2d(VertexOrder::Vtk),
+                           corners_3d(VertexOrder::Vtk));
   m.single_precision_points = parr->attribute("type") == "Float32";
   return m;
 }

@@ -17,6 +17,7 @@ namespace pillow::io {
 /// Read a VTK XML unstructured grid of quads or hexes (first Piece).
 /// @param max_inflated  bytes that compressed arrays may inflate to, in all
 /// @throws std::runtime_error with a one-line message naming the file.
-ReadMesh read_vtu(const std::string& file, const std::string& text, std::uint64_t max_inflated = std::numeric_limits<std::uint64_t>::max());
+ReadMesh read_vtu(const std::string& file, const std::string& text,
+                  std::uint64_t max_inflated = std::numeric_limits<std::uint64_t>::max());
 
 }  // namespace pillow::io

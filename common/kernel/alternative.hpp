@@ -23,9 +23,12 @@ constexpr RefinementRule rule_of_pass(Alternative alt, int pass, int passes) {
   if (pass == 0) return RefinementRule::B;
   switch (alt) {
     case Alternative::A:
-    case Alternative::B: return RefinementRule::B;
-    case Alternative::C: return RefinementRule::C;
-    case Alternative::D: return (pass == 2 && passes == 3) ? RefinementRule::C : RefinementRule::B;
+    case Alternative::B:
+      return RefinementRule::B;
+    case Alternative::C:
+      return RefinementRule::C;
+    case Alternative::D:
+      return (pass == 2 && passes == 3) ? RefinementRule::C : RefinementRule::B;
   }
   return RefinementRule::B;
 }

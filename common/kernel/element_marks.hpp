@@ -15,7 +15,8 @@ class Marks {
   bool contains(std::int32_t id) const { return id < static_cast<std::int32_t>(flag_.size()) && flag_[id]; }
   /// Insert id; returns true if it was not there.
   bool insert(std::int32_t id) {
-    if (id >= static_cast<std::int32_t>(flag_.size())) flag_.resize(static_cast<std::size_t>(id) + 1 + flag_.size() / 2, 0);
+    if (id >= static_cast<std::int32_t>(flag_.size()))
+      flag_.resize(static_cast<std::size_t>(id) + 1 + flag_.size() / 2, 0);
     if (flag_[id]) return false;
     flag_[id] = 1;
     members_.push_back(id);

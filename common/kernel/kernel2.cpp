@@ -1,18 +1,18 @@
 /// @file kernel2.cpp
 /// The kernel compiled for D = 2: every template of common/kernel/ instantiated once.
 
-#include "structured_grid.inl"
-#include "uniform_refinement_zone.inl"
-#include "mesh.inl"
 #include "domain_boundary.inl"
 #include "facet_normals.inl"
-#include "surface_cones.inl"
-#include "pillow_surface.inl"
-#include "shrink_set.inl"
+#include "memory_estimate.inl"
+#include "mesh.inl"
 #include "node_placement.inl"
 #include "pillow.inl"
+#include "pillow_surface.inl"
+#include "shrink_set.inl"
+#include "structured_grid.inl"
+#include "surface_cones.inl"
 #include "two_refinement.inl"
-#include "memory_estimate.inl"
+#include "uniform_refinement_zone.inl"
 
 namespace pillow {
 
@@ -24,17 +24,26 @@ template BoundaryPlane boundary_plane_of_facet<2>(const Mesh<2>&, ElementId, int
 template Point<2> inward_corner_normal<2>(const Mesh<2>&, ElementId, int, int, const Point<2>&);
 template Point<2> inward_facet_normal<2>(const Mesh<2>&, ElementId, int);
 template SurfaceCones<2> surface_cones<2>(const Mesh<2>& mesh, const std::vector<Facet>& surface);
-template std::vector<Facet> pillow_surface<2>(const Mesh<2>& mesh, const std::vector<ElementId>& s, const Marks& in_s, const SlicePair& pair);
+template std::vector<Facet> pillow_surface<2>(const Mesh<2>& mesh, const std::vector<ElementId>& s, const Marks& in_s,
+                                              const SlicePair& pair);
 template SurfaceDefects surface_defects<2>(const Mesh<2>& mesh, const std::vector<Facet>& faces, bool check_saddles);
-template ShrinkSet select_shrink_set<2>(const Mesh<2>& mesh, const UniformRefinementZone<2>& urz, const SlicePair& pair, const std::vector<std::int64_t>& candidate_cells, int pass, RefinementRule rule, const ShrinkSetOptions& opt, Marks& marks);
-template std::vector<Point<2>> structured_steps<2>(const Mesh<2>& mesh, const std::vector<ElementId>& shrink_set, const std::vector<Facet>& surface, const SurfaceCones<2>& cones, const std::vector<unsigned>& cell_fixed);
-template std::vector<unsigned> cell_fixed_axes<2>(const Mesh<2>& mesh, const std::vector<ElementId>& shrink_set, const SurfaceCones<2>& cones);
-template int place_duplicates<2>(Mesh<2>& mesh, std::vector<Duplicate<2>>& dups, const std::vector<ElementId>& affected, const PlacementOptions& opt);
+template ShrinkSet select_shrink_set<2>(const Mesh<2>& mesh, const UniformRefinementZone<2>& urz, const SlicePair& pair,
+                                        const std::vector<std::int64_t>& candidate_cells, int pass, RefinementRule rule,
+                                        const ShrinkSetOptions& opt, Marks& marks);
+template std::vector<Point<2>> structured_steps<2>(const Mesh<2>& mesh, const std::vector<ElementId>& shrink_set,
+                                                   const std::vector<Facet>& surface, const SurfaceCones<2>& cones,
+                                                   const std::vector<unsigned>& cell_fixed);
+template std::vector<unsigned> cell_fixed_axes<2>(const Mesh<2>& mesh, const std::vector<ElementId>& shrink_set,
+                                                  const SurfaceCones<2>& cones);
+template int place_duplicates<2>(Mesh<2>& mesh, std::vector<Duplicate<2>>& dups, const std::vector<ElementId>& affected,
+                                 const PlacementOptions& opt);
 template PillowResult pillow<2>(Mesh<2>& mesh, const ShrinkSet& s, int pass, const PlacementOptions& placement);
 template std::vector<int> pass_axes<2>(const RefinementOptions&);
-template RefinementResult<2> two_refine<2>(std::shared_ptr<const StructuredGrid<2>>, const UniformRefinementZone<2>&, const RefinementOptions&, const RefinementObserver<2>&);
+template RefinementResult<2> two_refine<2>(std::shared_ptr<const StructuredGrid<2>>, const UniformRefinementZone<2>&,
+                                           const RefinementOptions&, const RefinementObserver<2>&);
 template std::int64_t halo_cells<2>(const UniformRefinementZone<2>& urz, int radius);
 template std::int64_t element_estimate<2>(const StructuredGrid<2>& grid, const UniformRefinementZone<2>& urz);
-template std::uint64_t refinement_memory_estimate<2>(const StructuredGrid<2>& grid, const UniformRefinementZone<2>& urz, bool smoothing);
+template std::uint64_t refinement_memory_estimate<2>(const StructuredGrid<2>& grid, const UniformRefinementZone<2>& urz,
+                                                     bool smoothing);
 
 }  // namespace pillow

@@ -41,13 +41,16 @@ inline constexpr std::uint64_t kBaseBytes = 24u << 20;
 
 /// Peak memory of `pillowref refine` on this grid and zone, bytes.
 template <int D>
-std::uint64_t refinement_memory_estimate(const StructuredGrid<D>& grid, const UniformRefinementZone<D>& urz, bool smoothing);
+std::uint64_t refinement_memory_estimate(const StructuredGrid<D>& grid, const UniformRefinementZone<D>& urz,
+                                         bool smoothing);
 
 extern template std::int64_t halo_cells<2>(const UniformRefinementZone<2>& urz, int radius);
 extern template std::int64_t halo_cells<3>(const UniformRefinementZone<3>& urz, int radius);
 extern template std::int64_t element_estimate<2>(const StructuredGrid<2>& grid, const UniformRefinementZone<2>& urz);
 extern template std::int64_t element_estimate<3>(const StructuredGrid<3>& grid, const UniformRefinementZone<3>& urz);
-extern template std::uint64_t refinement_memory_estimate<2>(const StructuredGrid<2>& grid, const UniformRefinementZone<2>& urz, bool smoothing);
-extern template std::uint64_t refinement_memory_estimate<3>(const StructuredGrid<3>& grid, const UniformRefinementZone<3>& urz, bool smoothing);
+extern template std::uint64_t refinement_memory_estimate<2>(const StructuredGrid<2>& grid,
+                                                            const UniformRefinementZone<2>& urz, bool smoothing);
+extern template std::uint64_t refinement_memory_estimate<3>(const StructuredGrid<3>& grid,
+                                                            const UniformRefinementZone<3>& urz, bool smoothing);
 
 }  // namespace pillow

@@ -58,10 +58,12 @@ std::int64_t element_estimate(const StructuredGrid<D>& grid, const UniformRefine
 }
 
 template <int D>
-std::uint64_t refinement_memory_estimate(const StructuredGrid<D>& grid, const UniformRefinementZone<D>& urz, bool smoothing) {
+std::uint64_t refinement_memory_estimate(const StructuredGrid<D>& grid, const UniformRefinementZone<D>& urz,
+                                         bool smoothing) {
   const auto cells = static_cast<std::uint64_t>(grid.cell_count());
   const auto elements = static_cast<std::uint64_t>(element_estimate(grid, urz));
-  return kBaseBytes + kBytesPerGridCell * cells + (kBytesPerElement + (smoothing ? kSmoothingBytesPerElement : 0)) * elements;
+  return kBaseBytes + kBytesPerGridCell * cells +
+         (kBytesPerElement + (smoothing ? kSmoothingBytesPerElement : 0)) * elements;
 }
 
 }  // namespace pillow

@@ -24,7 +24,7 @@ using ElementId = std::int32_t;
 
 /// What the refinement knows about one element.
 struct ElementInfo {
-  std::int64_t cell = 0;       ///< original cell it descends from
+  std::int64_t cell = 0;         ///< original cell it descends from
   std::int8_t created_pass = 0;  ///< 0: original cell; k: created by pass X_k
   /// Bit a set: the element is crossed by its original cell's dual sheet
   /// normal to axis a, i.e. it is not a thin element that a pillow created on
@@ -75,7 +75,9 @@ class Mesh {
   void move_physical(NodeId n, const Point<D>& x) { x_[n] = x; }
 
   const std::vector<ElementId>& elements_of_node(NodeId n) const { return node_elements_[n]; }
-  const std::vector<ElementId>& elements_of_cell(std::int64_t cell) const { return cell_elements_[static_cast<std::size_t>(cell)]; }
+  const std::vector<ElementId>& elements_of_cell(std::int64_t cell) const {
+    return cell_elements_[static_cast<std::size_t>(cell)];
+  }
 
   /// Original-cell layer of element e along axis d.
   int layer(ElementId e, int d) const;

@@ -29,11 +29,11 @@
 #include <vector>
 
 #include "../numerics/direction_cone.hpp"
+#include "../numerics/local_minimizer.hpp"
 #include "element_marks.hpp"
 #include "facet_normals.hpp"
 #include "mesh.hpp"
 #include "pillow_surface.hpp"
-#include "../numerics/local_minimizer.hpp"
 #include "surface_cones.hpp"
 
 namespace pillow {
@@ -44,9 +44,9 @@ namespace pillow {
 inline constexpr double kMinScaledCorner = 1e-3;
 
 struct PlacementOptions {
-  double rho = 0.5;          ///< structured step as a fraction of delta_a(n)
-  int max_halvings = 60;     ///< validity loop bound
-  int search_sweeps = 3;     ///< quality-search sweeps over the duplicates (0: structured guess only)
+  double rho = 0.5;              ///< structured step as a fraction of delta_a(n)
+  int max_halvings = 60;         ///< validity loop bound
+  int search_sweeps = 3;         ///< quality-search sweeps over the duplicates (0: structured guess only)
   LocalMinimizerOptions search;  ///< per duplicate and sweep
 };
 
@@ -74,23 +74,24 @@ inline constexpr double kStepConeMargin = 0.45;
 /// edge length for a box). On an undistorted grid this is the structured
 /// sum_a s_a delta_a e_a. If the sum comes within kStepConeMargin of leaving
 /// the cone {v : v . N_f > 0 for every face f of F at n} (tilted faces made
-/// by earlier pillows), the cone's best direction replaces it. Components normal to a domain plane that no face of F at n lies
-/// on are zero: such duplicates slide within the boundary.
-/// Where it can, the step keeps the duplicate on the grid planes shared by
-/// the cells of its shrink-set elements (`cell_fixed`, cell_fixed_axes()).
+/// by earlier pillows), the cone's best direction replaces it. Components normal to a domain plane that no face of F at
+/// n lies on are zero: such duplicates slide within the boundary. Where it can, the step keeps the duplicate on the
+/// grid planes shared by the cells of its shrink-set elements (`cell_fixed`, cell_fixed_axes()).
 /// @param cones       surface_cones(mesh, surface): F's nodes, their corner normals and free axes.
 /// @param cell_fixed  per node of cones.nodes: axes the step should not move along.
 /// @return one step per node of cones.nodes, same order.
 template <int D>
-std::vector<Point<D>> structured_steps(const Mesh<D>& mesh, const std::vector<ElementId>& shrink_set, const std::vector<Facet>& surface,
-                                       const SurfaceCones<D>& cones, const std::vector<unsigned>& cell_fixed);
+std::vector<Point<D>> structured_steps(const Mesh<D>& mesh, const std::vector<ElementId>& shrink_set,
+                                       const std::vector<Facet>& surface, const SurfaceCones<D>& cones,
+                                       const std::vector<unsigned>& cell_fixed);
 
 /// Per node of F: bit a set when the elements of S at the node descend from
 /// original cells on both sides of the grid plane normal to a through it; a
 /// duplicate moving along a would leave one of those cells.
 /// @param shrink_set  S, increasing element ids.
 template <int D>
-std::vector<unsigned> cell_fixed_axes(const Mesh<D>& mesh, const std::vector<ElementId>& shrink_set, const SurfaceCones<D>& cones);
+std::vector<unsigned> cell_fixed_axes(const Mesh<D>& mesh, const std::vector<ElementId>& shrink_set,
+                                      const SurfaceCones<D>& cones);
 
 /// One duplicated node of F.
 template <int D>
@@ -101,7 +102,6 @@ struct Duplicate {
   double rho = 0.5;
   unsigned free_axes = (1u << D) - 1;  ///< axes it may move along (surface_cones.hpp)
 };
-
 
 /// Place the duplicates of one pillow.
 /// @param dups      the duplicates, with `step` and `rho` set (step 1 above).
@@ -114,11 +114,21 @@ template <int D>
 int place_duplicates(Mesh<D>& mesh, std::vector<Duplicate<D>>& dups, const std::vector<ElementId>& affected,
                      const PlacementOptions& opt);
 
-extern template std::vector<Point<2>> structured_steps<2>(const Mesh<2>& mesh, const std::vector<ElementId>& shrink_set, const std::vector<Facet>& surface, const SurfaceCones<2>& cones, const std::vector<unsigned>& cell_fixed);
-extern template std::vector<Point<3>> structured_steps<3>(const Mesh<3>& mesh, const std::vector<ElementId>& shrink_set, const std::vector<Facet>& surface, const SurfaceCones<3>& cones, const std::vector<unsigned>& cell_fixed);
-extern template std::vector<unsigned> cell_fixed_axes<2>(const Mesh<2>& mesh, const std::vector<ElementId>& shrink_set, const SurfaceCones<2>& cones);
-extern template std::vector<unsigned> cell_fixed_axes<3>(const Mesh<3>& mesh, const std::vector<ElementId>& shrink_set, const SurfaceCones<3>& cones);
-extern template int place_duplicates<2>(Mesh<2>& mesh, std::vector<Duplicate<2>>& dups, const std::vector<ElementId>& affected, const PlacementOptions& opt);
-extern template int place_duplicates<3>(Mesh<3>& mesh, std::vector<Duplicate<3>>& dups, const std::vector<ElementId>& affected, const PlacementOptions& opt);
+extern template std::vector<Point<2>> structured_steps<2>(const Mesh<2>& mesh, const std::vector<ElementId>& shrink_set,
+                                                          const std::vector<Facet>& surface,
+                                                          const SurfaceCones<2>& cones,
+                                                          const std::vector<unsigned>& cell_fixed);
+extern template std::vector<Point<3>> structured_steps<3>(const Mesh<3>& mesh, const std::vector<ElementId>& shrink_set,
+                                                          const std::vector<Facet>& surface,
+                                                          const SurfaceCones<3>& cones,
+                                                          const std::vector<unsigned>& cell_fixed);
+extern template std::vector<unsigned> cell_fixed_axes<2>(const Mesh<2>& mesh, const std::vector<ElementId>& shrink_set,
+                                                         const SurfaceCones<2>& cones);
+extern template std::vector<unsigned> cell_fixed_axes<3>(const Mesh<3>& mesh, const std::vector<ElementId>& shrink_set,
+                                                         const SurfaceCones<3>& cones);
+extern template int place_duplicates<2>(Mesh<2>& mesh, std::vector<Duplicate<2>>& dups,
+                                        const std::vector<ElementId>& affected, const PlacementOptions& opt);
+extern template int place_duplicates<3>(Mesh<3>& mesh, std::vector<Duplicate<3>>& dups,
+                                        const std::vector<ElementId>& affected, const PlacementOptions& opt);
 
 }  // namespace pillow

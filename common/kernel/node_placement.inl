@@ -28,7 +28,8 @@ template <int D>
 struct PlacementCorners {
   CornerPoints<D> x, u;
   bool parametric_too = false;
-  PlacementCorners(const Mesh<D>& mesh, ElementId e) : x(corner_points(mesh, e)), parametric_too(!mesh.grid().uniform()) {
+  PlacementCorners(const Mesh<D>& mesh, ElementId e)
+      : x(corner_points(mesh, e)), parametric_too(!mesh.grid().uniform()) {
     if (parametric_too)
       for (int c = 0; c < Cube<D>::corners; ++c) u[c] = mesh.param(mesh.element(e)[c]);
   }
@@ -50,8 +51,9 @@ bool all_corners_above_margin(const Mesh<D>& mesh, ElementId e) {
 }  // namespace detail
 
 template <int D>
-std::vector<Point<D>> structured_steps(const Mesh<D>& mesh, const std::vector<ElementId>& shrink_set, const std::vector<Facet>& surface,
-                                       const SurfaceCones<D>& cones, const std::vector<unsigned>& cell_fixed) {
+std::vector<Point<D>> structured_steps(const Mesh<D>& mesh, const std::vector<ElementId>& shrink_set,
+                                       const std::vector<Facet>& surface, const SurfaceCones<D>& cones,
+                                       const std::vector<unsigned>& cell_fixed) {
   const std::size_t nn = cones.nodes.size();
   auto slot = [&](NodeId n) { return cones.slot(n); };
   // Per node and label g = 2a + side: the summed mean normals of its faces.
@@ -74,7 +76,8 @@ std::vector<Point<D>> structured_steps(const Mesh<D>& mesh, const std::vector<El
       const int i = slot(v[c]);
       if (i < 0) continue;
       for (int a = 0; a < D; ++a)
-        shortest_edge[i] = std::min(shortest_edge[i], (mesh.param(v[Cube<D>::neighbour(c, a)]) - mesh.param(v[c])).norm());
+        shortest_edge[i] =
+            std::min(shortest_edge[i], (mesh.param(v[Cube<D>::neighbour(c, a)]) - mesh.param(v[c])).norm());
       for (int a = 0; a < D; ++a) {
         // The a-edge at c points to the side opposite c's a-coordinate; the
         // faces of F it enters are labelled (a, that coordinate).
@@ -130,7 +133,8 @@ std::vector<Point<D>> structured_steps(const Mesh<D>& mesh, const std::vector<El
 }
 
 template <int D>
-std::vector<unsigned> cell_fixed_axes(const Mesh<D>& mesh, const std::vector<ElementId>& shrink_set, const SurfaceCones<D>& cones) {
+std::vector<unsigned> cell_fixed_axes(const Mesh<D>& mesh, const std::vector<ElementId>& shrink_set,
+                                      const SurfaceCones<D>& cones) {
   std::vector<unsigned> out(cones.nodes.size(), 0);
   for (std::size_t i = 0; i < cones.nodes.size(); ++i) {
     Index<D> lo, hi;
@@ -157,7 +161,10 @@ int place_duplicates(Mesh<D>& mesh, std::vector<Duplicate<D>>& dups, const std::
   const NodeId first_copy = dups.empty() ? 0 : dups.front().copy;
   dup_of_node.assign(dups.empty() ? 0 : static_cast<std::size_t>(dups.back().copy - first_copy + 1), -1);
   for (int i = 0; i < static_cast<int>(dups.size()); ++i) dup_of_node[dups[i].copy - first_copy] = i;
-  auto index_of = [&](NodeId n) { return n >= first_copy && n - first_copy < static_cast<NodeId>(dup_of_node.size()) ? dup_of_node[n - first_copy] : -1; };
+  auto index_of = [&](NodeId n) {
+    return n >= first_copy && n - first_copy < static_cast<NodeId>(dup_of_node.size()) ? dup_of_node[n - first_copy]
+                                                                                       : -1;
+  };
   auto put = [&](Duplicate<D>& dp) { mesh.place(dp.copy, mesh.param(dp.original) + dp.rho * dp.step); };
 
   for (auto& dp : dups) put(dp);
@@ -196,7 +203,8 @@ int place_duplicates(Mesh<D>& mesh, std::vector<Duplicate<D>>& dups, const std::
   //    which leaves later pillows better elements to cut (proofs/jacobian.md).
   // The elements at the duplicate, copied once per duplicate; a trial
   // position only overwrites the duplicate's corner in the copies.
-  std::vector<std::pair<detail::PlacementCorners<D>, int>> moving;  // (element's corners, local corner of the duplicate)
+  std::vector<std::pair<detail::PlacementCorners<D>, int>>
+      moving;  // (element's corners, local corner of the duplicate)
   const double inf = std::numeric_limits<double>::infinity();
   const StructuredGrid<D>& grid = mesh.grid();
   for (int sweep = 0; sweep < opt.search_sweeps; ++sweep)
@@ -207,7 +215,8 @@ int place_duplicates(Mesh<D>& mesh, std::vector<Duplicate<D>>& dups, const std::
         const auto& v = mesh.element(e);
         const int k = static_cast<int>(std::find(v.begin(), v.end(), dp.copy) - v.begin());
         moving.emplace_back(detail::PlacementCorners<D>(mesh, e), k);
-        for (int d = 0; d < D; ++d) scale = std::min(scale, (mesh.param(v[Cube<D>::neighbour(k, d)]) - mesh.param(dp.copy)).norm());
+        for (int d = 0; d < D; ++d)
+          scale = std::min(scale, (mesh.param(v[Cube<D>::neighbour(k, d)]) - mesh.param(dp.copy)).norm());
       }
       auto objective = [&](const Point<D>& p) {
         const Point<D> x = grid.map(p);

@@ -25,7 +25,8 @@ namespace pillow {
 /// @param in_s  membership of S.
 /// @return faces in increasing (element, facet) order.
 template <int D>
-std::vector<Facet> pillow_surface(const Mesh<D>& mesh, const std::vector<ElementId>& s, const Marks& in_s, const SlicePair& pair);
+std::vector<Facet> pillow_surface(const Mesh<D>& mesh, const std::vector<ElementId>& s, const Marks& in_s,
+                                  const SlicePair& pair);
 
 /// Smallest cosine between a duplicate's best direction and the nearest face
 /// plane of F that counts as a valid cone; below it the node is repaired as
@@ -39,7 +40,6 @@ struct SurfaceDefects {
   bool empty() const { return manifold.empty() && saddle.empty(); }
 };
 
-
 /// Check F for the manifold condition (every ridge of F in exactly two faces
 /// of F, or one or two on the domain boundary; the faces of F around each node
 /// connected through ridges into one fan) and, optionally, the saddle
@@ -48,9 +48,13 @@ struct SurfaceDefects {
 template <int D>
 SurfaceDefects surface_defects(const Mesh<D>& mesh, const std::vector<Facet>& faces, bool check_saddles);
 
-extern template std::vector<Facet> pillow_surface<2>(const Mesh<2>& mesh, const std::vector<ElementId>& s, const Marks& in_s, const SlicePair& pair);
-extern template std::vector<Facet> pillow_surface<3>(const Mesh<3>& mesh, const std::vector<ElementId>& s, const Marks& in_s, const SlicePair& pair);
-extern template SurfaceDefects surface_defects<2>(const Mesh<2>& mesh, const std::vector<Facet>& faces, bool check_saddles);
-extern template SurfaceDefects surface_defects<3>(const Mesh<3>& mesh, const std::vector<Facet>& faces, bool check_saddles);
+extern template std::vector<Facet> pillow_surface<2>(const Mesh<2>& mesh, const std::vector<ElementId>& s,
+                                                     const Marks& in_s, const SlicePair& pair);
+extern template std::vector<Facet> pillow_surface<3>(const Mesh<3>& mesh, const std::vector<ElementId>& s,
+                                                     const Marks& in_s, const SlicePair& pair);
+extern template SurfaceDefects surface_defects<2>(const Mesh<2>& mesh, const std::vector<Facet>& faces,
+                                                  bool check_saddles);
+extern template SurfaceDefects surface_defects<3>(const Mesh<3>& mesh, const std::vector<Facet>& faces,
+                                                  bool check_saddles);
 
 }  // namespace pillow

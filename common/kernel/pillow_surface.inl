@@ -38,7 +38,8 @@ std::vector<Ridge<D>> ridges_of(const Mesh<D>& mesh, const Facet& face) {
 }  // namespace detail
 
 template <int D>
-std::vector<Facet> pillow_surface(const Mesh<D>& mesh, const std::vector<ElementId>& s, const Marks& in_s, const SlicePair& pair) {
+std::vector<Facet> pillow_surface(const Mesh<D>& mesh, const std::vector<ElementId>& s, const Marks& in_s,
+                                  const SlicePair& pair) {
   std::vector<Facet> out;
   for (ElementId e : s)
     for (int f = 0; f < Cube<D>::facets; ++f) {
@@ -47,7 +48,8 @@ std::vector<Facet> pillow_surface(const Mesh<D>& mesh, const std::vector<Element
         if (!in_s.contains(nb->element)) out.push_back({e, f});
       } else {
         const BoundaryPlane plane = boundary_plane_of_facet(mesh, e, f);
-        if (plane.axis < 0) throw std::logic_error("a facet without a neighbour is not on the domain boundary (non-conformal mesh)");
+        if (plane.axis < 0)
+          throw std::logic_error("a facet without a neighbour is not on the domain boundary (non-conformal mesh)");
         if (pillow_boundary_face(pair, mesh.grid().extent(pair.axis), plane)) out.push_back({e, f});
       }
     }
@@ -104,7 +106,8 @@ SurfaceDefects surface_defects(const Mesh<D>& mesh, const std::vector<Facet>& fa
           if (std::find(r.begin(), r.end(), n) != r.end()) rs.push_back({r, static_cast<int>(k - i)});
       std::sort(rs.begin(), rs.end());
       for (std::size_t a = 0; a + 1 < rs.size(); ++a)
-        if (rs[a].first == rs[a + 1].first) local.unite(static_cast<std::size_t>(rs[a].second), static_cast<std::size_t>(rs[a + 1].second));
+        if (rs[a].first == rs[a + 1].first)
+          local.unite(static_cast<std::size_t>(rs[a].second), static_cast<std::size_t>(rs[a + 1].second));
       if (local.sets() != 1) bad.push_back(n);
       i = j;
     }
@@ -134,7 +137,8 @@ SurfaceDefects surface_defects(const Mesh<D>& mesh, const std::vector<Facet>& fa
     // hide an empty (or nearly empty) cone of valid directions.
     const SurfaceCones<D> cones = surface_cones(mesh, faces);
     for (std::size_t i = 0; i < cones.nodes.size(); ++i)
-      if (cone_centre<D>(cones.normals[i], cones.free_axes[i]).margin < kMinConeMargin) out.saddle.push_back(cones.nodes[i]);
+      if (cone_centre<D>(cones.normals[i], cones.free_axes[i]).margin < kMinConeMargin)
+        out.saddle.push_back(cones.nodes[i]);
     std::sort(out.saddle.begin(), out.saddle.end());
     out.saddle.erase(std::unique(out.saddle.begin(), out.saddle.end()), out.saddle.end());
   }

@@ -40,9 +40,9 @@ struct ShrinkSetOptions {
 struct Repair {
   enum class Kind { Manifold, Saddle };
   Kind kind = Kind::Manifold;
-  int pass = 0;        ///< 0-based pass
-  int first_layer = 0; ///< the pair's lowest layer
-  int nodes = 0;       ///< defective nodes repaired
+  int pass = 0;         ///< 0-based pass
+  int first_layer = 0;  ///< the pair's lowest layer
+  int nodes = 0;        ///< defective nodes repaired
   int elements_added = 0;
 };
 
@@ -52,8 +52,8 @@ struct ShrinkSet {
   std::vector<ElementId> elements;  ///< increasing ids
   std::vector<Facet> surface;       ///< F, increasing
   std::vector<Repair> repairs;
-  std::vector<ElementId> closure;   ///< S before any repair (after the congruence closure), increasing
-  std::vector<NodeId> repair_nodes; ///< every node the repair grew S around (check/pairing_rule.hpp)
+  std::vector<ElementId> closure;    ///< S before any repair (after the congruence closure), increasing
+  std::vector<NodeId> repair_nodes;  ///< every node the repair grew S around (check/pairing_rule.hpp)
   /// Saddle nodes left in F: all of them with saddle repair off; with it on,
   /// those the repair could not remove by growing S within the pair.
   int residual_saddles = 0;
@@ -72,7 +72,13 @@ ShrinkSet select_shrink_set(const Mesh<D>& mesh, const UniformRefinementZone<D>&
                             const std::vector<std::int64_t>& candidate_cells, int pass, RefinementRule rule,
                             const ShrinkSetOptions& opt, Marks& marks);
 
-extern template ShrinkSet select_shrink_set<2>(const Mesh<2>& mesh, const UniformRefinementZone<2>& urz, const SlicePair& pair, const std::vector<std::int64_t>& candidate_cells, int pass, RefinementRule rule, const ShrinkSetOptions& opt, Marks& marks);
-extern template ShrinkSet select_shrink_set<3>(const Mesh<3>& mesh, const UniformRefinementZone<3>& urz, const SlicePair& pair, const std::vector<std::int64_t>& candidate_cells, int pass, RefinementRule rule, const ShrinkSetOptions& opt, Marks& marks);
+extern template ShrinkSet select_shrink_set<2>(const Mesh<2>& mesh, const UniformRefinementZone<2>& urz,
+                                               const SlicePair& pair, const std::vector<std::int64_t>& candidate_cells,
+                                               int pass, RefinementRule rule, const ShrinkSetOptions& opt,
+                                               Marks& marks);
+extern template ShrinkSet select_shrink_set<3>(const Mesh<3>& mesh, const UniformRefinementZone<3>& urz,
+                                               const SlicePair& pair, const std::vector<std::int64_t>& candidate_cells,
+                                               int pass, RefinementRule rule, const ShrinkSetOptions& opt,
+                                               Marks& marks);
 
 }  // namespace pillow

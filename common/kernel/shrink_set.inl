@@ -140,8 +140,9 @@ struct ShrinkSetBuilder {
       // nothing either, the saddle is left, counted, and placement does what
       // it can.
       if (!defects.manifold.empty())
-        throw std::logic_error("shrink set of pass X" + std::to_string(pass + 1) + ", layer " + std::to_string(pair.first_layer) +
-                               ": the manifold repair cannot grow S any further (node " + std::to_string(defects.manifold.front()) + ")");
+        throw std::logic_error(
+            "shrink set of pass X" + std::to_string(pass + 1) + ", layer " + std::to_string(pair.first_layer) +
+            ": the manifold repair cannot grow S any further (node " + std::to_string(defects.manifold.front()) + ")");
       grow(ring_around(defects.saddle), Repair::Kind::Saddle, out);
       if (marks.size() == before) {
         out.residual_saddles = static_cast<int>(defects.saddle.size());
@@ -161,12 +162,15 @@ ShrinkSet select_shrink_set(const Mesh<D>& mesh, const UniformRefinementZone<D>&
   ShrinkSet out;
   out.pair = pair;
   const std::vector<ElementId> r = select.refinement_elements(candidate_cells);
-  if (opt.selection == ShrinkSetSelection::Element) select.add_node_neighbourhood(r);
-  else select.add_whole_cell_footprint(r);
+  if (opt.selection == ShrinkSetSelection::Element)
+    select.add_node_neighbourhood(r);
+  else
+    select.add_whole_cell_footprint(r);
   if (opt.congruence) select.close_congruent();
   out.closure = marks.sorted();
   select.repair(out, opt.saddle_repair);
-  if (!opt.saddle_repair) out.residual_saddles = static_cast<int>(surface_defects(mesh, out.surface, true).saddle.size());
+  if (!opt.saddle_repair)
+    out.residual_saddles = static_cast<int>(surface_defects(mesh, out.surface, true).saddle.size());
   return out;
 }
 

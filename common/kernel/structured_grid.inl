@@ -16,9 +16,11 @@ template <int D>
 StructuredGrid<D>::StructuredGrid(Index<D> extents) : extents_(extents) {
   std::int64_t n = 1;
   for (int d = 0; d < D; ++d) {
-    if (extents[d] < 1) throw std::invalid_argument("grid extent along axis " + std::to_string(d + 1) + " must be at least 1");
+    if (extents[d] < 1)
+      throw std::invalid_argument("grid extent along axis " + std::to_string(d + 1) + " must be at least 1");
     n *= extents[d] + 1;
-    if (n > kMaxNodes) throw std::invalid_argument("grid is too large: more than " + std::to_string(kMaxNodes) + " nodes");
+    if (n > kMaxNodes)
+      throw std::invalid_argument("grid is too large: more than " + std::to_string(kMaxNodes) + " nodes");
     node_extents_[d] = extents[d] + 1;
   }
   nodes_.resize(static_cast<std::size_t>(n));
@@ -28,7 +30,8 @@ StructuredGrid<D>::StructuredGrid(Index<D> extents) : extents_(extents) {
 template <int D>
 StructuredGrid<D>::StructuredGrid(Index<D> extents, std::vector<Point<D>> nodes) : StructuredGrid(extents) {
   if (nodes.size() != nodes_.size())
-    throw std::invalid_argument("expected " + std::to_string(nodes_.size()) + " node coordinates, got " + std::to_string(nodes.size()));
+    throw std::invalid_argument("expected " + std::to_string(nodes_.size()) + " node coordinates, got " +
+                                std::to_string(nodes.size()));
   nodes_ = std::move(nodes);
   uniform_ = false;
 }

@@ -18,10 +18,10 @@ namespace pillow {
 
 template <int D>
 struct SurfaceCones {
-  std::vector<NodeId> nodes;                       ///< nodes of F, increasing
-  std::vector<std::vector<Point<D>>> normals;      ///< inward corner normals per node
-  std::vector<unsigned> free_axes;                 ///< bit a set: the duplicate may move along a
-  std::vector<std::vector<int>> faces;             ///< indices into F of the faces at each node
+  std::vector<NodeId> nodes;                   ///< nodes of F, increasing
+  std::vector<std::vector<Point<D>>> normals;  ///< inward corner normals per node
+  std::vector<unsigned> free_axes;             ///< bit a set: the duplicate may move along a
+  std::vector<std::vector<int>> faces;         ///< indices into F of the faces at each node
 
   int slot(NodeId n) const {
     const auto it = std::lower_bound(nodes.begin(), nodes.end(), n);

@@ -35,7 +35,8 @@ SurfaceCones<D> surface_cones(const Mesh<D>& mesh, const std::vector<Facet>& sur
   for (std::size_t i = 0; i < nn; ++i)
     for (int a = 0; a < D; ++a)
       for (int side = 0; side < 2; ++side)
-        if (grid.on_boundary(mesh.param(out.nodes[i]), a, side) && !covers[i * 2 * D + 2 * a + side]) out.free_axes[i] &= ~(1u << a);
+        if (grid.on_boundary(mesh.param(out.nodes[i]), a, side) && !covers[i * 2 * D + 2 * a + side])
+          out.free_axes[i] &= ~(1u << a);
   return out;
 }
 

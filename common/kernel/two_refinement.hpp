@@ -6,8 +6,8 @@
 /// (shrink_set.hpp) and pillowed (pillow.hpp).
 
 #include <cstdint>
-#include <memory>
 #include <functional>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -65,7 +65,8 @@ struct RefinementResult {
   std::vector<PairRecord> pairs;
   std::vector<Repair> repairs;
   std::vector<char> ever_in_shrink_set;  ///< per original cell
-  int invalid_after_placement = 0;       ///< elements placement left with a scaled corner Jacobian below its margin (node_placement.hpp)
+  int invalid_after_placement =
+      0;  ///< elements placement left with a scaled corner Jacobian below its margin (node_placement.hpp)
 };
 
 /// Validate options against the grid; throws std::invalid_argument with a one-line reason.
@@ -78,21 +79,23 @@ std::vector<int> pass_axes(const RefinementOptions& opt);
 /// @post every Ω_URZ cell is covered by exactly 2^(number of passes) elements
 ///       (claim 4), the mesh is conformal (claim 2).
 template <int D>
-RefinementResult<D> two_refine(std::shared_ptr<const StructuredGrid<D>> grid, const UniformRefinementZone<D>& urz, const RefinementOptions& opt,
-                               const RefinementObserver<D>& observer = {});
+RefinementResult<D> two_refine(std::shared_ptr<const StructuredGrid<D>> grid, const UniformRefinementZone<D>& urz,
+                               const RefinementOptions& opt, const RefinementObserver<D>& observer = {});
 
 /// The same on a copy of `grid`, which the result then owns.
 template <int D>
-RefinementResult<D> two_refine(const StructuredGrid<D>& grid, const UniformRefinementZone<D>& urz, const RefinementOptions& opt,
-                               const RefinementObserver<D>& observer = {}) {
+RefinementResult<D> two_refine(const StructuredGrid<D>& grid, const UniformRefinementZone<D>& urz,
+                               const RefinementOptions& opt, const RefinementObserver<D>& observer = {}) {
   return two_refine<D>(std::make_shared<const StructuredGrid<D>>(grid), urz, opt, observer);
 }
 
 extern template std::vector<int> pass_axes<2>(const RefinementOptions&);
 extern template std::vector<int> pass_axes<3>(const RefinementOptions&);
-extern template RefinementResult<2> two_refine<2>(std::shared_ptr<const StructuredGrid<2>>, const UniformRefinementZone<2>&, const RefinementOptions&,
+extern template RefinementResult<2> two_refine<2>(std::shared_ptr<const StructuredGrid<2>>,
+                                                  const UniformRefinementZone<2>&, const RefinementOptions&,
                                                   const RefinementObserver<2>&);
-extern template RefinementResult<3> two_refine<3>(std::shared_ptr<const StructuredGrid<3>>, const UniformRefinementZone<3>&, const RefinementOptions&,
+extern template RefinementResult<3> two_refine<3>(std::shared_ptr<const StructuredGrid<3>>,
+                                                  const UniformRefinementZone<3>&, const RefinementOptions&,
                                                   const RefinementObserver<3>&);
 
 }  // namespace pillow

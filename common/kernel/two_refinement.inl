@@ -13,7 +13,9 @@ std::vector<int> pass_axes(const RefinementOptions& opt) {
     for (int d = 0; d < D; ++d) axes.push_back(d);
   std::vector<char> seen(D, 0);
   for (int a : axes) {
-    if (a < 0 || a >= D) throw std::invalid_argument("pass axis " + std::to_string(a + 1) + " is not an axis of a " + std::to_string(D) + "D grid");
+    if (a < 0 || a >= D)
+      throw std::invalid_argument("pass axis " + std::to_string(a + 1) + " is not an axis of a " + std::to_string(D) +
+                                  "D grid");
     if (seen[a]++) throw std::invalid_argument("pass axis " + std::to_string(a + 1) + " is given twice");
   }
   if (opt.pair_offset != 0 && opt.pair_offset != 1) throw std::invalid_argument("pair offset must be 0 or 1");
@@ -21,7 +23,8 @@ std::vector<int> pass_axes(const RefinementOptions& opt) {
 }
 
 template <int D>
-RefinementResult<D> two_refine(std::shared_ptr<const StructuredGrid<D>> shared_grid, const UniformRefinementZone<D>& urz, const RefinementOptions& opt,
+RefinementResult<D> two_refine(std::shared_ptr<const StructuredGrid<D>> shared_grid,
+                               const UniformRefinementZone<D>& urz, const RefinementOptions& opt,
                                const RefinementObserver<D>& observer) {
   const StructuredGrid<D>& grid = *shared_grid;
   if (urz.extents() != grid.extents()) throw std::invalid_argument("selection and grid extents differ");
@@ -75,7 +78,8 @@ RefinementResult<D> two_refine(std::shared_ptr<const StructuredGrid<D>> shared_g
       if (observer.selected) observer.selected(mesh, s, pass, rule);
       const PillowResult pr = pillow(mesh, s, pass, opt.placement);
       out.invalid_after_placement += pr.invalid_elements;
-      PairRecord rec{pass, pairs[k], static_cast<int>(s.elements.size()), static_cast<int>(s.surface.size()), s.residual_saddles};
+      PairRecord rec{pass, pairs[k], static_cast<int>(s.elements.size()), static_cast<int>(s.surface.size()),
+                     s.residual_saddles};
       out.pairs.push_back(rec);
       out.repairs.insert(out.repairs.end(), s.repairs.begin(), s.repairs.end());
       ++prec.pairs_processed;

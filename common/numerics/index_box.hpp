@@ -15,7 +15,8 @@ namespace pillow {
 template <class T, std::size_t D>
 std::int64_t linear_index(const std::array<T, D>& n, const std::array<T, D>& i) {
   std::int64_t id = 0;
-  for (int d = static_cast<int>(D) - 1; d >= 0; --d) id = id * n[static_cast<std::size_t>(d)] + i[static_cast<std::size_t>(d)];
+  for (int d = static_cast<int>(D) - 1; d >= 0; --d)
+    id = id * n[static_cast<std::size_t>(d)] + i[static_cast<std::size_t>(d)];
   return id;
 }
 

@@ -21,10 +21,10 @@
 namespace pillow {
 
 struct LocalMinimizerOptions {
-  int iterations = 3;         ///< Newton iterations per call
-  double max_step = 0.25;     ///< longest move per iteration, in units of `scale`
-  double fd_step = 1e-4;      ///< finite-difference step, in units of `scale`
-  int backtracks = 8;         ///< line-search halvings
+  int iterations = 3;      ///< Newton iterations per call
+  double max_step = 0.25;  ///< longest move per iteration, in units of `scale`
+  double fd_step = 1e-4;   ///< finite-difference step, in units of `scale`
+  int backtracks = 8;      ///< line-search halvings
 };
 
 template <int D>
@@ -74,7 +74,8 @@ LocalMinimum<D> minimize_locally(const Point<D>& p0, double f0, unsigned free, d
       for (int b = a + 1; b < D && finite; ++b) {
         if (!is_free(a) || !is_free(b)) continue;
         const Vec pp = h * (unit(a) + unit(b)), pm = h * (unit(a) - unit(b));
-        const double v1 = f(Point<D>(p + pp)), v2 = f(Point<D>(p + pm)), v3 = f(Point<D>(p - pm)), v4 = f(Point<D>(p - pp));
+        const double v1 = f(Point<D>(p + pp)), v2 = f(Point<D>(p + pm)), v3 = f(Point<D>(p - pm)),
+                     v4 = f(Point<D>(p - pp));
         finite = std::isfinite(v1) && std::isfinite(v2) && std::isfinite(v3) && std::isfinite(v4);
         hess(a, b) = hess(b, a) = (v1 - v2 - v3 + v4) / (4 * h * h);
       }

@@ -8,7 +8,9 @@
 
 namespace pillow {
 
-UnionFind::UnionFind(std::size_t n) : parent_(n), sets_(n) { std::iota(parent_.begin(), parent_.end(), std::size_t{0}); }
+UnionFind::UnionFind(std::size_t n) : parent_(n), sets_(n) {
+  std::iota(parent_.begin(), parent_.end(), std::size_t{0});
+}
 
 std::size_t UnionFind::find(std::size_t i) {
   while (parent_[i] != i) i = parent_[i] = parent_[parent_[i]];

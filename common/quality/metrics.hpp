@@ -80,8 +80,8 @@ ElementMetrics element_metrics(const CornerPoints<D>& x);
 
 /// The metrics by name, for reports and cell data.
 enum class Metric { ScaledJacobian, VerdictScaledJacobian, Jacobian, Shape, Condition };
-inline constexpr std::array<Metric, 5> all_metrics = {Metric::ScaledJacobian, Metric::VerdictScaledJacobian, Metric::Jacobian,
-                                                      Metric::Shape, Metric::Condition};
+inline constexpr std::array<Metric, 5> all_metrics = {Metric::ScaledJacobian, Metric::VerdictScaledJacobian,
+                                                      Metric::Jacobian, Metric::Shape, Metric::Condition};
 
 std::string_view metric_name(Metric m);
 

@@ -31,23 +31,28 @@ nlohmann::ordered_json to_json(const QualityReport& r) {
   for (const MetricStats& s : r.stats) {
     nlohmann::ordered_json h = nlohmann::ordered_json::array();
     for (const HistogramBin& b : s.histogram)
-      h.push_back({{"from", b.from}, {"to", std::isfinite(b.to) ? nlohmann::ordered_json(b.to) : nlohmann::ordered_json("inf")}, {"elements", b.elements}});
-    j[std::string(metric_name(s.metric))] = {{"min", s.min}, {"mean", s.mean}, {"max", s.max}, {"infinite", s.infinite}, {"histogram", h}};
+      h.push_back({{"from", b.from},
+                   {"to", std::isfinite(b.to) ? nlohmann::ordered_json(b.to) : nlohmann::ordered_json("inf")},
+                   {"elements", b.elements}});
+    j[std::string(metric_name(s.metric))] = {
+        {"min", s.min}, {"mean", s.mean}, {"max", s.max}, {"infinite", s.infinite}, {"histogram", h}};
   }
   return j;
 }
 
 std::string to_table(const QualityReport& r) {
   std::ostringstream o;
-  o << "  " << std::left << std::setw(26) << "metric" << std::right << std::setw(11) << "min" << std::setw(11) << "mean" << std::setw(11) << "max"
+  o << "  " << std::left << std::setw(26) << "metric" << std::right << std::setw(11) << "min" << std::setw(11) << "mean"
+    << std::setw(11) << "max"
     << "   histogram [from,to): elements\n";
   for (const MetricStats& s : r.stats) {
-    o << "  " << std::left << std::setw(26) << metric_name(s.metric) << std::right << std::setprecision(4) << std::fixed << std::setw(11) << s.min
-      << std::setw(11) << s.mean << std::setw(11) << s.max << "   ";
+    o << "  " << std::left << std::setw(26) << metric_name(s.metric) << std::right << std::setprecision(4) << std::fixed
+      << std::setw(11) << s.min << std::setw(11) << s.mean << std::setw(11) << s.max << "   ";
     bool first = true;
     for (const HistogramBin& b : s.histogram)
       if (b.elements) {
-        o << (first ? "" : ", ") << std::setprecision(s.metric == Metric::Jacobian ? 3 : 1) << "[" << b.from << "," << b.to << "): " << b.elements;
+        o << (first ? "" : ", ") << std::setprecision(s.metric == Metric::Jacobian ? 3 : 1) << "[" << b.from << ","
+          << b.to << "): " << b.elements;
         first = false;
       }
     if (s.infinite) o << (first ? "" : ", ") << "inf: " << s.infinite;

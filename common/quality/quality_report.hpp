@@ -32,8 +32,8 @@ struct MetricStats {
 
 struct QualityReport {
   std::int64_t elements = 0;
-  std::vector<MetricStats> stats;            ///< one per all_metrics entry
-  std::vector<std::vector<double>> values;   ///< [metric][element]
+  std::vector<MetricStats> stats;           ///< one per all_metrics entry
+  std::vector<std::vector<double>> values;  ///< [metric][element]
 };
 
 namespace detail {

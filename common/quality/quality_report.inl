@@ -37,7 +37,8 @@ QualityReport quality_report(const std::vector<CornerPoints<D>>& elements) {
     s.mean = finite ? sum / static_cast<double>(finite) : none;
     const std::vector<double> edges = detail::bin_edges(s.metric, s.min, s.max);
     for (std::size_t b = 0; b + 1 < edges.size(); ++b) s.histogram.push_back({edges[b], edges[b + 1], 0});
-    if (s.metric == Metric::Condition) s.histogram.push_back({edges.back(), std::numeric_limits<double>::infinity(), 0});
+    if (s.metric == Metric::Condition)
+      s.histogram.push_back({edges.back(), std::numeric_limits<double>::infinity(), 0});
     for (double v : r.values[k]) {
       if (!std::isfinite(v)) continue;
       std::size_t b = 0;

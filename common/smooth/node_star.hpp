@@ -18,7 +18,7 @@ namespace pillow {
 template <int D>
 struct NodeStar {
   NodeId node = -1;
-  std::vector<std::pair<ElementId, int>> corners;  ///< (element, local corner of the node)
+  std::vector<std::pair<ElementId, int>> corners;          ///< (element, local corner of the node)
   double floor = std::numeric_limits<double>::infinity();  ///< min scaled Jacobian of the corners that do not move
 
   NodeStar(const SmoothingProblem<D>& p, NodeId n);

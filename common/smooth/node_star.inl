@@ -14,7 +14,8 @@ NodeStar<D>::NodeStar(const SmoothingProblem<D>& p, NodeId n) : node(n) {
     corners.emplace_back(e, k);
     const CornerPoints<D> x = p.corners(e);
     for (int c = 0; c < Cube<D>::corners; ++c)
-      if (const unsigned diff = static_cast<unsigned>(c ^ k); (diff & (diff - 1)) != 0) floor = std::min(floor, scaled_corner_jacobian<D>(x, c));
+      if (const unsigned diff = static_cast<unsigned>(c ^ k); (diff & (diff - 1)) != 0)
+        floor = std::min(floor, scaled_corner_jacobian<D>(x, c));
   }
 }
 

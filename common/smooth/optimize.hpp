@@ -18,8 +18,8 @@
 #include <limits>
 #include <vector>
 
-#include "../quality/metrics.hpp"
 #include "../numerics/local_minimizer.hpp"
+#include "../quality/metrics.hpp"
 #include "node_star.hpp"
 #include "smooth_options.hpp"
 

@@ -19,7 +19,7 @@ struct SmoothReport {
   SmoothMethod method = SmoothMethod::None;
   SmoothScope scope = SmoothScope::Created;
   int sweeps = 0;
-  int untangle_left = 0;            ///< elements still inverted after untangling
+  int untangle_left = 0;  ///< elements still inverted after untangling
   double min_scaled_jacobian_before = 0;
   double min_scaled_jacobian_after = 0;
   int movable_nodes = 0;

@@ -1,12 +1,12 @@
 /// @file smooth3.cpp
 /// The smoothing layer compiled for D = 3.
 
-#include "smoothing_problem.inl"
-#include "node_star.inl"
 #include "laplace.inl"
+#include "node_star.inl"
 #include "optimize.inl"
-#include "untangle.inl"
 #include "smooth.inl"
+#include "smoothing_problem.inl"
+#include "untangle.inl"
 
 namespace pillow {
 

@@ -23,7 +23,7 @@ struct SmoothOptions {
   SmoothMethod method = SmoothMethod::Optimize;  ///< the default gives the best quality (README, Table 3-1)
   SmoothObjective objective = SmoothObjective::MinScaledJacobian;
   SmoothScope scope = SmoothScope::Created;
-  int iterations = 20;       ///< sweeps over the movable nodes at most
+  int iterations = 20;  ///< sweeps over the movable nodes at most
   /// laplace: stop when no node moved more than this times the mean over
   /// the movable nodes of their mean edge length, in a sweep; optimize: stop when the minimum scaled Jacobian rose
   /// by less than this over the last 3 sweeps.

@@ -33,8 +33,8 @@ inline constexpr double kCellMargin = 1e-6;
 template <int D>
 struct SmoothingProblem {
   const Mesh<D>* mesh = nullptr;
-  std::vector<Point<D>> x;        ///< current physical positions, per node
-  std::vector<unsigned> free;     ///< per node: bit a set when it may move along axis a
+  std::vector<Point<D>> x;     ///< current physical positions, per node
+  std::vector<unsigned> free;  ///< per node: bit a set when it may move along axis a
   /// Per node: no edge at it may become shorter than this (kEdgeFloor times
   /// its shortest edge before smoothing). The scaled Jacobian does not see
   /// an edge collapse (a corner's unit edge vectors keep their angles), so

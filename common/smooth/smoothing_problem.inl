@@ -7,7 +7,9 @@
 namespace pillow {
 
 template <int D>
-CornerPoints<D> SmoothingProblem<D>::cell_corners(ElementId e) const { return grid_cell_corners(mesh->grid(), mesh->info(e).cell); }
+CornerPoints<D> SmoothingProblem<D>::cell_corners(ElementId e) const {
+  return grid_cell_corners(mesh->grid(), mesh->info(e).cell);
+}
 
 template <int D>
 bool SmoothingProblem<D>::centroid_in_cell(ElementId e) const {
@@ -107,9 +109,11 @@ SmoothingProblem<D> smoothing_problem(const Mesh<D>& mesh, SmoothScope scope) {
     p.free[static_cast<std::size_t>(n)] = planes >= 2 ? 0u : mask;
   }
   p.edge_floor.resize(static_cast<std::size_t>(mesh.node_count()));
-  for (NodeId n = 0; n < mesh.node_count(); ++n) p.edge_floor[static_cast<std::size_t>(n)] = kEdgeFloor * p.shortest_edge(n);
+  for (NodeId n = 0; n < mesh.node_count(); ++n)
+    p.edge_floor[static_cast<std::size_t>(n)] = kEdgeFloor * p.shortest_edge(n);
   p.keep_in_cell.resize(static_cast<std::size_t>(mesh.element_count()));
-  for (ElementId e = 0; e < mesh.element_count(); ++e) p.keep_in_cell[static_cast<std::size_t>(e)] = p.centroid_in_cell(e);
+  for (ElementId e = 0; e < mesh.element_count(); ++e)
+    p.keep_in_cell[static_cast<std::size_t>(e)] = p.centroid_in_cell(e);
   return p;
 }
 

@@ -56,7 +56,8 @@ int untangle(SmoothingProblem<D>& p, const SmoothOptions& opt) {
       };
       const Point<D> old = p.x[n];
       const double f0 = objective(old);
-      const LocalMinimum<D> best = minimize_locally<D>(old, f0, p.free[static_cast<std::size_t>(n)], p.shortest_edge(n), objective, lm);
+      const LocalMinimum<D> best =
+          minimize_locally<D>(old, f0, p.free[static_cast<std::size_t>(n)], p.shortest_edge(n), objective, lm);
       p.x[n] = best.p;
       any = any || best.moved;
     }

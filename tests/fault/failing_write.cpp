@@ -29,7 +29,8 @@ extern "C" ssize_t write(int fd, const void* buf, size_t n) {
       errno = ENOSPC;
       return -1;
     }
-    if (written + static_cast<long long>(n) > budget()) n = static_cast<size_t>(budget() - written);  // a short write first, as a full disk gives
+    if (written + static_cast<long long>(n) > budget())
+      n = static_cast<size_t>(budget() - written);  // a short write first, as a full disk gives
   }
   const ssize_t w = real(fd, buf, n);
   if (w > 0 && fd > 2) written += w;

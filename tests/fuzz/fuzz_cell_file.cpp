@@ -24,7 +24,9 @@ void select(const std::string& text) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 1) return 0;
   const std::string text(reinterpret_cast<const char*>(data) + 1, size - 1);
-  if (data[0] % 2) select<3>(text);
-  else select<2>(text);
+  if (data[0] % 2)
+    select<3>(text);
+  else
+    select<2>(text);
   return 0;
 }

@@ -34,10 +34,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (size < 1 || size > 10000) return 0;
   const std::string text(reinterpret_cast<const char*>(data) + 1, size - 1);
   switch (data[0] % 4) {
-    case 0: refine_with_nodes<2>({2, 2}, text); break;
-    case 1: refine_with_nodes<2>({3, 2}, text); break;
-    case 2: refine_with_nodes<3>({2, 2, 2}, text); break;
-    default: refine_with_nodes<3>({1, 2, 2}, text); break;
+    case 0:
+      refine_with_nodes<2>({2, 2}, text);
+      break;
+    case 1:
+      refine_with_nodes<2>({3, 2}, text);
+      break;
+    case 2:
+      refine_with_nodes<3>({2, 2, 2}, text);
+      break;
+    default:
+      refine_with_nodes<3>({1, 2, 2}, text);
+      break;
   }
   return 0;
 }

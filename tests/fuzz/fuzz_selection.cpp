@@ -58,7 +58,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   long cells = 1;
   for (int e : extents) cells *= e;
   if (cells > 4096) return 0;
-  if (extents.size() == 2) apply_all<2>(extents, specs);
-  else apply_all<3>(extents, specs);
+  if (extents.size() == 2)
+    apply_all<2>(extents, specs);
+  else
+    apply_all<3>(extents, specs);
   return 0;
 }

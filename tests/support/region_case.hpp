@@ -15,9 +15,9 @@
 #include <vector>
 
 #include "common/check/input_grid.hpp"
-#include "common/numerics/index_box.hpp"
 #include "common/kernel/structured_grid.hpp"
 #include "common/kernel/uniform_refinement_zone.hpp"
+#include "common/numerics/index_box.hpp"
 
 namespace pillow_test {
 
@@ -31,7 +31,9 @@ enum class Warp {
   Smooth,   ///< uniform plus a smooth sine displacement of each axis along the next
 };
 
-inline const char* to_string(Warp w) { return w == Warp::Uniform ? "uniform" : w == Warp::Graded ? "graded" : "smooth"; }
+inline const char* to_string(Warp w) {
+  return w == Warp::Uniform ? "uniform" : w == Warp::Graded ? "graded" : "smooth";
+}
 
 template <int D>
 struct RegionCase {
@@ -138,10 +140,10 @@ void showValue(const RegionCase<D>& r, std::ostream& os) {
 /// Facts about a region, for RC_CLASSIFY and for the exhaustive checks' tallies.
 template <int D>
 struct RegionTraits {
-  bool concave = false;          ///< not a box (not equal to its bounding box)
-  bool touches_boundary = false; ///< some selected cell lies on the domain boundary
-  bool odd_offset = false;       ///< the bounding box starts at an odd layer on some axis
-  bool odd_axis = false;         ///< some grid extent is odd
+  bool concave = false;           ///< not a box (not equal to its bounding box)
+  bool touches_boundary = false;  ///< some selected cell lies on the domain boundary
+  bool odd_offset = false;        ///< the bounding box starts at an odd layer on some axis
+  bool odd_axis = false;          ///< some grid extent is odd
 };
 
 template <int D>

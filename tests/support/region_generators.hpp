@@ -20,7 +20,9 @@
 namespace pillow {
 /// How drawn options print in a counterexample (found by ADL).
 inline void showValue(Alternative a, std::ostream& os) { os << "Alternative " << to_char(a); }
-inline void showValue(ShrinkSetSelection s, std::ostream& os) { os << (s == ShrinkSetSelection::Element ? "element-level" : "whole-cell"); }
+inline void showValue(ShrinkSetSelection s, std::ostream& os) {
+  os << (s == ShrinkSetSelection::Element ? "element-level" : "whole-cell");
+}
 }  // namespace pillow
 
 namespace pillow_test {
@@ -40,61 +42,67 @@ void for_each_cell(const std::pair<Index<D>, Index<D>>& b, F&& f) {
 template <int D>
 rc::Gen<std::pair<Index<D>, Index<D>>> box_in(const Index<D>& extents, const char* label) {
   return rc::gen::exec([extents] {
-    Index<D> lo{}, hi{};
-    for (int d = 0; d < D; ++d) {
-      lo[d] = *rc::gen::inRange(0, extents[d]).as("box low corner");
-      hi[d] = *rc::gen::inRange(lo[d] + 1, extents[d] + 1).as("box high corner");
-    }
-    return std::make_pair(lo, hi);
-  }).as(label);
+           Index<D> lo{}, hi{};
+           for (int d = 0; d < D; ++d) {
+             lo[d] = *rc::gen::inRange(0, extents[d]).as("box low corner");
+             hi[d] = *rc::gen::inRange(lo[d] + 1, extents[d] + 1).as("box high corner");
+           }
+           return std::make_pair(lo, hi);
+         })
+      .as(label);
 }
 
 template <int D>
 rc::Gen<RegionCase<D>> region_case() {
   return rc::gen::withSize([](int size) {
-    const int max_extent = std::max(1, 1 + size * (kMaxExtent<D> - 1) / 100);  // grows past kMaxExtent when max_size > 100
+    const int max_extent =
+        std::max(1, 1 + size * (kMaxExtent<D> - 1) / 100);  // grows past kMaxExtent when max_size > 100
     // The draws inside use their whole ranges (rapidcheck's inRange would
     // otherwise shrink them with the size a second time).
-    return rc::gen::resize(100, rc::gen::exec([max_extent] {
-      RegionCase<D> r;
-      for (int d = 0; d < D; ++d) r.extents[d] = *rc::gen::inRange(1, max_extent + 1).as("grid extent");
-      r.selected.assign(static_cast<std::size_t>(r.cell_count()), 0);
-      auto paint = [&r](const std::pair<Index<D>, Index<D>>& b, char on) {
-        for_each_cell<D>(b, [&](const Index<D>& c) { r.selected[static_cast<std::size_t>(r.cell_id(c))] = on; });
-      };
-      const int kind = *rc::gen::inRange(0, 3).as("region kind (0 boxes, 1 boxes minus boxes, 2 random mask)");
-      std::pair<Index<D>, Index<D>> first = *box_in<D>(r.extents, "first box");
-      if (kind == 2) {
-        // A random mask inside one box: scattered cells, holes, saddles.
-        const int density = *rc::gen::inRange(10, 91).as("mask density (percent)");
-        for_each_cell<D>(first, [&](const Index<D>& c) {
-          // The draw shrinks toward 0, which leaves the cell unselected, so a
-          // shrunk counterexample keeps only the cells that matter.
-          const bool on = 99 - *rc::gen::inRange(0, 100).as("mask cell draw (selected when 99 - draw < density)") < density;
-          r.selected[static_cast<std::size_t>(r.cell_id(c))] = on;
-        });
-      } else {
-        paint(first, 1);
-        const int more = *rc::gen::inRange(0, 3).as("further boxes");
-        for (int k = 0; k < more; ++k) paint(*box_in<D>(r.extents, "further box"), 1);
-        if (kind == 1) {
-          const int holes = *rc::gen::inRange(1, 3).as("boxes taken away");
-          for (int k = 0; k < holes; ++k) paint(*box_in<D>(r.extents, "box taken away"), 0);
-        }
-      }
-      // Never empty: keep the first box's low cell.
-      if (std::find(r.selected.begin(), r.selected.end(), 1) == r.selected.end()) r.selected[static_cast<std::size_t>(r.cell_id(first.first))] = 1;
+    return rc::gen::resize(
+        100, rc::gen::exec([max_extent] {
+          RegionCase<D> r;
+          for (int d = 0; d < D; ++d) r.extents[d] = *rc::gen::inRange(1, max_extent + 1).as("grid extent");
+          r.selected.assign(static_cast<std::size_t>(r.cell_count()), 0);
+          auto paint = [&r](const std::pair<Index<D>, Index<D>>& b, char on) {
+            for_each_cell<D>(b, [&](const Index<D>& c) { r.selected[static_cast<std::size_t>(r.cell_id(c))] = on; });
+          };
+          const int kind = *rc::gen::inRange(0, 3).as("region kind (0 boxes, 1 boxes minus boxes, 2 random mask)");
+          std::pair<Index<D>, Index<D>> first = *box_in<D>(r.extents, "first box");
+          if (kind == 2) {
+            // A random mask inside one box: scattered cells, holes, saddles.
+            const int density = *rc::gen::inRange(10, 91).as("mask density (percent)");
+            for_each_cell<D>(first, [&](const Index<D>& c) {
+              // The draw shrinks toward 0, which leaves the cell unselected, so a
+              // shrunk counterexample keeps only the cells that matter.
+              const bool on =
+                  99 - *rc::gen::inRange(0, 100).as("mask cell draw (selected when 99 - draw < density)") < density;
+              r.selected[static_cast<std::size_t>(r.cell_id(c))] = on;
+            });
+          } else {
+            paint(first, 1);
+            const int more = *rc::gen::inRange(0, 3).as("further boxes");
+            for (int k = 0; k < more; ++k) paint(*box_in<D>(r.extents, "further box"), 1);
+            if (kind == 1) {
+              const int holes = *rc::gen::inRange(1, 3).as("boxes taken away");
+              for (int k = 0; k < holes; ++k) paint(*box_in<D>(r.extents, "box taken away"), 0);
+            }
+          }
+          // Never empty: keep the first box's low cell.
+          if (std::find(r.selected.begin(), r.selected.end(), 1) == r.selected.end())
+            r.selected[static_cast<std::size_t>(r.cell_id(first.first))] = 1;
 
-      r.warp = *rc::gen::element(Warp::Uniform, Warp::Graded, Warp::Smooth).as("node coordinates");
-      if (r.warp == Warp::Graded) {
-        r.spacing.resize(D);
-        for (int d = 0; d < D; ++d)
-          for (int l = 0; l < r.extents[d]; ++l) r.spacing[d].push_back(*rc::gen::inRange(50, 201).as("layer spacing (percent)") / 100.0);
-      } else if (r.warp == Warp::Smooth) {
-        r.amplitude = *rc::gen::inRange(5, 21).as("warp amplitude (percent of a cell)") / 100.0;
-      }
-      return r;
-    }));
+          r.warp = *rc::gen::element(Warp::Uniform, Warp::Graded, Warp::Smooth).as("node coordinates");
+          if (r.warp == Warp::Graded) {
+            r.spacing.resize(D);
+            for (int d = 0; d < D; ++d)
+              for (int l = 0; l < r.extents[d]; ++l)
+                r.spacing[d].push_back(*rc::gen::inRange(50, 201).as("layer spacing (percent)") / 100.0);
+          } else if (r.warp == Warp::Smooth) {
+            r.amplitude = *rc::gen::inRange(5, 21).as("warp amplitude (percent of a cell)") / 100.0;
+          }
+          return r;
+        }));
   });
 }
 
