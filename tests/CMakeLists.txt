@@ -1,22 +1,17 @@
 find_package(doctest REQUIRED)
 include(doctest)
 
-add_executable(unit_tests
-  doctest_main.cpp
-  test_cube.cpp
-  test_slice_pair.cpp
-  test_conformity.cpp
-  test_figures_2d.cpp
-  test_table_3_1.cpp
-  test_domain_boundary.cpp
-  test_vtk_output.cpp
-  test_checks.cpp
-  test_quality_metrics.cpp
-  test_smoothing.cpp
-  test_pictures.cpp
-  test_mesh_io.cpp
-  test_mesh_check.cpp
-  test_reliability.cpp)
+# Unit tests mirror the source: tests/<layer>/test_<file>.cpp tests
+# common/<layer>/<file> (and src2d/, src3d/ the front ends'). One executable,
+# with the heavy headers precompiled once.
+file(GLOB_RECURSE PILLOW_UNIT_TEST_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/numerics/test_*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/kernel/test_*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/quality/test_*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/smooth/test_*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/io/test_*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/check/test_*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/app/test_*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src2d/test_*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src3d/test_*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/support/test_*.cpp)
+add_executable(unit_tests doctest_main.cpp ${PILLOW_UNIT_TEST_SOURCES})
+target_precompile_headers(unit_tests PRIVATE <doctest/doctest.h> <Eigen/Dense> <filesystem> <string> <vector> <map> <memory> <optional>)
+set_source_files_properties(doctest_main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 target_include_directories(unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(unit_tests PRIVATE PILLOW_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_link_libraries(unit_tests PRIVATE doctest::doctest)
@@ -28,7 +23,8 @@ doctest_discover_tests(unit_tests PROPERTIES LABELS unit)
 # longer, larger or with another seed, or to replay a failure (README).
 find_package(rapidcheck REQUIRED)
 set(PILLOW_RC_PARAMS "seed=20261214 max_success=200" CACHE STRING "RC_PARAMS for the property tests under ctest")
-add_executable(property_tests doctest_main.cpp property_claims.cpp property_smoothing.cpp property_external_check.cpp)
+add_executable(property_tests doctest_main.cpp property/property_claims.cpp property/property_smoothing.cpp property/property_external_check.cpp)
+target_precompile_headers(property_tests REUSE_FROM unit_tests)
 target_include_directories(property_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(property_tests PRIVATE pillow_check doctest::doctest rapidcheck)
 doctest_discover_tests(property_tests PROPERTIES LABELS property ENVIRONMENT "RC_PARAMS=${PILLOW_RC_PARAMS}")
@@ -36,7 +32,7 @@ doctest_discover_tests(property_tests PROPERTIES LABELS property ENVIRONMENT "RC
 # Exhaustive small-scope checks: every region of a 4x4 quad grid (all four
 # Alternatives) and of a 3x3x2 and a 2x2x4 hex grid (Alternatives B and D),
 # every claim on each. The 3x3x2 grids are split into shards for ctest -j.
-add_executable(exhaustive_regions exhaustive_regions.cpp)
+add_executable(exhaustive_regions proof/exhaustive_regions.cpp)
 target_include_directories(exhaustive_regions PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(exhaustive_regions PRIVATE pillow_check CLI11::CLI11)
 # The whole 3x3x2 grids (about 1 200 CPU-s) carry the label proof-long, run by

@@ -1,13 +1,10 @@
-// Pictures: the 2D step SVG holds one polygon per element; the cut-away of a
-// single cube shows exactly the three faces that face the camera (the others
-// are culled), and a cut keeps the elements by centroid.
+// src3d/cutaway.hpp: the cut-away of a single cube shows exactly the three faces
+// that face the camera (the others are culled); a cut keeps elements by centroid.
 #include <doctest/doctest.h>
 
-#include "src2d/step_pictures.hpp"
 #include "src3d/cutaway.hpp"
 
 using namespace pillow;
-
 namespace {
 std::size_t count(const std::string& text, const std::string& what) {
   std::size_t n = 0;
@@ -28,17 +25,6 @@ io::ReadMesh bar(int cells) {  // cells unit hexes along x, internal corner orde
   return m;
 }
 }  // namespace
-
-TEST_CASE("step picture: one polygon per element, legend as rectangles") {
-  const StructuredGrid<2> grid({5, 3});
-  const Mesh<2> mesh(std::make_shared<const StructuredGrid<2>>(grid));
-  UniformRefinementZone<2> z(grid.extents());
-  z.set_box({1, 1}, {3, 2}, true);
-  const std::string svg = mesh_svg(mesh, role_fills(mesh, z, {}, palette::urz), "t", {"c"}, {{palette::urz, "Ω_URZ"}});
-  CHECK(count(svg, "<polygon") == 15);
-  CHECK(count(svg, "fill=\"" + std::string(palette::urz) + "\"") == 2 + 1);  // two Ω_URZ cells and the legend swatch
-  CHECK(svg.find("data-elements=\"15\"") != std::string::npos);
-}
 
 TEST_CASE("cut-away: a cube shows three faces - a cut keeps elements by centroid") {
   const CutawayResult one = cutaway_svg(bar(1), {}, "cube");

@@ -1,0 +1,53 @@
+// check/claims.hpp: every claim holds on a correct refinement, and refine_and_check
+// reports them all; the graded grid that once broke C5.
+#include <doctest/doctest.h>
+
+#include "common/check/claims.hpp"
+#include "support/region_case.hpp"
+
+using namespace pillow;
+namespace {
+const StructuredGrid<3>& grid666() {
+  static const StructuredGrid<3> grid({6, 6, 6});
+  return grid;
+}
+UniformRefinementZone<3> zone666() {
+  UniformRefinementZone<3> z(grid666().extents());
+  z.set_box({2, 2, 2}, {4, 4, 4}, true);
+  return z;
+}
+bool mentions(const check::Report& r, const std::string& what) { return r.first.find(what) != std::string::npos; }
+}  // namespace
+
+TEST_CASE("every claim holds on a correct refinement, and refine_and_check reports all six") {
+  const auto z = zone666();
+  const auto c = check::refine_and_check(grid666(), z, RefinementOptions{});
+  REQUIRE(c.reports.size() == 6);
+  for (const auto& r : c.reports) {
+    CAPTURE(check::claim_name(r.claim));
+    CHECK(r.ok);
+  }
+  CHECK(c.first_failure() == nullptr);
+}
+
+// proofs/jacobian.md, INTERPRETATIONS I16: the counterexample to C5 on a
+// graded grid that the first placement (a rho search along the structured
+// step) failed; the quality search of node_placement.hpp step 3 keeps it
+// valid, and C5 is claimed on every grid again.
+TEST_CASE("C5 holds on the graded grid that was the counterexample to the first placement") {
+  pillow_test::RegionCase<3> rc;
+  rc.extents = {3, 4, 4};
+  rc.selected.assign(48, 0);
+  for (const Index<3>& c : {Index<3>{1, 3, 0}, Index<3>{2, 0, 0}, Index<3>{0, 2, 2}, Index<3>{0, 0, 3}})
+    rc.selected[static_cast<std::size_t>(rc.cell_id(c))] = 1;
+  rc.warp = pillow_test::Warp::Graded;
+  rc.spacing = {{1.91, 0.815, 0.77}, {1.445, 1.025, 0.695, 1.805}, {0.575, 0.77, 0.575, 1.055}};
+  const auto grid = rc.grid();
+  RefinementOptions opt;
+  opt.alternative = Alternative::B;
+  opt.pair_offset = 1;
+  const auto c = check::refine_and_check(grid, rc.zone(), opt);
+  for (const auto& r : c.reports)
+    if (r.claim != check::Claim::PositiveJacobians) CHECK(r.ok);  // every other claim holds
+  CHECK(c.reports[4].ok);
+}

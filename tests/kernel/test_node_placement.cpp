@@ -1,0 +1,80 @@
+// kernel/node_placement.hpp: on an undistorted grid the structured step
+// halves every Ω_URZ element exactly; a step that would collapse an element
+// is shortened until every corner is valid; a grid plane the S cells share is kept.
+#include <doctest/doctest.h>
+
+#include "common/kernel/pillow.hpp"
+#include "common/kernel/shrink_set.hpp"
+#include "kernel_fixtures.hpp"
+
+using namespace pillow;
+using namespace pillow_test;
+
+namespace {
+/// Pillow S = the given cells as one shrink set of pass X1, pair {first, first + 1}.
+template <int D>
+PillowResult pillow_cells(Mesh<D>& m, const std::vector<Index<D>>& cells, int first) {
+  Marks marks;
+  ShrinkSet s;
+  s.pair = SlicePair{0, first, 2};
+  s.elements = elements_of<D>(m, cells, marks);
+  s.surface = pillow_surface(m, s.elements, marks, s.pair);
+  return pillow::pillow(m, s, 0, PlacementOptions{});
+}
+}  // namespace
+
+TEST_CASE("placement's structured step halves a 2x2 block of quads exactly, the search keeps it valid") {
+  Mesh<2> m = grid_mesh<2>({4, 4});
+  Marks marks;
+  const auto s = elements_of<2>(m, {{1, 1}, {2, 1}, {1, 2}, {2, 2}}, marks);
+  const auto f = pillow_surface(m, s, marks, SlicePair{0, 0, 2});
+  const SurfaceCones<2> cones = surface_cones(m, f);
+  const auto steps = structured_steps(m, s, f, cones, cell_fixed_axes(m, s, cones));
+  // At rho = 1/2 every node of F moves half a cell toward the block's inside:
+  // corners diagonally, edge nodes straight in.
+  for (std::size_t i = 0; i < cones.nodes.size(); ++i) {
+    const Point<2> p = m.param(cones.nodes[i]);
+    Point<2> want;
+    for (int d = 0; d < 2; ++d) want[d] = p[d] == 1 ? 1 : p[d] == 3 ? -1 : 0;
+    CHECK(steps[i].isApprox(want));
+  }
+  ShrinkSet set;
+  set.pair = SlicePair{0, 0, 2};
+  set.elements = s;
+  set.surface = f;
+  const PillowResult r = pillow::pillow(m, set, 0, PlacementOptions{});
+  CHECK(r.invalid_elements == 0);
+  CHECK(r.duplicated_nodes == 8);
+  for (ElementId e = 0; e < m.element_count(); ++e) CHECK(scaled_jacobian<2>(corner_points(m, e)) >= kMinScaledCorner);
+  for (ElementId e : s) {  // each shrunk element keeps its centroid in its cell
+    Point<2> c = Point<2>::Zero();
+    for (NodeId n : m.element(e)) c += m.param(n) / 4;
+    const Index<2> cell = m.grid().cell_index(m.info(e).cell);
+    for (int d = 0; d < 2; ++d) CHECK((c[d] > cell[d] && c[d] < cell[d] + 1));
+  }
+}
+
+TEST_CASE("placement of a single cell: the half step would collapse it, the halvings keep every corner valid") {
+  Mesh<3> m = grid_mesh<3>({3, 3, 3});
+  const PillowResult r = pillow_cells<3>(m, {{1, 1, 1}}, 0);
+  CHECK(r.invalid_elements == 0);
+  for (ElementId e = 0; e < m.element_count(); ++e) CHECK(scaled_jacobian<3>(corner_points(m, e)) >= kMinScaledCorner);
+  // The shrunk cell stays strictly inside its original cell.
+  const ElementId inner = m.elements_of_cell(m.grid().cell_id({1, 1, 1})).front();
+  for (NodeId n : m.element(inner))
+    for (int d = 0; d < 3; ++d) CHECK((m.param(n)[d] > 1 && m.param(n)[d] < 2));
+}
+
+TEST_CASE("cell-fixed axes: a duplicate between S cells on both sides of a grid plane keeps to it") {
+  Mesh<2> m = grid_mesh<2>({4, 4});
+  Marks marks;
+  const auto s = elements_of<2>(m, {{1, 1}, {2, 1}}, marks);
+  const auto f = pillow_surface(m, s, marks, SlicePair{0, 0, 2});
+  const SurfaceCones<2> cones = surface_cones(m, f);
+  const auto fixed = cell_fixed_axes(m, s, cones);
+  const int middle = cones.slot(static_cast<NodeId>(m.grid().node_id({2, 1})));
+  REQUIRE(middle >= 0);
+  CHECK(fixed[static_cast<std::size_t>(middle)] == 0b01u);  // x = 2 is shared by both cells
+  const auto steps = structured_steps(m, s, f, cones, fixed);
+  CHECK(steps[static_cast<std::size_t>(middle)].isApprox(Point<2>(0, 1)));  // straight up, along the plane
+}
