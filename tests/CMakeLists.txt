@@ -214,3 +214,7 @@ add_test(NAME cli.check_nan COMMAND ${PR} check ${CMAKE_CURRENT_SOURCE_DIR}/data
 set_tests_properties(cli.check_nan PROPERTIES PASS_REGULAR_EXPRESSION "bad_coordinate: node 5 has a coordinate that is not a finite number" LABELS cli)
 add_test(NAME cli.check_nan_status COMMAND bash -c "$<TARGET_FILE:pillowref> check ${CMAKE_CURRENT_SOURCE_DIR}/data/nan_node.vtk > /dev/null; test $? -eq 3")
 set_tests_properties(cli.check_nan_status PROPERTIES LABELS cli)
+
+# The layers (issue 13): no include reaches up or sideways past its layer.
+add_test(NAME layers COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(layers PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "goes to its own layer or one below" FAIL_REGULAR_EXPRESSION "LAYER VIOLATION")
