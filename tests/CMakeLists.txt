@@ -218,3 +218,7 @@ set_tests_properties(cli.check_nan_status PROPERTIES LABELS cli)
 # The layers (issue 13): no include reaches up or sideways past its layer.
 add_test(NAME layers COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(layers PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "goes to its own layer or one below" FAIL_REGULAR_EXPRESSION "LAYER VIOLATION")
+
+# The installable package (issue 13): a separate project finds it and uses it.
+add_test(NAME install.find_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install)
+set_tests_properties(install.find_package PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION "PASS: .*external check passes|external check passes.*PASS: " FAIL_REGULAR_EXPRESSION "FAILS|FAIL:")
