@@ -6,7 +6,7 @@
 # Python, with netCDF4 so that meshio reads Exodus II). --fuzz: clang with
 # libFuzzer and its sanitizer runtimes (scripts/fuzz.sh).
 set -euo pipefail
-packages=(build-essential cmake ninja-build libeigen3-dev doctest-dev librapidcheck-dev libcli11-dev nlohmann-json3-dev libbenchmark-dev zlib1g-dev libexodusii-dev)
+packages=(build-essential cmake ninja-build libeigen3-dev doctest-dev librapidcheck-dev libcli11-dev nlohmann-json3-dev libbenchmark-dev zlib1g-dev libexodusii-dev pybind11-dev python3-dev python3-numpy)
 if [ "${1:-}" = "--test" ]; then
   packages+=(python3 chromium librsvg2-bin python3-vtk9 python3-gmsh gmsh python3-meshio python3-netcdf4 python3-numpy)
 fi

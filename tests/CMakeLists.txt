@@ -222,3 +222,11 @@ set_tests_properties(layers PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "goes
 # The installable package (issue 13): a separate project finds it and uses it.
 add_test(NAME install.find_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install)
 set_tests_properties(install.find_package PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION "PASS: .*external check passes|external check passes.*PASS: " FAIL_REGULAR_EXPRESSION "FAILS|FAIL:")
+
+# The Python module (issue 13): Debian's /usr/bin/python3, numpy and meshio.
+if(TARGET pillowref_python)
+  add_test(NAME python.bindings COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/test_pillowref.py -v)
+  set_tests_properties(python.bindings PROPERTIES LABELS python
+    ENVIRONMENT "PYTHONPATH=${PILLOW_PYTHON_MODULE_DIR};PILLOWREF=$<TARGET_FILE:pillowref>"
+    FAIL_REGULAR_EXPRESSION "FAILED|Error|${PILLOW_SANITIZER_REPORTS}" PASS_REGULAR_EXPRESSION "OK")
+endif()

@@ -66,6 +66,21 @@ std::pair<StructuredGrid<D>, UniformRefinementZone<D>> build_problem(const Refin
 template <int D>
 RefinementOptions refinement_options(const RefineRequest& q);
 
+/// A refinement with every claim checked, smoothed as asked, its summary and
+/// its cell data: what `refine` writes, and what the Python module returns.
+template <int D>
+struct Refined {
+  check::CheckedRefinement<D> checked;  ///< the refinement (its mesh smoothed when asked) and C1-C6
+  Summary summary;                      ///< with every claim, S1 and C5 after smoothing among them
+  io::CellFields fields;                ///< original_cell, in_urz, created_pass, scaled_jacobian (and the metrics)
+  bool ok = false;                      ///< every claim holds
+};
+
+/// Refine, check every claim, smooth and measure as asked (no file written).
+template <int D>
+Refined<D> refine_problem(std::shared_ptr<const StructuredGrid<D>> grid, const UniformRefinementZone<D>& zone,
+                          const RefinementOptions& opt, const SmoothOptions& sopt, bool metrics);
+
 /// Run `refine` for dimension D. Writes nothing unless everything succeeded:
 /// the mesh and the summary are committed together (output_file.hpp).
 /// @return process exit status: 0 when every claim of the register holds
@@ -73,6 +88,10 @@ RefinementOptions refinement_options(const RefineRequest& q);
 template <int D>
 int run_refine(const RefineRequest& q, std::ostream& out);
 
+extern template Refined<2> refine_problem<2>(std::shared_ptr<const StructuredGrid<2>>, const UniformRefinementZone<2>&,
+                                             const RefinementOptions&, const SmoothOptions&, bool);
+extern template Refined<3> refine_problem<3>(std::shared_ptr<const StructuredGrid<3>>, const UniformRefinementZone<3>&,
+                                             const RefinementOptions&, const SmoothOptions&, bool);
 extern template std::pair<StructuredGrid<2>, UniformRefinementZone<2>> build_problem<2>(const RefineRequest& q,
                                                                                         bool require_selection);
 extern template std::pair<StructuredGrid<3>, UniformRefinementZone<3>> build_problem<3>(const RefineRequest& q,

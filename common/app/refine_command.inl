@@ -68,6 +68,42 @@ RefinementOptions refinement_options(const RefineRequest& q) {
 }
 
 template <int D>
+Refined<D> refine_problem(std::shared_ptr<const StructuredGrid<D>> grid, const UniformRefinementZone<D>& zone, const RefinementOptions& opt,
+                          const SmoothOptions& sopt, bool metrics) {
+  Refined<D> out{in_phase("refining", [&] { return check::refine_and_check<D>(grid, zone, opt); }), {}, {}, false};
+  Mesh<D>& mesh = out.checked.result.mesh;
+  Summary& s = out.summary;
+  s = in_phase("summarising", [&] { return summarize(out.checked.result, zone, opt.alternative); });
+  s.claims = out.checked.reports;
+  out.ok = out.checked.ok();
+  if (sopt.method != SmoothMethod::None) {
+    in_phase("smoothing", [&] {
+      const std::vector<Point<D>> before = mesh.points();
+      s.smoothing = smooth(mesh, sopt);
+      for (check::Report rep : {check::smoothing_preserved(before, mesh), check::positive_jacobians(mesh)}) {
+        if (rep.claim == check::Claim::PositiveJacobians) rep.claim = check::Claim::PositiveJacobiansAfterSmoothing;
+        out.ok = out.ok && rep.ok;
+        s.claims.push_back(rep);
+      }
+    });
+  }
+  out.fields = in_phase("computing the cell data", [&] { return io::cell_fields(mesh, zone); });
+  if (metrics) {
+    in_phase("measuring quality", [&] {
+      std::vector<CornerPoints<D>> corners;
+      for (ElementId e = 0; e < mesh.element_count(); ++e) corners.push_back(corner_points(mesh, e));
+      QualityReport qr = quality_report<D>(corners);
+      for (std::size_t k = 0; k < all_metrics.size(); ++k)
+        if (all_metrics[k] != Metric::ScaledJacobian)
+          out.fields.push_back({std::string(metric_name(all_metrics[k])), false, qr.values[k]});
+      qr.values.clear();
+      s.quality = std::move(qr);
+    });
+  }
+  return out;
+}
+
+template <int D>
 int run_refine(const RefineRequest& q, std::ostream& out) {
   const MemoryLimit limit = memory_limit(q.max_memory);
   auto [built_grid, zone] = in_phase("reading the grid and the selection", [&] { return build_problem<D>(q); });
@@ -81,52 +117,23 @@ int run_refine(const RefineRequest& q, std::ostream& out) {
   std::unique_ptr<io::OutputFile> mesh_file = q.output.empty() ? nullptr : io::open_mesh_output(q.output);
   std::unique_ptr<io::OutputFile> summary_file =
       q.summary.empty() ? nullptr : std::make_unique<io::OutputFile>(q.summary);
-
-  check::CheckedRefinement<D> checked =
-      in_phase("refining", [&] { return check::refine_and_check<D>(grid, zone, opt); });
-  Mesh<D>& mesh = checked.result.mesh;
-  Summary s = in_phase("summarising", [&] { return summarize(checked.result, zone, opt.alternative); });
-  s.claims = checked.reports;
-  bool ok = checked.ok();
-  if (sopt.method != SmoothMethod::None) {
-    in_phase("smoothing", [&] {
-      const std::vector<Point<D>> before = mesh.points();
-      s.smoothing = smooth(mesh, sopt);
-      for (check::Report rep : {check::smoothing_preserved(before, mesh), check::positive_jacobians(mesh)}) {
-        if (rep.claim == check::Claim::PositiveJacobians) rep.claim = check::Claim::PositiveJacobiansAfterSmoothing;
-        ok = ok && rep.ok;
-        s.claims.push_back(rep);
-      }
-    });
-  }
-  io::CellFields fields = in_phase("computing the cell data", [&] { return io::cell_fields(mesh, zone); });
-  if (q.metrics) {
-    in_phase("measuring quality", [&] {
-      std::vector<CornerPoints<D>> corners;
-      for (ElementId e = 0; e < mesh.element_count(); ++e) corners.push_back(corner_points(mesh, e));
-      QualityReport qr = quality_report<D>(corners);
-      for (std::size_t k = 0; k < all_metrics.size(); ++k)
-        if (all_metrics[k] != Metric::ScaledJacobian)
-          fields.push_back({std::string(metric_name(all_metrics[k])), false, qr.values[k]});
-      qr.values.clear();
-      s.quality = std::move(qr);
-    });
-  }
+  const Refined<D> r = refine_problem<D>(grid, zone, opt, sopt, q.metrics);
+  const Mesh<D>& mesh = r.checked.result.mesh;
   std::vector<io::OutputFile*> outputs;
   if (mesh_file) {
     in_phase("writing " + q.output, [&] {
-      io::write_mesh<D>(*mesh_file, io::MeshArrays<D>{mesh.points(), mesh.elements()}, fields,
+      io::write_mesh<D>(*mesh_file, io::MeshArrays<D>{mesh.points(), mesh.elements()}, r.fields,
                         q.binary ? io::Encoding::Binary : io::Encoding::Ascii);
     });
     outputs.push_back(mesh_file.get());
   }
   if (summary_file) {
-    in_phase("writing " + q.summary, [&] { summary_file->stream() << to_json(s).dump(2) << "\n"; });
+    in_phase("writing " + q.summary, [&] { summary_file->stream() << to_json(r.summary).dump(2) << "\n"; });
     outputs.push_back(summary_file.get());
   }
   io::commit_together(outputs);
-  if (!q.quiet) out << to_table(s);
-  return ok ? 0 : 3;
+  if (!q.quiet) out << to_table(r.summary);
+  return r.ok ? 0 : 3;
 }
 
 }  // namespace pillow::app
