@@ -56,6 +56,18 @@ function(pillow_layer name)
 endfunction()
 
 pillow_layer(numerics SOURCES common/numerics/numerics2.cpp common/numerics/numerics3.cpp common/numerics/union_find.cpp PUBLIC Eigen3::Eigen)
+# The headers every layer parses, precompiled once and shared by the layers'
+# libraries (they are compiled with the same flags).
+option(PILLOW_PRECOMPILED_HEADERS "Precompile the common headers (faster builds)" ON)
+set(PILLOW_PCH_HEADERS <Eigen/Dense> <algorithm> <array> <cmath> <cstdint> <limits> <map> <memory> <optional> <sstream> <stdexcept> <string> <vector>)
+if(PILLOW_PRECOMPILED_HEADERS)
+  target_precompile_headers(pillow_numerics PRIVATE ${PILLOW_PCH_HEADERS})
+endif()
+function(pillow_share_pch target)
+  if(PILLOW_PRECOMPILED_HEADERS)
+    target_precompile_headers(${target} REUSE_FROM pillow_numerics)
+  endif()
+endfunction()
 pillow_layer(kernel
   SOURCES common/kernel/kernel2.cpp common/kernel/kernel3.cpp common/kernel/slice_pair.cpp common/kernel/alternative.cpp common/kernel/domain_boundary.cpp
   PUBLIC pillow_numerics)
@@ -86,6 +98,10 @@ pillow_layer(app
     common/app/memory_budget.cpp common/app/quality_command.cpp common/app/refine_command.cpp common/app/selection_spec.cpp common/app/summary.cpp
   PUBLIC pillow_check)
 
+foreach(layer kernel quality smooth io check app)
+  pillow_share_pch(pillow_${layer})
+endforeach()
+
 # The dimension front ends: what the command line declares in
 # common/app/front_ends.hpp and named_shapes.hpp. Object libraries, linked
 # directly into every program that links the command line's layer
@@ -95,6 +111,7 @@ add_library(pillow_front_3d OBJECT src3d/front_end_3d.cpp src3d/table_3_1.cpp sr
 foreach(f pillow_front_2d pillow_front_3d)
   target_link_libraries(${f} PUBLIC pillow_app)
   target_compile_options(${f} PRIVATE -Wall -Wextra)
+  pillow_share_pch(${f})
 endforeach()
 function(pillow_use_front_ends target)
   target_link_libraries(${target} PRIVATE pillow_front_2d pillow_front_3d pillow_app)

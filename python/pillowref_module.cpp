@@ -14,6 +14,7 @@
 /// Cells are in VTK's vertex order (VTK_QUAD, VTK_HEXAHEDRON), as meshio and
 /// every file pillowref writes have them; points are (N, 3), z = 0 in 2D.
 
+#include <nlohmann/json.hpp>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>

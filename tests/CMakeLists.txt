@@ -26,6 +26,8 @@ set(PILLOW_RC_PARAMS "seed=20261214 max_success=200" CACHE STRING "RC_PARAMS for
 add_executable(property_tests doctest_main.cpp property/property_claims.cpp property/property_smoothing.cpp property/property_external_check.cpp)
 target_precompile_headers(property_tests REUSE_FROM unit_tests)
 target_include_directories(property_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# Same definitions as unit_tests, or the shared precompiled header is refused.
+target_compile_definitions(property_tests PRIVATE PILLOW_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_link_libraries(property_tests PRIVATE pillow_check doctest::doctest rapidcheck)
 doctest_discover_tests(property_tests PROPERTIES LABELS property ENVIRONMENT "RC_PARAMS=${PILLOW_RC_PARAMS}")
 

@@ -100,7 +100,7 @@ check::MeshCheckReport check_report_d(const CheckRequest& q, const io::ReadMesh&
   const check::MeshCheckReport r =
       in_phase("checking " + q.mesh, [&] { return check::check_mesh<D>(m, q.mesh, domain, opt); });
   if (json_file) {
-    json_file->stream() << check::to_json(r).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+    json_file->stream() << check::report_json(r);
     io::commit_together({json_file.get()});
   }
   return r;

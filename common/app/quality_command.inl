@@ -34,7 +34,7 @@ int run_quality_d(const QualityRequest& q, const io::ReadMesh& m, std::ostream& 
     outputs.push_back(mesh_file.get());
   }
   if (json_file) {
-    json_file->stream() << to_json(r).dump(2) << "\n";
+    json_file->stream() << quality_json(r);
     outputs.push_back(json_file.get());
   }
   io::commit_together(outputs);

@@ -128,7 +128,7 @@ int run_refine(const RefineRequest& q, std::ostream& out) {
     outputs.push_back(mesh_file.get());
   }
   if (summary_file) {
-    in_phase("writing " + q.summary, [&] { summary_file->stream() << to_json(r.summary).dump(2) << "\n"; });
+    in_phase("writing " + q.summary, [&] { summary_file->stream() << summary_json(r.summary); });
     outputs.push_back(summary_file.get());
   }
   io::commit_together(outputs);

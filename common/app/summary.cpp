@@ -1,6 +1,8 @@
 /// @file summary.cpp
 /// The summary as JSON and as a table (summary.hpp).
 
+#include <nlohmann/json.hpp>
+
 #include "summary.hpp"
 
 namespace pillow {
@@ -109,5 +111,7 @@ std::string to_table(const Summary& s) {
   if (s.quality) o << "metrics (final mesh; definitions: common/quality/metrics.hpp)\n" << to_table(*s.quality);
   return o.str();
 }
+
+std::string summary_json(const Summary& s) { return to_json(s).dump(2) + "\n"; }
 
 }  // namespace pillow

@@ -3,7 +3,7 @@
 /// The refinement summary (issue 2): counts in the terms of thesis Table 3-1
 /// and §2.2 "Note on number of hexes refined", quality, and conformality.
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 
 #include <algorithm>
 #include <cstdint>
@@ -53,6 +53,8 @@ template <int D>
 Summary summarize(const RefinementResult<D>& r, const UniformRefinementZone<D>& urz, Alternative alt);
 
 nlohmann::ordered_json to_json(const Summary& s);
+/// The summary as JSON text, 2-space indent, ending in a newline (`--summary`).
+std::string summary_json(const Summary& s);
 
 /// The summary as an aligned two-column table.
 std::string to_table(const Summary& s);

@@ -1,6 +1,8 @@
 /// @file quality_report.cpp
 /// The quality report as JSON and as a table (quality_report.hpp).
 
+#include <nlohmann/json.hpp>
+
 #include "quality_report.hpp"
 
 namespace pillow {
@@ -60,5 +62,7 @@ std::string to_table(const QualityReport& r) {
   }
   return o.str();
 }
+
+std::string quality_json(const QualityReport& r) { return to_json(r).dump(2) + "\n"; }
 
 }  // namespace pillow

@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <iomanip>
 #include <limits>
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -49,6 +49,8 @@ template <int D>
 QualityReport quality_report(const std::vector<CornerPoints<D>>& elements);
 
 nlohmann::ordered_json to_json(const QualityReport& r);
+/// The report as JSON text, 2-space indent, ending in a newline (`quality --json`).
+std::string quality_json(const QualityReport& r);
 
 /// One block per metric: min, mean, max, then the non-empty histogram bins.
 std::string to_table(const QualityReport& r);

@@ -2,6 +2,7 @@
 // SPEC §2 with Alternative D: 64 replacing elements, an increase of 264
 // (the thesis's and SPEC's number, not this program's output).
 #include <doctest/doctest.h>
+#include <nlohmann/json.hpp>
 
 #include "common/app/summary.hpp"
 
