@@ -56,10 +56,15 @@ function(pillow_layer name)
 endfunction()
 
 pillow_layer(numerics SOURCES common/numerics/numerics2.cpp common/numerics/numerics3.cpp common/numerics/union_find.cpp PUBLIC Eigen3::Eigen)
+if(PILLOW_SANITIZE)
+  # Instrumented libraries need the sanitizer runtimes in whatever links
+  # them, the installed package's consumers included.
+  target_link_options(pillow_numerics INTERFACE -fsanitize=address,undefined)
+endif()
 # The headers every layer parses, precompiled once and shared by the layers'
 # libraries (they are compiled with the same flags).
 option(PILLOW_PRECOMPILED_HEADERS "Precompile the common headers (faster builds)" ON)
-set(PILLOW_PCH_HEADERS <Eigen/Dense> <algorithm> <array> <cmath> <cstdint> <limits> <map> <memory> <optional> <sstream> <stdexcept> <string> <vector>)
+set(PILLOW_PCH_HEADERS <Eigen/Dense> <nlohmann/json.hpp> <algorithm> <array> <cmath> <cstdint> <limits> <map> <memory> <optional> <sstream> <stdexcept> <string> <vector>)
 if(PILLOW_PRECOMPILED_HEADERS)
   target_precompile_headers(pillow_numerics PRIVATE ${PILLOW_PCH_HEADERS})
 endif()
@@ -101,6 +106,11 @@ pillow_layer(app
 foreach(layer kernel quality smooth io check app)
   pillow_share_pch(pillow_${layer})
 endforeach()
+# Files that include little: loading the precompiled header (about 0.8 s)
+# costs more than it saves (measured per file, README "Build time").
+set_source_files_properties(common/numerics/union_find.cpp common/kernel/alternative.cpp common/kernel/slice_pair.cpp
+  common/io/parse_number.cpp common/io/printable.cpp common/io/binary_data.cpp common/io/vtk_types.cpp common/io/svg.cpp
+  common/app/memory_budget.cpp src2d/step_page.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 
 # The dimension front ends: what the command line declares in
 # common/app/front_ends.hpp and named_shapes.hpp. Object libraries, linked
@@ -123,6 +133,8 @@ if(PILLOW_FUZZ)
 endif()
 
 add_executable(pillowref common/app/main.cpp)
+# main.cpp is the command-line parsing (CLI11, 12 s of -O3); the work is in the layers.
+target_compile_options(pillowref PRIVATE -O1)
 set(PILLOW_BUILD_DESCRIPTION "${CMAKE_BUILD_TYPE}")
 if(PILLOW_SANITIZE)
   string(APPEND PILLOW_BUILD_DESCRIPTION ", sanitize=address,undefined")

@@ -11,6 +11,6 @@ if(NOT pybind11_FOUND)
 endif()
 pybind11_add_module(pillowref_python NO_EXTRAS pillowref_module.cpp)
 set_target_properties(pillowref_python PROPERTIES OUTPUT_NAME pillowref LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-target_compile_options(pillowref_python PRIVATE -Wall -Wextra)
+target_compile_options(pillowref_python PRIVATE -Wall -Wextra -O1)  # bindings only; the work is in the layers
 pillow_use_front_ends(pillowref_python)
 set(PILLOW_PYTHON_MODULE_DIR ${CMAKE_CURRENT_BINARY_DIR} PARENT_SCOPE)

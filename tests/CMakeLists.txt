@@ -9,9 +9,18 @@ file(GLOB_RECURSE PILLOW_UNIT_TEST_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/smooth/test_*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/io/test_*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/check/test_*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/app/test_*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src2d/test_*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src3d/test_*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/support/test_*.cpp)
-add_executable(unit_tests doctest_main.cpp ${PILLOW_UNIT_TEST_SOURCES})
-target_precompile_headers(unit_tests PRIVATE <doctest/doctest.h> <Eigen/Dense> <filesystem> <string> <vector> <map> <memory> <optional>)
-set_source_files_properties(doctest_main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+# doctest's main, compiled once for both test executables.
+add_library(pillow_doctest_main OBJECT doctest_main.cpp)
+target_link_libraries(pillow_doctest_main PRIVATE doctest::doctest)
+target_compile_options(pillow_doctest_main PRIVATE -O1)
+add_executable(unit_tests ${PILLOW_UNIT_TEST_SOURCES})
+target_link_libraries(unit_tests PRIVATE pillow_doctest_main)
+target_precompile_headers(unit_tests PRIVATE <doctest/doctest.h> <Eigen/Dense> <nlohmann/json.hpp> <filesystem> <string> <vector> <map> <memory> <optional>)
+# Test files are compiled in batches (each test file keeps its helpers in its
+# own named namespace, so batching cannot make two of them collide), at -O1:
+# the code under test is in the layers' libraries, built with the build type's flags.
+set_target_properties(unit_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 10)
+target_compile_options(unit_tests PRIVATE -O1)
 target_include_directories(unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(unit_tests PRIVATE PILLOW_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_link_libraries(unit_tests PRIVATE doctest::doctest)
@@ -23,12 +32,13 @@ doctest_discover_tests(unit_tests PROPERTIES LABELS unit)
 # longer, larger or with another seed, or to replay a failure (README).
 find_package(rapidcheck REQUIRED)
 set(PILLOW_RC_PARAMS "seed=20261214 max_success=200" CACHE STRING "RC_PARAMS for the property tests under ctest")
-add_executable(property_tests doctest_main.cpp property/property_claims.cpp property/property_smoothing.cpp property/property_external_check.cpp)
+add_executable(property_tests property/property_claims.cpp property/property_smoothing.cpp property/property_external_check.cpp)
 target_precompile_headers(property_tests REUSE_FROM unit_tests)
 target_include_directories(property_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # Same definitions as unit_tests, or the shared precompiled header is refused.
 target_compile_definitions(property_tests PRIVATE PILLOW_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
-target_link_libraries(property_tests PRIVATE pillow_check doctest::doctest rapidcheck)
+target_link_libraries(property_tests PRIVATE pillow_check pillow_doctest_main doctest::doctest rapidcheck)
+target_compile_options(property_tests PRIVATE -O1)  # generators and properties; the code under test is in the libraries
 doctest_discover_tests(property_tests PROPERTIES LABELS property ENVIRONMENT "RC_PARAMS=${PILLOW_RC_PARAMS}")
 
 # Exhaustive small-scope checks: every region of a 4x4 quad grid (all four
@@ -37,6 +47,7 @@ doctest_discover_tests(property_tests PROPERTIES LABELS property ENVIRONMENT "RC
 add_executable(exhaustive_regions proof/exhaustive_regions.cpp)
 target_include_directories(exhaustive_regions PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(exhaustive_regions PRIVATE pillow_check CLI11::CLI11)
+target_compile_options(exhaustive_regions PRIVATE -O1)  # the enumeration; refining and checking are in the libraries
 # The whole 3x3x2 grids (about 1 200 CPU-s) carry the label proof-long, run by
 # `scripts/test.sh --long` and by CI after the default run; the default run
 # (label proof) has an eighth of each, besides the 4x4 and 2x2x4 grids whole.
@@ -227,8 +238,17 @@ set_tests_properties(install.find_package PROPERTIES LABELS cli PASS_REGULAR_EXP
 
 # The Python module (issue 13): Debian's /usr/bin/python3, numpy and meshio.
 if(TARGET pillowref_python)
+  set(PILLOW_PYTHON_TEST_ENV "PYTHONPATH=${PILLOW_PYTHON_MODULE_DIR};PILLOWREF=$<TARGET_FILE:pillowref>")
+  if(PILLOW_SANITIZE)
+    # The interpreter is not instrumented: the ASan runtime must be loaded
+    # first, and the interpreter's own allocations are not ours to leak-check.
+    # libstdc++ beside it, so that ASan's __cxa_throw interceptor finds the real one.
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE PILLOW_LIBASAN OUTPUT_STRIP_TRAILING_WHITESPACE)
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libstdc++.so OUTPUT_VARIABLE PILLOW_LIBSTDCXX OUTPUT_STRIP_TRAILING_WHITESPACE)
+    list(APPEND PILLOW_PYTHON_TEST_ENV "LD_PRELOAD=${PILLOW_LIBASAN} ${PILLOW_LIBSTDCXX}" "ASAN_OPTIONS=detect_leaks=0")
+  endif()
   add_test(NAME python.bindings COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/test_pillowref.py -v)
   set_tests_properties(python.bindings PROPERTIES LABELS python
-    ENVIRONMENT "PYTHONPATH=${PILLOW_PYTHON_MODULE_DIR};PILLOWREF=$<TARGET_FILE:pillowref>"
+    ENVIRONMENT "${PILLOW_PYTHON_TEST_ENV}"
     FAIL_REGULAR_EXPRESSION "FAILED|Error|${PILLOW_SANITIZER_REPORTS}" PASS_REGULAR_EXPRESSION "OK")
 endif()

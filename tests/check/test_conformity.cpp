@@ -5,8 +5,10 @@
 #include "common/check/claims.hpp"
 #include "common/check/conformity.hpp"
 #include "common/kernel/two_refinement.hpp"
+#include "support/check_fixtures.hpp"
 
 using namespace pillow;
+using namespace pillow_test;
 namespace {
 RefinementResult<3> small_refinement() {
   static const StructuredGrid<3> grid({6, 6, 6});
@@ -14,19 +16,6 @@ RefinementResult<3> small_refinement() {
   z.set_box({2, 2, 2}, {4, 4, 4}, true);
   return two_refine(grid, z, RefinementOptions{});
 }
-}  // namespace
-
-namespace {
-const StructuredGrid<3>& grid666() {
-  static const StructuredGrid<3> grid({6, 6, 6});
-  return grid;
-}
-UniformRefinementZone<3> zone666() {
-  UniformRefinementZone<3> z(grid666().extents());
-  z.set_box({2, 2, 2}, {4, 4, 4}, true);
-  return z;
-}
-bool mentions(const check::Report& r, const std::string& what) { return r.first.find(what) != std::string::npos; }
 }  // namespace
 
 TEST_CASE("a refined mesh is all-hex and conformal") {

@@ -3,20 +3,10 @@
 
 #include "common/check/claims.hpp"
 #include "support/region_case.hpp"
+#include "support/check_fixtures.hpp"
 
 using namespace pillow;
-namespace {
-const StructuredGrid<3>& grid666() {
-  static const StructuredGrid<3> grid({6, 6, 6});
-  return grid;
-}
-UniformRefinementZone<3> zone666() {
-  UniformRefinementZone<3> z(grid666().extents());
-  z.set_box({2, 2, 2}, {4, 4, 4}, true);
-  return z;
-}
-bool mentions(const check::Report& r, const std::string& what) { return r.first.find(what) != std::string::npos; }
-}  // namespace
+using namespace pillow_test;
 
 TEST_CASE("C3 fails on a shrink set that misses part of R's neighbourhood, or whose F is not a manifold") {
   const auto z = zone666();

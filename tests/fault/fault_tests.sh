@@ -5,6 +5,9 @@
 # line (ctest matches it), exits 1 on a failure and 77 when the machine
 # cannot run it (ctest SKIP_RETURN_CODE).
 set -u
+# Under AddressSanitizer the write shim is preloaded ahead of the ASan
+# runtime; ASan's interceptors still run after the shim's (dlsym RTLD_NEXT).
+export ASAN_OPTIONS="${ASAN_OPTIONS:-}${ASAN_OPTIONS:+:}verify_asan_link_order=0"
 pr=$1
 shim=$2
 work=$3/$4

@@ -8,6 +8,8 @@ work=$2
 here=$(cd "$(dirname "$0")" && pwd)
 rm -rf "$work"
 mkdir -p "$work"
+# A failing step shows its log (the steps' output goes to files).
+trap 'status=$?; [ $status -eq 0 ] || { echo "FAIL: step failed (exit $status)"; tail -n 30 "$work"/*.log 2> /dev/null; }' EXIT
 cmake --install "$build" --prefix "$work/prefix" > "$work/install.log"
 [ -f "$work/prefix/lib/cmake/pillowref/pillowrefConfig.cmake" ] || { echo "FAIL: no pillowrefConfig.cmake"; exit 1; }
 [ -f "$work/prefix/include/pillowref/kernel/two_refinement.hpp" ] || { echo "FAIL: no headers"; exit 1; }

@@ -17,30 +17,11 @@
 #include "common/io/printable.hpp"
 #include "common/kernel/memory_estimate.hpp"
 #include "common/kernel/two_refinement.hpp"
+#include "support/scratch_files.hpp"
 
 using namespace pillow;
+using namespace pillow_test;
 namespace fs = std::filesystem;
-namespace {
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("pillowref-test-reliability-" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-std::string contents(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-std::size_t entries(const fs::path& d) {
-  return static_cast<std::size_t>(std::distance(fs::directory_iterator(d), fs::directory_iterator()));
-}
-void spit(const fs::path& p, const std::string& s) {
-  std::ofstream o(p, std::ios::binary);
-  o << s;
-}
-
-}  // namespace
 
 TEST_CASE("OutputFile: nothing at the path until committed, nothing left when dropped") {
   const fs::path d = fresh_dir("output");

@@ -8,18 +8,10 @@
 #include <limits>
 
 #include "common/quality/metrics.hpp"
+#include "support/mesh_measures.hpp"
 
 using namespace pillow;
-namespace {
-/// The unit D-cube scaled by h, corners in Cube<D> order.
-template <int D>
-CornerPoints<D> cube(double h = 1) {
-  CornerPoints<D> x;
-  for (int c = 0; c < Cube<D>::corners; ++c)
-    for (int d = 0; d < D; ++d) x[c][d] = h * Cube<D>::coordinate(c, d);
-  return x;
-}
-}  // namespace
+using namespace pillow_test;
 
 TEST_CASE("metrics: the unit cube and square score 1, the Jacobian is the volume") {
   for (double h : {1.0, 0.25, 3.0}) {

@@ -2,18 +2,10 @@
 #include <doctest/doctest.h>
 
 #include "common/quality/quality_report.hpp"
+#include "support/mesh_measures.hpp"
 
 using namespace pillow;
-namespace {
-/// The unit D-cube scaled by h, corners in Cube<D> order.
-template <int D>
-CornerPoints<D> cube(double h = 1) {
-  CornerPoints<D> x;
-  for (int c = 0; c < Cube<D>::corners; ++c)
-    for (int d = 0; d < D; ++d) x[c][d] = h * Cube<D>::coordinate(c, d);
-  return x;
-}
-}  // namespace
+using namespace pillow_test;
 
 TEST_CASE("quality report: min, mean, max and histogram counts") {
   std::vector<CornerPoints<3>> elements{cube<3>(), cube<3>()};

@@ -4,15 +4,10 @@
 #include <memory>
 
 #include "src2d/step_pictures.hpp"
+#include "support/mesh_measures.hpp"
 
 using namespace pillow;
-namespace {
-std::size_t count(const std::string& text, const std::string& what) {
-  std::size_t n = 0;
-  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
-  return n;
-}
-}  // namespace
+using namespace pillow_test;
 
 TEST_CASE("step picture: one polygon per element, legend as rectangles") {
   const StructuredGrid<2> grid({5, 3});

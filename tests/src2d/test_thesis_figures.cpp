@@ -10,7 +10,7 @@
 using namespace pillow;
 
 namespace {
-Summary run(const std::string& name) {
+Summary summary_of(const std::string& name) {
   for (const auto& s : thesis_figures_2d())
     if (s.name == name) {
       const StructuredGrid<2> grid(s.grid);
@@ -23,7 +23,7 @@ Summary run(const std::string& name) {
 }  // namespace
 
 TEST_CASE("Fig. 1-3: a 2x2 region") {
-  const Summary s = run("fig-1-3");
+  const Summary s = summary_of("fig-1-3");
   CHECK(s.urz_elements == 16);
   CHECK(s.elements == 92);
   CHECK(s.tz_cells == 8);
@@ -35,7 +35,7 @@ TEST_CASE("Fig. 1-3: a 2x2 region") {
 }
 
 TEST_CASE("Fig. 1-4: a 1x1 region - two cells become 5 (thesis §2.2 'heavy' transition)") {
-  const Summary s = run("fig-1-4");
+  const Summary s = summary_of("fig-1-4");
   CHECK(s.urz_elements == 4);
   CHECK(s.elements == 86);
   CHECK(s.tz_cells == 7);
@@ -47,7 +47,7 @@ TEST_CASE("Fig. 1-4: a 1x1 region - two cells become 5 (thesis §2.2 'heavy' tra
 }
 
 TEST_CASE("Fig. 1-5: a 2x1 region uses 8 transition cells, as many as the 2x2 (thesis §1.3.1)") {
-  const Summary s = run("fig-1-5");
+  const Summary s = summary_of("fig-1-5");
   CHECK(s.urz_elements == 8);
   CHECK(s.elements == 90);
   CHECK(s.tz_cells == 8);

@@ -3,14 +3,11 @@
 #include <doctest/doctest.h>
 
 #include "src3d/cutaway.hpp"
+#include "support/mesh_measures.hpp"
 
 using namespace pillow;
+using namespace pillow_test;
 namespace {
-std::size_t count(const std::string& text, const std::string& what) {
-  std::size_t n = 0;
-  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
-  return n;
-}
 io::ReadMesh bar(int cells) {  // cells unit hexes along x, internal corner order
   io::ReadMesh m;
   m.dimension = 3;

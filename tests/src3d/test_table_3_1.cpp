@@ -9,8 +9,10 @@
 #include "src3d/table_3_1_shapes.hpp"
 #include "common/quality/element_quality.hpp"
 #include "common/smooth/smooth.hpp"
+#include "support/mesh_measures.hpp"
 
 using namespace pillow;
+using namespace pillow_test;
 
 TEST_CASE("Table 3-1: the SPEC §2 counts for A-D on the five shapes") {
   const auto shapes = table_3_1_shapes();
@@ -61,14 +63,6 @@ TEST_CASE("Table 3-1: with the saddle repair on, every alternative is valid on e
     }
   }
 }
-
-namespace {
-double min_sj(const Mesh<3>& m) {
-  double q = 2;
-  for (ElementId e = 0; e < m.element_count(); ++e) q = std::min(q, element_scaled_jacobian(m, e));
-  return q;
-}
-}  // namespace
 
 // Issue 4's targets, from the figures typed in table_3_1_reference() (thesis
 // Table 3-1): Alternative D after the default smoothing beats the thesis's

@@ -1,0 +1,40 @@
+#pragma once
+/// @file mesh_measures.hpp
+/// Small measures the tests compare: the smallest scaled Jacobian of a mesh,
+/// the unit D-cube's corners, occurrences of a string.
+
+#include <algorithm>
+#include <string>
+
+#include "common/kernel/mesh.hpp"
+#include "common/numerics/corner_jacobian.hpp"
+#include "common/numerics/cube.hpp"
+#include "common/quality/element_quality.hpp"
+
+namespace pillow_test {
+
+/// The smallest scaled corner Jacobian over the elements of `m` (2 if it has none).
+template <int D>
+double min_sj(const pillow::Mesh<D>& m) {
+  double q = 2;
+  for (pillow::ElementId e = 0; e < m.element_count(); ++e) q = std::min(q, pillow::element_scaled_jacobian(m, e));
+  return q;
+}
+
+/// The unit D-cube scaled by h, corners in Cube<D> order.
+template <int D>
+pillow::CornerPoints<D> cube(double h = 1) {
+  pillow::CornerPoints<D> x;
+  for (int c = 0; c < pillow::Cube<D>::corners; ++c)
+    for (int d = 0; d < D; ++d) x[c][d] = h * pillow::Cube<D>::coordinate(c, d);
+  return x;
+}
+
+/// How often `what` occurs in `text` (overlapping occurrences counted).
+inline std::size_t count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+}  // namespace pillow_test
