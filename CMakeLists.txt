@@ -96,7 +96,7 @@ if(PILLOW_EXODUS)
   target_link_libraries(pillow_io PRIVATE ${EXODUS_LIBRARY} ${NETCDF_LIBRARY})
 endif()
 pillow_layer(check
-  SOURCES common/check/check2.cpp common/check/check3.cpp common/check/report.cpp common/check/external/mesh_check_report.cpp
+  SOURCES common/check/check2.cpp common/check/check3.cpp common/check/report.cpp common/check/external/mesh_check_report.cpp common/check/external/check_refinement.cpp
   PUBLIC pillow_io)
 pillow_layer(app
   SOURCES common/app/app2.cpp common/app/app3.cpp common/app/check_command.cpp common/app/demo_command.cpp common/app/input_mesh.cpp

@@ -199,6 +199,15 @@ set_tests_properties(cli.check_broken_fixtures cli.check_oracles cli.check_expec
 # this sphere region to 1.8e-7, which check reported as coincident nodes.
 add_test(NAME cli.check_sphere_smoothed COMMAND bash -c "$<TARGET_FILE:pillowref> refine --grid 12x12x12 --select sphere:6,6,6,4 -q -o ${OUT}/sphere.vtu --binary && $<TARGET_FILE:pillowref> check ${OUT}/sphere.vtu --grid 12x12x12 --select sphere:6,6,6,4")
 set_tests_properties(cli.check_sphere_smoothed PROPERTIES PASS_REGULAR_EXPRESSION "280 cells, expect 8\\): 8: 280 cells.*every check passes" LABELS cli)
+# Issue 14: a selection so scattered (random 30 % of a 10^3 grid, seed 5)
+# that it gives more elements (8 033) than refining every cell (8 000): warned.
+add_test(NAME cli.refine_scattered_warning COMMAND bash -c "$<TARGET_FILE:pillowref> refine --grid 10x10x10 --select-file ${CMAKE_CURRENT_SOURCE_DIR}/data/scattered_30_percent_10x10x10.txt --smooth none --summary ${OUT}/scattered.json && grep '\"more_elements_than_whole_grid\": true' ${OUT}/scattered.json")
+set_tests_properties(cli.refine_scattered_warning PROPERTIES PASS_REGULAR_EXPRESSION "warning +this selection gives more elements \\(8033\\) than refining the whole grid would \\(8000\\).*more_elements_than_whole_grid" LABELS cli)
+# Issue 14: the 48^3 ball of radius 12 as placed wrote coincident nodes (the
+# quality search squashed pillow layers); refine now runs pillowref check on
+# what it writes, and this one passes it.
+add_test(NAME cli.refine_ball_48_as_placed COMMAND bash -c "$<TARGET_FILE:pillowref> refine --grid 48x48x48 --select sphere:24,24,24,12 --smooth none -o ${OUT}/ball48.vtu && $<TARGET_FILE:pillowref> check ${OUT}/ball48.vtu --grid 48x48x48 --select sphere:24,24,24,12")
+set_tests_properties(cli.refine_ball_48_as_placed PROPERTIES PASS_REGULAR_EXPRESSION "C1-all-quad-hex +holds.*pillowref-check +holds.*every check passes" FAIL_REGULAR_EXPRESSION "FAILS" LABELS cli)
 add_test(NAME cli.error_check_empty_selection COMMAND ${PR} check ${OUT}/box.vtu --grid 12x12x12 --select sphere:100,100,100,1)
 set_tests_properties(cli.error_check_empty_selection PROPERTIES PASS_REGULAR_EXPRESSION "check: the selection is empty" DEPENDS cli.refine_box_3d LABELS cli)
 add_test(NAME cli.error_check_tolerance COMMAND ${PR} check ${OUT}/box.vtu --tolerance inf)

@@ -28,7 +28,7 @@ template std::pair<StructuredGrid<2>, UniformRefinementZone<2>> build_problem<2>
                                                                                  bool require_selection);
 template RefinementOptions refinement_options<2>(const RefineRequest& q);
 template Refined<2> refine_problem<2>(std::shared_ptr<const StructuredGrid<2>>, const UniformRefinementZone<2>&, const RefinementOptions&, const SmoothOptions&, bool);
-template int run_refine<2>(const RefineRequest& q, std::ostream& out);
+template int run_refine<2>(const RefineRequest& q, std::ostream& out, std::ostream& err);
 template std::vector<char> original_selection<2>(const CheckRequest& q, const io::ReadMesh& o,
                                                  const check::CubeMesh<2>& om);
 template check::MeshCheckReport check_report_d<2>(const CheckRequest& q, const io::ReadMesh& m);

@@ -28,7 +28,7 @@ template std::pair<StructuredGrid<3>, UniformRefinementZone<3>> build_problem<3>
                                                                                  bool require_selection);
 template RefinementOptions refinement_options<3>(const RefineRequest& q);
 template Refined<3> refine_problem<3>(std::shared_ptr<const StructuredGrid<3>>, const UniformRefinementZone<3>&, const RefinementOptions&, const SmoothOptions&, bool);
-template int run_refine<3>(const RefineRequest& q, std::ostream& out);
+template int run_refine<3>(const RefineRequest& q, std::ostream& out, std::ostream& err);
 template std::vector<char> original_selection<3>(const CheckRequest& q, const io::ReadMesh& o,
                                                  const check::CubeMesh<3>& om);
 template check::MeshCheckReport check_report_d<3>(const CheckRequest& q, const io::ReadMesh& m);

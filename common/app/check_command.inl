@@ -83,7 +83,7 @@ check::MeshCheckReport check_report_d(const CheckRequest& q, const io::ReadMesh&
                                   std::to_string(D) + "D");
     const auto om = check::cube_mesh<D>(o);
     domain = check::original_from_mesh<D>(om, original_selection<D>(q, o, om),
-                                          q.options.tolerance * check::mean_edge_length<D>(om), q.original);
+                                          q.options.tolerance * check::median_edge_length<D>(om), q.original);
   } else if (!q.region.grid.empty() || !q.region.shape.empty()) {
     auto [grid, zone] = build_problem<D>(q.region, false);
     const bool asked = !q.region.select.empty() || !q.region.select_files.empty() || !q.region.shape.empty();

@@ -4,6 +4,7 @@
 #include "demo_command.hpp"
 
 #include <filesystem>
+#include <iostream>
 
 #include "check_command.hpp"
 #include "front_ends.hpp"
@@ -31,7 +32,7 @@ int run_demo(const std::string& dir, std::ostream& out) {
     q.output = (fs::path(dir) / (shape + ".vtu")).string();
     q.summary = (fs::path(dir) / (shape + ".json")).string();
     out << "== " << shape << " (Alternative D) -> " << q.output << "\n";
-    status = std::max(status, dimension == 2 ? run_refine<2>(q, out) : run_refine<3>(q, out));
+    status = std::max(status, dimension == 2 ? run_refine<2>(q, out, std::cerr) : run_refine<3>(q, out, std::cerr));
   };
   for (const auto& s : named_shapes<2>()) one(s.name, 2);
   for (const auto& s : named_shapes<3>()) one(s.name, 3);

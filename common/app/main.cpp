@@ -31,7 +31,7 @@ int dimension_of(const RefineRequest& q) {
 }
 
 int refine(const RefineRequest& q) {
-  return dimension_of(q) == 2 ? pillow::app::run_refine<2>(q, std::cout) : pillow::app::run_refine<3>(q, std::cout);
+  return dimension_of(q) == 2 ? pillow::app::run_refine<2>(q, std::cout, std::cerr) : pillow::app::run_refine<3>(q, std::cout, std::cerr);
 }
 
 /// An option whose value is one of the names of an enum: CLI11 checks it
@@ -112,7 +112,7 @@ Command refine_command(CLI::App& app, Requests& r) {
   add_choice(
       cmd, "--smooth-objective", q.smooth_objective,
       [](const std::string& s) { return pillow::parse_smooth_objective(s); }, pillow::smooth_objective_names(),
-      "optimize: min-sj (maximise the minimum scaled Jacobian) or mean-ratio", "min-sj");
+      "optimize: min-sj (maximise the minimum scaled Jacobian), mean-ratio or condition (condition number)", "min-sj");
   cmd->add_option("--smooth-iterations", q.smooth_iterations, "sweeps over the movable nodes at most")
       ->capture_default_str();
   cmd->add_option("--smooth-tolerance", q.smooth_tolerance,
@@ -168,7 +168,7 @@ Command check_command(CLI::App& app, Requests& r) {
                   "file of selected cells ('i j [k]' with --grid, one position with --original)");
   cmd->add_option("--expect", q.expect, "2: two-refinement (2^D elements per selected cell), 3: three-refinement (3^D)")
       ->capture_default_str();
-  cmd->add_option("--tolerance", q.options.tolerance, "length tolerance, relative to the mean edge length")
+  cmd->add_option("--tolerance", q.options.tolerance, "length tolerance, relative to the median edge length")
       ->capture_default_str();
   cmd->add_option("--volume-tolerance", q.options.volume_tolerance, "relative tolerance of the total volume")
       ->capture_default_str();

@@ -74,6 +74,13 @@ struct Refined {
   Summary summary;                      ///< with every claim, S1 and C5 after smoothing among them
   io::CellFields fields;                ///< original_cell, in_urz, created_pass, scaled_jacobian (and the metrics)
   bool ok = false;                      ///< every claim holds
+  /// The external check (`pillowref check` on the mesh as written) when it
+  /// failed, else nullptr: such a mesh is never written.
+  const check::Report* failed_external_check() const {
+    for (const check::Report& r : summary.claims)
+      if (r.claim == check::Claim::ExternalCheck && !r.ok) return &r;
+    return nullptr;
+  }
 };
 
 /// Refine, check every claim, smooth and measure as asked (no file written).
@@ -82,11 +89,13 @@ Refined<D> refine_problem(std::shared_ptr<const StructuredGrid<D>> grid, const U
                           const RefinementOptions& opt, const SmoothOptions& sopt, bool metrics);
 
 /// Run `refine` for dimension D. Writes nothing unless everything succeeded:
-/// the mesh and the summary are committed together (output_file.hpp).
+/// the mesh and the summary are committed together (output_file.hpp). A mesh
+/// that fails the external check (`pillowref check`) is not written at all;
+/// the summary is, and one line on `err` names the first violation.
 /// @return process exit status: 0 when every claim of the register holds
 ///         (check/claims.hpp), 3 otherwise.
 template <int D>
-int run_refine(const RefineRequest& q, std::ostream& out);
+int run_refine(const RefineRequest& q, std::ostream& out, std::ostream& err);
 
 extern template Refined<2> refine_problem<2>(std::shared_ptr<const StructuredGrid<2>>, const UniformRefinementZone<2>&,
                                              const RefinementOptions&, const SmoothOptions&, bool);
@@ -98,7 +107,7 @@ extern template std::pair<StructuredGrid<3>, UniformRefinementZone<3>> build_pro
                                                                                         bool require_selection);
 extern template RefinementOptions refinement_options<2>(const RefineRequest& q);
 extern template RefinementOptions refinement_options<3>(const RefineRequest& q);
-extern template int run_refine<2>(const RefineRequest& q, std::ostream& out);
-extern template int run_refine<3>(const RefineRequest& q, std::ostream& out);
+extern template int run_refine<2>(const RefineRequest& q, std::ostream& out, std::ostream& err);
+extern template int run_refine<3>(const RefineRequest& q, std::ostream& out, std::ostream& err);
 
 }  // namespace pillow::app

@@ -70,7 +70,9 @@ RefinementOptions refinement_options(const RefineRequest& q) {
 template <int D>
 Refined<D> refine_problem(std::shared_ptr<const StructuredGrid<D>> grid, const UniformRefinementZone<D>& zone, const RefinementOptions& opt,
                           const SmoothOptions& sopt, bool metrics) {
-  Refined<D> out{in_phase("refining", [&] { return check::refine_and_check<D>(grid, zone, opt); }), {}, {}, false};
+  const bool smoothing = sopt.method != SmoothMethod::None;
+  Refined<D> out{
+      in_phase("refining", [&] { return check::refine_and_check<D>(grid, zone, opt, {}, !smoothing); }), {}, {}, false};
   Mesh<D>& mesh = out.checked.result.mesh;
   Summary& s = out.summary;
   s = in_phase("summarising", [&] { return summarize(out.checked.result, zone, opt.alternative); });
@@ -85,6 +87,11 @@ Refined<D> refine_problem(std::shared_ptr<const StructuredGrid<D>> grid, const U
         out.ok = out.ok && rep.ok;
         s.claims.push_back(rep);
       }
+    });
+    in_phase("checking the mesh as pillowref check would", [&] {
+      s.claims.push_back(
+          check::external_check_claim(check::check_refinement(mesh, zone, refines_every_axis<D>(opt))));
+      out.ok = out.ok && s.claims.back().ok;
     });
   }
   out.fields = in_phase("computing the cell data", [&] { return io::cell_fields(mesh, zone); });
@@ -104,7 +111,7 @@ Refined<D> refine_problem(std::shared_ptr<const StructuredGrid<D>> grid, const U
 }
 
 template <int D>
-int run_refine(const RefineRequest& q, std::ostream& out) {
+int run_refine(const RefineRequest& q, std::ostream& out, std::ostream& err) {
   const MemoryLimit limit = memory_limit(q.max_memory);
   auto [built_grid, zone] = in_phase("reading the grid and the selection", [&] { return build_problem<D>(q); });
   const auto grid = std::make_shared<const StructuredGrid<D>>(std::move(built_grid));
@@ -120,6 +127,11 @@ int run_refine(const RefineRequest& q, std::ostream& out) {
   const Refined<D> r = refine_problem<D>(grid, zone, opt, sopt, q.metrics);
   const Mesh<D>& mesh = r.checked.result.mesh;
   std::vector<io::OutputFile*> outputs;
+  if (const check::Report* bad = r.failed_external_check(); bad && mesh_file) {
+    err << "pillowref refine: " << q.output << " not written: the refined mesh fails pillowref check ("
+        << bad->violations << " violations; first " << bad->first << ")\n";
+    mesh_file.reset();  // discarded: no file, no temporary
+  }
   if (mesh_file) {
     in_phase("writing " + q.output, [&] {
       io::write_mesh<D>(*mesh_file, io::MeshArrays<D>{mesh.points(), mesh.elements()}, r.fields,

@@ -18,6 +18,8 @@ nlohmann::ordered_json to_json(const Summary& s) {
   j["urz_cells_not_refined"] = s.urz_cells_not_refined;
   j["tz_cells"] = s.tz_cells;
   j["tz_increase"] = s.tz_increase;
+  j["whole_grid_elements"] = s.whole_grid_elements;
+  j["more_elements_than_whole_grid"] = s.elements > s.whole_grid_elements;
   nlohmann::ordered_json h = nlohmann::ordered_json::object();
   for (const auto& [k, v] : s.tz_histogram) h[std::to_string(k)] = v;
   j["tz_histogram"] = h;
@@ -73,6 +75,10 @@ std::string to_table(const Summary& s) {
   row("urz_elements", std::to_string(s.urz_elements));
   row("tz_cells", std::to_string(s.tz_cells));
   row("tz_increase", std::to_string(s.tz_increase));
+  if (s.elements > s.whole_grid_elements)
+    row("warning", "this selection gives more elements (" + std::to_string(s.elements) +
+                       ") than refining the whole grid would (" + std::to_string(s.whole_grid_elements) +
+                       "): refine every cell instead");
   std::string h;
   for (const auto& [k, v] : s.tz_histogram) h += (h.empty() ? "" : ", ") + std::to_string(k) + ": " + std::to_string(v);
   row("tz_histogram", "{" + h + "}  (elements per cell: cells)");

@@ -32,6 +32,10 @@ struct Summary {
   std::int64_t urz_cells_not_refined = 0;  ///< Ω_URZ cells not holding exactly 2^passes elements
   std::int64_t tz_cells = 0;               ///< non-Ω_URZ cells ever in a shrink set
   std::int64_t tz_increase = 0;            ///< elements from non-Ω_URZ cells minus those cells (Table 3-1 "increase")
+  /// Elements of refining every cell of the grid (2^passes each). A selection
+  /// so scattered that `elements` exceeds it is better refined whole: the
+  /// summary warns (issue 14).
+  std::int64_t whole_grid_elements = 0;
   std::map<int, std::int64_t> tz_histogram;  ///< elements per transition-zone cell -> cells
   std::vector<int> new_elements_per_pass;
   int manifold_repairs = 0;

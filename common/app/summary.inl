@@ -31,6 +31,7 @@ Summary summarize(const RefinementResult<D>& r, const UniformRefinementZone<D>& 
     }
   }
   s.tz_increase = non_urz_elements - (s.original_cells - s.urz_cells);
+  s.whole_grid_elements = s.original_cells * target;
   for (const auto& p : r.passes) s.new_elements_per_pass.push_back(p.new_elements);
   for (const auto& rep : r.repairs) (rep.kind == Repair::Kind::Manifold ? s.manifold_repairs : s.saddle_repairs)++;
   for (const auto& p : r.pairs) s.residual_saddles += p.residual_saddles;

@@ -5,6 +5,7 @@
 #include "conformity.inl"
 #include "determinism.inl"
 #include "element_counts.inl"
+#include "external/check_refinement.inl"
 #include "external/cube_mesh.inl"
 #include "external/domain_checks.inl"
 #include "external/geometric_conformity.inl"
@@ -37,10 +38,12 @@ template std::vector<Report> check_result<2>(const RefinementResult<2>& r, const
                                              Report pairing, const Report& pillows);
 template CheckedRefinement<2> refine_and_check<2>(std::shared_ptr<const StructuredGrid<2>>,
                                                   const UniformRefinementZone<2>&, const RefinementOptions&,
-                                                  const RefinementObserver<2>&);
+                                                  const RefinementObserver<2>&, bool);
 
+template MeshCheckReport check_refinement<2>(const Mesh<2>& mesh, const UniformRefinementZone<2>& urz,
+                                                bool every_axis);
 template CubeMesh<2> cube_mesh<2>(const io::ReadMesh& m);
-template double mean_edge_length<2>(const CubeMesh<2>& m);
+template double median_edge_length<2>(const CubeMesh<2>& m);
 template std::pair<Eigen::Matrix<double, 1, 1>, double> nearest_on_facet<2>(const FacetPoints<2>& f, const Point<2>& p);
 template double bucket_size<2>(const std::vector<Point<2>>& lo, const std::vector<Point<2>>& hi);
 template class BoxBuckets<2>;

@@ -5,6 +5,7 @@
 #include "conformity.inl"
 #include "determinism.inl"
 #include "element_counts.inl"
+#include "external/check_refinement.inl"
 #include "external/cube_mesh.inl"
 #include "external/domain_checks.inl"
 #include "external/geometric_conformity.inl"
@@ -37,10 +38,12 @@ template std::vector<Report> check_result<3>(const RefinementResult<3>& r, const
                                              Report pairing, const Report& pillows);
 template CheckedRefinement<3> refine_and_check<3>(std::shared_ptr<const StructuredGrid<3>>,
                                                   const UniformRefinementZone<3>&, const RefinementOptions&,
-                                                  const RefinementObserver<3>&);
+                                                  const RefinementObserver<3>&, bool);
 
+template MeshCheckReport check_refinement<3>(const Mesh<3>& mesh, const UniformRefinementZone<3>& urz,
+                                                bool every_axis);
 template CubeMesh<3> cube_mesh<3>(const io::ReadMesh& m);
-template double mean_edge_length<3>(const CubeMesh<3>& m);
+template double median_edge_length<3>(const CubeMesh<3>& m);
 template std::pair<Eigen::Matrix<double, 2, 1>, double> nearest_on_facet<3>(const FacetPoints<3>& f, const Point<3>& p);
 template double bucket_size<3>(const std::vector<Point<3>>& lo, const std::vector<Point<3>>& hi);
 template class BoxBuckets<3>;

@@ -15,6 +15,7 @@
 #include "conformity.hpp"
 #include "determinism.hpp"
 #include "element_counts.hpp"
+#include "external/check_refinement.hpp"
 #include "geometry.hpp"
 #include "jacobian.hpp"
 #include "pairing_rule.hpp"
@@ -26,7 +27,7 @@ namespace pillow::check {
 template <int D>
 struct CheckedRefinement {
   RefinementResult<D> result;
-  std::vector<Report> reports;  ///< C1 .. C6
+  std::vector<Report> reports;  ///< C1 .. C6, then the external check when it ran
   bool ok() const {
     for (const Report& r : reports)
       if (!r.ok) return false;
@@ -52,25 +53,30 @@ std::vector<Report> check_result(const RefinementResult<D>& r, const UniformRefi
 /// Two-refine and check every claim (thesis §2.2–2.3 through two_refine()).
 /// @param grid      shared with the result (two_refine()).
 /// @param observer  called as well, after this function's own callbacks.
-/// @post reports holds C1–C6 in register order; C7 needs two runs (same_mesh()).
+/// @param external  also run `pillowref check` on the result (check_refinement());
+///                  a caller that moves the nodes afterwards (smoothing) runs it
+///                  on what it writes instead.
+/// @post reports holds C1–C6 in register order, then the external check when
+///       `external`; C7 needs two runs (same_mesh()).
 template <int D>
 CheckedRefinement<D> refine_and_check(std::shared_ptr<const StructuredGrid<D>> grid,
                                       const UniformRefinementZone<D>& urz, const RefinementOptions& opt,
-                                      const RefinementObserver<D>& observer = {});
+                                      const RefinementObserver<D>& observer = {}, bool external = true);
 
 /// The same on a copy of `grid`, which the result then owns.
 template <int D>
 CheckedRefinement<D> refine_and_check(const StructuredGrid<D>& grid, const UniformRefinementZone<D>& urz,
-                                      const RefinementOptions& opt, const RefinementObserver<D>& observer = {}) {
-  return refine_and_check<D>(std::make_shared<const StructuredGrid<D>>(grid), urz, opt, observer);
+                                      const RefinementOptions& opt, const RefinementObserver<D>& observer = {},
+                                      bool external = true) {
+  return refine_and_check<D>(std::make_shared<const StructuredGrid<D>>(grid), urz, opt, observer, external);
 }
 
 extern template CheckedRefinement<2> refine_and_check<2>(std::shared_ptr<const StructuredGrid<2>>,
                                                          const UniformRefinementZone<2>&, const RefinementOptions&,
-                                                         const RefinementObserver<2>&);
+                                                         const RefinementObserver<2>&, bool);
 extern template CheckedRefinement<3> refine_and_check<3>(std::shared_ptr<const StructuredGrid<3>>,
                                                          const UniformRefinementZone<3>&, const RefinementOptions&,
-                                                         const RefinementObserver<3>&);
+                                                         const RefinementObserver<3>&, bool);
 extern template std::vector<Report> check_result<2>(const RefinementResult<2>& r, const UniformRefinementZone<2>& urz,
                                                     Report pairing, const Report& pillows);
 extern template std::vector<Report> check_result<3>(const RefinementResult<3>& r, const UniformRefinementZone<3>& urz,

@@ -25,7 +25,7 @@ std::vector<Report> check_result(const RefinementResult<D>& r, const UniformRefi
 template <int D>
 CheckedRefinement<D> refine_and_check(std::shared_ptr<const StructuredGrid<D>> grid,
                                       const UniformRefinementZone<D>& urz, const RefinementOptions& opt,
-                                      const RefinementObserver<D>& observer) {
+                                      const RefinementObserver<D>& observer, bool external) {
   Report pairing, pillows;
   std::int64_t before = 0;
   RefinementObserver<D> obs;
@@ -49,6 +49,9 @@ CheckedRefinement<D> refine_and_check(std::shared_ptr<const StructuredGrid<D>> g
   };
   CheckedRefinement<D> out{two_refine<D>(grid, urz, opt, obs), {}};
   out.reports = check_result(out.result, urz, std::move(pairing), pillows);
+  if (external)
+    out.reports.push_back(
+        external_check_claim(check_refinement(out.result.mesh, urz, refines_every_axis<D>(opt))));
   return out;
 }
 

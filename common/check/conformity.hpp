@@ -16,10 +16,23 @@
 
 namespace pillow::check {
 
-/// Claim C1 (thesis §2.1: pillowing keeps the mesh all-hex): every element
-/// has 2^D distinct nodes.
-/// @param mesh  any mesh of D-cubes.
-/// @return the first element that repeats a node.
+/// The C1 bound on edges: no edge of an element shorter than this fraction of
+/// the shortest edge of the original cell it descends from (physical space).
+/// Two-refinement halves edges and each pass's pillow layer is half a
+/// shrink-set element thick, so sound elements stay above 2^-2D of their
+/// cell; placement may shorten a layer much further to keep corners valid
+/// (node_placement.hpp step 2: 5e-6 of the cell on isolated cells, the worst
+/// measured), and this bound, 2^-18 (3.8e-6), is where that becomes a
+/// collapse. It is several times above `pillowref check`'s coincidence
+/// tolerance (10^-6 of the median edge, itself at most the cell's): a mesh
+/// that holds C1 has no nodes `check` would merge. proofs/conformality.md.
+inline constexpr double kMinEdgeFraction = 0x1p-18;
+
+/// Claim C1 (thesis §2.1: pillowing keeps the mesh all-hex), with geometry:
+/// every element has 2^D distinct nodes at distinct positions, and no edge
+/// shorter than kMinEdgeFraction of its original cell's shortest edge.
+/// @param mesh  any mesh of D-cubes made from mesh.grid() (element info names the cell).
+/// @return the first element that repeats a node or has a collapsed edge.
 template <int D>
 Report all_cubes(const Mesh<D>& mesh);
 

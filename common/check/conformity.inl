@@ -3,6 +3,7 @@
 /// Bodies of conformity.hpp: claims C1 and C2.
 
 #include "conformity.hpp"
+#include <limits>
 
 namespace pillow::check {
 
@@ -17,6 +18,16 @@ std::array<NodeId, Cube<D>::corners_per_facet> oriented_facet(const Mesh<D>& mes
   for (int k = 0; k < Cube<D>::corners_per_facet; ++k) ring[k] = fn[gray(k)];
   if (Cube<D>::facet_orientation(f) < 0) std::reverse(ring.begin(), ring.end());
   return ring;
+}
+
+/// The shortest of the 2^(D-1) D edges of an element.
+template <int D>
+double shortest_edge(const CornerPoints<D>& x) {
+  double s = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < Cube<D>::corners; ++k)
+    for (int d = 0; d < D; ++d)
+      if (!Cube<D>::coordinate(k, d)) s = std::min(s, (x[Cube<D>::neighbour(k, d)] - x[k]).norm());
+  return s;
 }
 
 /// True when two cyclic orders of the same node set run opposite ways.
@@ -36,10 +47,42 @@ template <int D>
 Report all_cubes(const Mesh<D>& mesh) {
   Report r;
   r.claim = Claim::AllCubes;
+  const StructuredGrid<D>& grid = mesh.grid();
+  std::int64_t cell = -1;
+  double cell_edge = 0;  // shortest physical edge of `cell`
+  double shortest_ratio = std::numeric_limits<double>::infinity();
   for (ElementId e = 0; e < mesh.element_count(); ++e) {
     auto v = mesh.element(e);
     std::sort(v.begin(), v.end());
-    if (std::adjacent_find(v.begin(), v.end()) != v.end()) r.fail("element " + std::to_string(e) + " repeats a node");
+    if (std::adjacent_find(v.begin(), v.end()) != v.end()) {
+      r.fail("element " + std::to_string(e) + " repeats a node");
+      continue;
+    }
+    if (mesh.info(e).cell != cell) {
+      cell = mesh.info(e).cell;
+      CornerPoints<D> x;
+      const Index<D> c = grid.cell_index(cell);
+      for (int k = 0; k < Cube<D>::corners; ++k) {
+        Point<D> u;
+        for (int d = 0; d < D; ++d) u[d] = c[d] + Cube<D>::coordinate(k, d);
+        x[k] = grid.map(u);
+      }
+      cell_edge = detail::shortest_edge<D>(x);
+    }
+    const CornerPoints<D> x = corner_points(mesh, e);
+    for (int k = 0; k < Cube<D>::corners; ++k)
+      for (int d = 0; d < D; ++d) {
+        if (Cube<D>::coordinate(k, d)) continue;
+        const double l = (x[Cube<D>::neighbour(k, d)] - x[k]).norm();
+        shortest_ratio = std::min(shortest_ratio, l / cell_edge);
+        if (!(l >= kMinEdgeFraction * cell_edge)) {
+          r.fail("element " + std::to_string(e) + " of " + cell_name(grid, cell) + " has an edge of length " +
+                 number(l) + ", below 2^-18 of the cell's shortest edge " + number(cell_edge) +
+                 " (collapsed: coincident nodes)");
+          k = Cube<D>::corners;
+          break;
+        }
+      }
   }
   return r;
 }

@@ -1,19 +1,21 @@
 #pragma once
 /// @file jacobian.hpp
 /// Claim C5 (thesis §1.1.2, Fig. 1-1; SPEC §4): every corner of every element
-/// has a positive Jacobian determinant. What placement guarantees, and why:
-/// proofs/jacobian.md.
+/// has a positive Jacobian determinant, and so does every hex's centre
+/// (Verdict's principal axes, as VTK and Cubit measure it; issue 14). What
+/// placement guarantees, and why: proofs/jacobian.md.
 
 #include <string>
 
 #include "../kernel/mesh.hpp"
 #include "../quality/element_quality.hpp"
+#include "../quality/metrics.hpp"
 #include "report.hpp"
 
 namespace pillow::check {
 
-/// @return the first element and corner whose determinant is not positive
-///         (not-a-number counts as not positive).
+/// @return the first element and corner (or centre) whose determinant is not
+///         positive (not-a-number counts as not positive).
 template <int D>
 Report positive_jacobians(const Mesh<D>& mesh);
 

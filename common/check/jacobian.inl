@@ -21,6 +21,10 @@ Report positive_jacobians(const Mesh<D>& mesh) {
         break;
       }
     }
+    if constexpr (D == 3)
+      if (const double det = centre_jacobian<D>(x).determinant(); !(det > 0))
+        r.fail("element " + std::to_string(e) + " (in " + cell_name(mesh.grid(), mesh.info(e).cell) +
+               ") has Jacobian determinant " + number(det) + " at its centre (Verdict's principal axes)");
   }
   return r;
 }

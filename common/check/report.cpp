@@ -27,6 +27,8 @@ std::string_view claim_name(Claim c) {
       return "C5-positive-jacobians-after-smoothing";
     case Claim::InputGridOriented:
       return "input-grid-oriented";
+    case Claim::ExternalCheck:
+      return "pillowref-check";
   }
   return "?";
 }

@@ -27,6 +27,7 @@ enum class Claim {
   SmoothingKeptDomainAndQuality,    ///< S1
   PositiveJacobiansAfterSmoothing,  ///< C5 on the smoothed mesh
   InputGridOriented,                ///< the user's node coordinates
+  ExternalCheck,                    ///< `pillowref check` on the mesh as written
 };
 
 /// The claim's name in reports and JSON, e.g. "C2-conformal" (the one table of names).

@@ -34,6 +34,7 @@
 #include "facet_normals.hpp"
 #include "mesh.hpp"
 #include "pillow_surface.hpp"
+#include "placement_options.hpp"
 #include "surface_cones.hpp"
 
 namespace pillow {
@@ -42,13 +43,6 @@ namespace pillow {
 /// kMinScaledCorner, so that no later pass inherits a corner that rounding
 /// alone keeps positive.
 inline constexpr double kMinScaledCorner = 1e-3;
-
-struct PlacementOptions {
-  double rho = 0.5;              ///< structured step as a fraction of delta_a(n)
-  int max_halvings = 60;         ///< validity loop bound
-  int search_sweeps = 3;         ///< quality-search sweeps over the duplicates (0: structured guess only)
-  LocalMinimizerOptions search;  ///< per duplicate and sweep
-};
 
 /// The placement objective's term (1/q)^8 for one corner of quality q
 /// (step 3 below): the exponent 8 makes the sum stand in for the minimum.
@@ -60,6 +54,16 @@ inline double inverse_power(double q) {
 /// this quality is left where steps 1 and 2 put it (a single corner may be
 /// lower, e.g. one at 0.7 among fifteen at 1 in 3D).
 inline constexpr double kSearchEnough = 0.9;
+
+/// The quality search keeps each duplicate at least this fraction of its
+/// placed distance from its original (scaled Jacobians cannot see a pillow
+/// element squashed flat).
+inline constexpr double kMinStepKept = 0.5;
+
+/// A structured step shorter than this fraction of the shortest extent of
+/// its shrink-set elements (zeroed fixed axes left only a sliver) is replaced
+/// by the cone's best direction at that extent.
+inline constexpr double kMinStepOfExtent = 0.25;
 
 /// A structured step closer than this cosine to a face plane of F is
 /// replaced by the cone's best direction.

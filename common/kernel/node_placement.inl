@@ -84,7 +84,13 @@ std::vector<Point<D>> structured_steps(const Mesh<D>& mesh, const std::vector<El
         const int g = Cube<D>::facet(a, Cube<D>::coordinate(c, a));
         const Point<D>& u = group_normal[i * 2 * D + g];
         if (u.norm() == 0) continue;
-        const double extent = 2 * u.dot(centroid - mesh.param(v[c]));
+        // Twice the centroid's offset along u (the edge length for a box).
+        // On an element tilted by earlier pillows the offset's components
+        // can cancel, leaving a sliver of a layer for a thick element: below
+        // kMinStepOfExtent of the a-edge along u, the a-edge counts instead.
+        const double offset = 2 * u.dot(centroid - mesh.param(v[c]));
+        const double edge = u.dot(mesh.param(v[Cube<D>::neighbour(c, a)]) - mesh.param(v[c]));
+        const double extent = offset < kMinStepOfExtent * edge ? edge : offset;
         if (extent > 0) delta[i * 2 * D + g] = std::min(delta[i * 2 * D + g], extent);
       }
     }
@@ -114,10 +120,18 @@ std::vector<Point<D>> structured_steps(const Mesh<D>& mesh, const std::vector<El
       for (int a = 0; a < D; ++a)
         if (!(free >> a & 1)) step[a] = 0;
       const double len = step.norm();
-      if (len == 0 || margin(step / len) < kStepConeMargin) {
+      // Zeroing the fixed axes can leave a sliver of a step (faces tilted by
+      // earlier pillows): no step at all, as far as the layer's thickness goes.
+      const double reach = std::isfinite(shortest) ? shortest : shortest_edge[i];
+      const bool too_short = !(len >= kMinStepOfExtent * reach);
+      if (too_short || margin(step / len) < kStepConeMargin) {
         const ConeCentre<D> c = cone_centre<D>(cones.normals[i], free);
-        const double size = len > 0 ? std::min(len, shortest) : shortest_edge[i];
-        if (len == 0 || c.margin > margin(step / len)) step = (std::isfinite(size) ? size : 0.0) * c.direction;
+        // The cone's direction is not the groups' normals: a group's extent
+        // along its own tilted normal can be a sliver where the elements are
+        // not; the validity halvings of step 2 shorten a step that is too long.
+        const double size =
+            std::max(too_short ? reach : std::min(len, shortest), kMinStepOfExtent * shortest_edge[i]);
+        if (too_short || c.margin > margin(step / len)) step = (std::isfinite(size) ? size : 0.0) * c.direction;
       }
       const double l = step.norm();
       return std::make_pair(step, l > 0 ? margin(step / l) : -1.0);
@@ -218,7 +232,14 @@ int place_duplicates(Mesh<D>& mesh, std::vector<Duplicate<D>>& dups, const std::
         for (int d = 0; d < D; ++d)
           scale = std::min(scale, (mesh.param(v[Cube<D>::neighbour(k, d)]) - mesh.param(dp.copy)).norm());
       }
+      // The scaled Jacobian does not see thickness: a pillow element squashed
+      // flat keeps perfect corners. The search may not bring the duplicate
+      // closer to its original than kMinStepKept of where steps 1 and 2 put
+      // it (C1's shortest-edge bound, proofs/jacobian.md).
+      const Point<D> origin = mesh.param(dp.original);
+      const double min_distance = kMinStepKept * dp.rho * dp.step.norm();
       auto objective = [&](const Point<D>& p) {
+        if ((p - origin).norm() < min_distance) return inf;
         const Point<D> x = grid.map(p);
         double sum = 0;
         for (auto& [corners, k] : moving) {

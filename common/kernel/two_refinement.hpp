@@ -15,7 +15,7 @@
 #include "alternative.hpp"
 #include "element_marks.hpp"
 #include "mesh.hpp"
-#include "pillow.hpp"
+#include "placement_options.hpp"
 #include "shrink_set.hpp"
 #include "slice_pair.hpp"
 #include "structured_grid.hpp"
@@ -72,6 +72,15 @@ struct RefinementResult {
 /// Validate options against the grid; throws std::invalid_argument with a one-line reason.
 template <int D>
 std::vector<int> pass_axes(const RefinementOptions& opt);
+
+/// True when the passes cover all D axes (each selected cell becomes 2^D
+/// elements), false for a refinement along fewer (`--axes 1`).
+template <int D>
+bool refines_every_axis(const RefinementOptions& opt) {
+  std::vector<int> axes = pass_axes<D>(opt);
+  std::sort(axes.begin(), axes.end());
+  return std::unique(axes.begin(), axes.end()) - axes.begin() == D;
+}
 
 /// Two-refine `grid` on the zone `urz`.
 /// @param grid  shared with the result: its mesh maps parameters through it.

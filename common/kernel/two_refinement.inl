@@ -4,6 +4,8 @@
 
 #include "two_refinement.hpp"
 
+#include "pillow.hpp"
+
 namespace pillow {
 
 template <int D>

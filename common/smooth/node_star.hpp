@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "../quality/metrics.hpp"
 #include "smoothing_problem.hpp"
 
 namespace pillow {
@@ -34,6 +35,14 @@ struct NodeStar {
     }
   }
 
+  /// Calls visit(A) with the centre Jacobian (Verdict's principal axes,
+  /// quality/metrics.hpp) of every hex at the node; nothing in 2D.
+  template <class Visit>
+  void for_each_centre(const SmoothingProblem<D>& p, Visit&& visit) const {
+    if constexpr (D == 3)
+      for (const auto& [e, k] : corners)
+        if (!visit(centre_jacobian<D>(p.corners(e)))) return;
+  }
   /// Minimum scaled Jacobian over every corner of the elements at the node.
   double local_min(const SmoothingProblem<D>& p) const;
 };

@@ -5,7 +5,11 @@
 /// the corners that move with the node (node_star.hpp):
 ///  - MinScaledJacobian: sum of (1/q)^16 over those corners, q the scaled
 ///    corner Jacobian: a smooth stand-in for maximising their minimum;
-///  - InverseMeanRatio: sum of 1/mean ratio (Knupp 2000) over them.
+///  - InverseMeanRatio: sum of 1/mean ratio (Knupp 2000) over them;
+///  - Condition: sum of the corner condition numbers |A| |A^-1| / D (Knupp
+///    2000), the objective of the Cubit smoother the thesis's Table 4-1 used.
+/// In 3D the hexes' centres (Verdict's principal axes) count in the sum
+/// beside the corners, with the same term, and must stay positive.
 /// A move is acceptable only when every corner stays positive, no edge at the
 /// node shrinks below its floor (SmoothingProblem::edge_floor), and the node's
 /// local minimum scaled Jacobian stays at least min(its old value, the mesh

@@ -12,6 +12,14 @@ int optimize_smooth(SmoothingProblem<D>& p, const SmoothOptions& opt) {
   int sweep = 0;
   LocalMinimizerOptions lm;
   lm.iterations = 2;
+  // One corner's (or centre's) term of the objective, q its scaled Jacobian.
+  auto term = [&opt](const Eigen::Matrix<double, D, D>& a, double q) {
+    if (opt.objective == SmoothObjective::MinScaledJacobian) {
+      const double r = 1 / q, r2 = r * r, r4 = r2 * r2, r8 = r4 * r4;
+      return r8 * r8;
+    }
+    return opt.objective == SmoothObjective::InverseMeanRatio ? 1 / corner_mean_ratio<D>(a) : corner_condition<D>(a);
+  };
   std::vector<double> minima;  // mesh minimum at the start of each sweep
   for (; sweep < opt.iterations; ++sweep) {
     const double m0 = p.global_min();
@@ -36,12 +44,16 @@ int optimize_smooth(SmoothingProblem<D>& p, const SmoothOptions& opt) {
           const double q = scaled_determinant<D>(a);
           if (!(q > 0)) return ok = false;
           low = std::min(low, q);
-          if (opt.objective == SmoothObjective::MinScaledJacobian) {
-            const double r = 1 / q, r2 = r * r, r4 = r2 * r2, r8 = r4 * r4;
-            sum += r8 * r8;
-          } else {
-            sum += 1 / corner_mean_ratio<D>(a);
-          }
+          sum += term(a, q);
+          return true;
+        });
+        // The hexes' centres (as Verdict, VTK and Cubit measure them) count
+        // in the objective beside the corners and must stay positive; the
+        // acceptance bound is the corners' alone.
+        star.for_each_centre(p, [&](const Eigen::Matrix<double, D, D>& a) {
+          const double q = scaled_determinant<D>(a);
+          if (!(q > 0)) return ok = false;
+          sum += term(a, q);
           return true;
         });
         return ok && low >= bound && p.edges_long_enough(n) && p.centroids_kept(n) ? sum : inf;

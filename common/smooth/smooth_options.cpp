@@ -13,8 +13,10 @@ constexpr std::array<std::pair<SmoothMethod, std::string_view>, 3> kMethods{
     {{SmoothMethod::None, "none"}, {SmoothMethod::Laplace, "laplace"}, {SmoothMethod::Optimize, "optimize"}}};
 constexpr std::array<std::pair<SmoothScope, std::string_view>, 2> kScopes{
     {{SmoothScope::Created, "created"}, {SmoothScope::All, "all"}}};
-constexpr std::array<std::pair<SmoothObjective, std::string_view>, 2> kObjectives{
-    {{SmoothObjective::MinScaledJacobian, "min-sj"}, {SmoothObjective::InverseMeanRatio, "mean-ratio"}}};
+constexpr std::array<std::pair<SmoothObjective, std::string_view>, 3> kObjectives{
+    {{SmoothObjective::MinScaledJacobian, "min-sj"},
+     {SmoothObjective::InverseMeanRatio, "mean-ratio"},
+     {SmoothObjective::Condition, "condition"}}};
 
 template <class Table, class E>
 std::string_view name_in(const Table& t, E e) {

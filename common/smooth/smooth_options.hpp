@@ -17,6 +17,7 @@ enum class SmoothMethod { None, Laplace, Optimize };
 enum class SmoothObjective {
   MinScaledJacobian,  ///< maximise the minimum scaled Jacobian (through sum (1/q)^16)
   InverseMeanRatio,   ///< minimise the sum of the corners' inverse mean ratios (Knupp 2000)
+  Condition,          ///< minimise the sum of the corners' condition numbers (Knupp 2000; Cubit's, thesis Table 4-1)
 };
 
 struct SmoothOptions {

@@ -9,10 +9,12 @@
 using namespace pillow;
 using namespace pillow_test;
 
-TEST_CASE("every claim holds on a correct refinement, and refine_and_check reports all six") {
+TEST_CASE("every claim holds on a correct refinement, and refine_and_check reports all six and the external check") {
   const auto z = zone666();
   const auto c = check::refine_and_check(grid666(), z, RefinementOptions{});
-  REQUIRE(c.reports.size() == 6);
+  REQUIRE(c.reports.size() == 7);
+  CHECK(c.reports.back().claim == check::Claim::ExternalCheck);
+  CHECK(check::refine_and_check(grid666(), z, RefinementOptions{}, {}, false).reports.size() == 6);
   for (const auto& r : c.reports) {
     CAPTURE(check::claim_name(r.claim));
     CHECK(r.ok);
@@ -40,4 +42,25 @@ TEST_CASE("C5 holds on the graded grid that was the counterexample to the first 
   for (const auto& r : c.reports)
     if (r.claim != check::Claim::PositiveJacobians) CHECK(r.ok);  // every other claim holds
   CHECK(c.reports[4].ok);
+}
+
+// Issue 14 regressions, found by the property tests once C1 saw geometry.
+// One cell at the corner of a spherical shell sector, Alternative A, pairs
+// from offset 1: a pass-1 duplicate's structured step in pass 2 was 4e-5
+// (the extent of a tilted face measured through the element's centroid).
+TEST_CASE("C1 and pillowref check hold on one corner cell of a spherical shell sector") {
+  pillow_test::RegionCase<3> rc;
+  rc.extents = {6, 6, 5};
+  rc.selected.assign(static_cast<std::size_t>(rc.cell_count()), 0);
+  rc.selected[static_cast<std::size_t>(rc.cell_id({5, 5, 3}))] = 1;
+  rc.warp = pillow_test::Warp::SphericalShell;
+  RefinementOptions opt;
+  opt.alternative = Alternative::A;
+  opt.pair_offset = 1;
+  const auto c = check::refine_and_check(rc.grid(), rc.zone(), opt);
+  for (const auto& r : c.reports) {
+    CAPTURE(check::claim_name(r.claim));
+    CAPTURE(r.first);
+    CHECK(r.ok);
+  }
 }

@@ -96,3 +96,29 @@ TEST_CASE("C2 fails on a facet shared by three elements - C4 on an untouched cel
   CHECK(c2.violations >= 6);
   CHECK(mentions(check::element_counts(r, z), "cell (0,0,0) was never in a shrink set but holds 2 elements"));
 }
+
+// Issue 14: C1 sees geometry. A node moved onto its neighbour along an edge
+// keeps every node id distinct, but the edge collapses: C1 fails, naming
+// the element and its cell, and `pillowref check` on the mesh as written
+// (check_refinement) sees the coincident nodes too.
+TEST_CASE("C1 fails on a collapsed edge that keeps every node id distinct") {
+  auto r = small_refinement();
+  Mesh<3>& m = r.mesh;
+  const ElementId e = m.elements_of_cell(m.grid().cell_id({3, 3, 3})).front();
+  const auto v = m.element(e);
+  m.place(v[1], m.param(v[0]) + Point<3>(1e-9, 0, 0));
+  const auto c1 = check::all_cubes(m);
+  CHECK_FALSE(c1.ok);
+  CHECK(c1.first.find("collapsed") != std::string::npos);
+  CHECK(c1.first.find("cell (") != std::string::npos);
+  UniformRefinementZone<3> z(m.grid().extents());
+  z.set_box({2, 2, 2}, {4, 4, 4}, true);
+  const auto ext = check::check_refinement(m, z);
+  CHECK(ext.count(check::ViolationKind::CoincidentNodes) >= 1);
+  CHECK_FALSE(check::external_check_claim(ext).ok);
+  CHECK(check::external_check_claim(ext).first.find("coincident_nodes") == 0);
+  // Half the cell's edge is sound, 2^-17 of it is a collapse.
+  auto fine = small_refinement();
+  CHECK(check::all_cubes(fine.mesh).ok);
+  CHECK(check::external_check_claim(check::check_refinement(fine.mesh, z)).ok);
+}

@@ -27,7 +27,7 @@ namespace {
 
 struct Tally {
   std::int64_t regions = 0, concave = 0, touching = 0, with_repairs = 0, untiled = 0, strays = 0, urz_strays = 0,
-               determinism_runs = 0;
+               determinism_runs = 0, external_checks = 0;
   double min_scaled_jacobian = 2;
 };
 
@@ -47,7 +47,11 @@ int run(const Index<D>& extents, Alternative alt, int shard, int shards) {
     for (std::int64_t c = 0; c < cells; ++c)
       region.selected[static_cast<std::size_t>(c)] = static_cast<char>(mask >> c & 1);
     const UniformRefinementZone<D> zone = region.zone();
-    const check::CheckedRefinement<D> checked = check::refine_and_check(grid, zone, opt);
+    // `pillowref check` (the external check) on every 64th region, like C7:
+    // on every one it would triple the run.
+    const bool sampled = t.regions % 64 == 0;
+    const check::CheckedRefinement<D> checked = check::refine_and_check(grid, zone, opt, {}, sampled);
+    t.external_checks += sampled;
     std::vector<check::Report> reports = checked.reports;
     if (t.regions % 64 == 0) {
       reports.push_back(check::same_mesh(checked.result.mesh, two_refine(grid, zone, opt).mesh));
@@ -76,7 +80,8 @@ int run(const Index<D>& extents, Alternative alt, int shard, int shards) {
   std::cout << "grid ";
   for (int d = 0; d < D; ++d) std::cout << (d ? "x" : "") << extents[d];
   std::cout << ", Alternative " << to_char(alt) << ", shard " << shard << "/" << shards << ": " << t.regions
-            << " regions, claims C1-C6 hold on every one, C7 on " << t.determinism_runs << " re-runs; " << t.concave
+            << " regions, claims C1-C6 hold on every one, C7 on " << t.determinism_runs << " re-runs, pillowref check on "
+            << t.external_checks << "; " << t.concave
             << " concave, " << t.touching << " touching the boundary, " << t.with_repairs
             << " needed a manifold or saddle repair; not claims: " << t.untiled
             << " with a cell not tiled exactly by its own descendants, " << t.strays

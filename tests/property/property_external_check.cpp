@@ -5,7 +5,7 @@
 // bookkeeping.
 #include <doctest/doctest.h>
 
-#include "common/check/external/mesh_check.hpp"
+#include "common/check/external/check_refinement.hpp"
 #include "common/kernel/two_refinement.hpp"
 #include "common/smooth/smooth.hpp"
 #include "support/rapidcheck_doctest.hpp"
@@ -15,24 +15,6 @@ using namespace pillow;
 using pillow_test::RegionCase;
 
 namespace {
-/// The mesh as a file reader would give it: positions, corners in internal order, ids = positions.
-template <int D>
-io::ReadMesh as_read(const Mesh<D>& mesh) {
-  io::ReadMesh m;
-  m.dimension = D;
-  for (NodeId n = 0; n < mesh.node_count(); ++n) {
-    Eigen::Vector3d p = Eigen::Vector3d::Zero();
-    for (int d = 0; d < D; ++d) p[d] = mesh.x(n)[d];
-    m.points.push_back(p);
-    m.node_ids.push_back(n);
-  }
-  for (ElementId e = 0; e < mesh.element_count(); ++e) {
-    m.cells.emplace_back(mesh.element(e).begin(), mesh.element(e).end());
-    m.cell_ids.push_back(e);
-  }
-  return m;
-}
-
 template <int D>
 void external_check_passes(const RegionCase<D>& region) {
   RC_TAG(pillow_test::to_string(region.warp));
@@ -47,8 +29,7 @@ void external_check_passes(const RegionCase<D>& region) {
   const auto zone = region.zone();
   auto r = two_refine(grid, zone, opt);
   if (so.method != SmoothMethod::None) smooth(r.mesh, so);
-  const check::MeshCheckReport rep = check::check_mesh<D>(
-      as_read(r.mesh), "refined", check::original_from_grid<D>(grid, &zone), check::MeshCheckOptions{});
+  const check::MeshCheckReport rep = check::check_refinement(r.mesh, zone);
   if (!rep.ok())
     RC_FAIL(std::string(check::violation_name(rep.violations.front().kind)) + ": " + rep.violations.front().message +
             " (" + std::to_string(rep.violations.size()) + " violations)");

@@ -23,7 +23,9 @@ void smoothing_keeps_claims(const RegionCase<D>& region) {
   so.method = *rc::gen::element(SmoothMethod::Laplace, SmoothMethod::Optimize).as("smoother");
   so.scope = *rc::gen::element(SmoothScope::Created, SmoothScope::All).as("scope");
   so.objective =
-      *rc::gen::element(SmoothObjective::MinScaledJacobian, SmoothObjective::InverseMeanRatio).as("objective");
+      *rc::gen::element(SmoothObjective::MinScaledJacobian, SmoothObjective::InverseMeanRatio,
+                        SmoothObjective::Condition)
+           .as("objective");
   so.iterations = *rc::gen::inRange(1, 4).as("sweeps");  // the claims hold after every sweep
   RC_TAG(std::string(to_string(so.method)));
   const auto grid = region.grid();

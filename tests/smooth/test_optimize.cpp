@@ -9,7 +9,8 @@
 using namespace pillow;
 
 TEST_CASE("optimize: a sheared node is moved back, the minimum scaled Jacobian rises") {
-  for (SmoothObjective objective : {SmoothObjective::MinScaledJacobian, SmoothObjective::InverseMeanRatio}) {
+  for (SmoothObjective objective :
+       {SmoothObjective::MinScaledJacobian, SmoothObjective::InverseMeanRatio, SmoothObjective::Condition}) {
     const auto grid = std::make_shared<const StructuredGrid<3>>(Index<3>{3, 3, 3});
     Mesh<3> mesh(grid);
     const NodeId inner = static_cast<NodeId>(grid->node_id({1, 1, 1}));

@@ -83,7 +83,7 @@ TEST_CASE("Table 3-1 quality targets of issue 4") {
       const int a = static_cast<int>(alt);
       const double before = min_sj(r.mesh);
       if (alt == Alternative::B && shapes[k].name == "tripod")
-        CHECK(before > 0.33);  // below the thesis's 0.3919
+        CHECK(before > 0.32);  // below the thesis's 0.3919; 0.3266 since the search may not squash a pillow layer (issue 14)
       else
         CHECK(before > ref[k].thesis_min_sj_before[a]);
       if (alt != Alternative::D) continue;

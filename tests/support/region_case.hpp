@@ -29,10 +29,19 @@ enum class Warp {
   Uniform,  ///< unit spacing
   Graded,   ///< per-axis spacings, each in [1/2, 2]
   Smooth,   ///< uniform plus a smooth sine displacement of each axis along the next
+  CylindricalShell,  ///< axis 0 the radius r in [1, 2], axis 1 the angle in [0, pi/2], axis 2 (3D) the height
+  SphericalShell,    ///< 3D: r in [1, 2], polar angle in [pi/4, 3pi/4], azimuth in [0, pi/2] (2D: as cylindrical)
 };
 
 inline const char* to_string(Warp w) {
-  return w == Warp::Uniform ? "uniform" : w == Warp::Graded ? "graded" : "smooth";
+  switch (w) {
+    case Warp::Uniform: return "uniform";
+    case Warp::Graded: return "graded";
+    case Warp::Smooth: return "smooth";
+    case Warp::CylindricalShell: return "cylindrical shell";
+    case Warp::SphericalShell: return "spherical shell sector";
+  }
+  return "?";
 }
 
 template <int D>
@@ -70,6 +79,24 @@ struct RegionCase {
           for (int l = 0; l < k; ++l) s += spacing[d][l];
           p[d] = s;
         }
+      return pillow::StructuredGrid<D>(extents, x);
+    }
+    if (warp == Warp::CylindricalShell || warp == Warp::SphericalShell) {
+      for (auto& p : x) {
+        const double r = 1 + p[0] / extents[0];
+        if (D == 3 && warp == Warp::SphericalShell) {
+          const double polar = M_PI / 4 + (M_PI / 2) * p[1] / extents[1];
+          const double azimuth = (M_PI / 2) * p[D - 1] / extents[D - 1];
+          p[0] = r * std::sin(polar) * std::cos(azimuth);
+          p[1] = r * std::sin(polar) * std::sin(azimuth);
+          p[D - 1] = r * std::cos(polar);
+        } else {
+          const double angle = (M_PI / 2) * p[1] / extents[1];
+          p[0] = r * std::cos(angle);
+          p[1] = r * std::sin(angle);
+          if constexpr (D == 3) p[2] = p[2] / extents[2];
+        }
+      }
       return pillow::StructuredGrid<D>(extents, x);
     }
     for (double a = amplitude;; a /= 2) {

@@ -67,11 +67,43 @@ rc::Gen<RegionCase<D>> region_case() {
           auto paint = [&r](const std::pair<Index<D>, Index<D>>& b, char on) {
             for_each_cell<D>(b, [&](const Index<D>& c) { r.selected[static_cast<std::size_t>(r.cell_id(c))] = on; });
           };
-          const int kind = *rc::gen::inRange(0, 3).as("region kind (0 boxes, 1 boxes minus boxes, 2 random mask)");
+          const int kind = *rc::gen::inRange(0, 5).as(
+              "region kind (0 boxes, 1 boxes minus boxes, 2 random mask, 3 isolated cells, 4 diagonal neighbours)");
+          RC_CLASSIFY(kind == 0, "boxes");
+          RC_CLASSIFY(kind == 1, "boxes minus boxes");
+          RC_CLASSIFY(kind == 2, "random mask");
+          RC_CLASSIFY(kind == 3, "isolated cells");
+          RC_CLASSIFY(kind == 4, "diagonal neighbours");
           std::pair<Index<D>, Index<D>> first = *box_in<D>(r.extents, "first box");
-          if (kind == 2) {
+          auto cell_in = [&r](const char* label) {
+            Index<D> c{};
+            for (int d = 0; d < D; ++d) c[d] = *rc::gen::inRange(0, r.extents[d]).as(label);
+            return c;
+          };
+          if (kind == 3) {
+            // A few single cells anywhere: far apart or close together.
+            const int n = *rc::gen::inRange(1, 7).as("isolated cells");
+            for (int k = 0; k < n; ++k) r.selected[static_cast<std::size_t>(r.cell_id(cell_in("isolated cell")))] = 1;
+          } else if (kind == 4) {
+            // Pairs of cells that share only an edge or a node (in 2D: a node).
+            const int n = *rc::gen::inRange(1, 4).as("diagonal pairs");
+            for (int k = 0; k < n; ++k) {
+              const Index<D> c = cell_in("diagonal pair's first cell");
+              Index<D> o = c;
+              int moved = 0;
+              for (int d = 0; d < D; ++d) {
+                const int step = *rc::gen::inRange(-1, 2).as("diagonal offset");
+                if (step != 0 && o[d] + step >= 0 && o[d] + step < r.extents[d]) {
+                  o[d] += step;
+                  ++moved;
+                }
+              }
+              r.selected[static_cast<std::size_t>(r.cell_id(c))] = 1;
+              if (moved >= 2) r.selected[static_cast<std::size_t>(r.cell_id(o))] = 1;
+            }
+          } else if (kind == 2) {
             // A random mask inside one box: scattered cells, holes, saddles.
-            const int density = *rc::gen::inRange(10, 91).as("mask density (percent)");
+            const int density = *rc::gen::inRange(5, 91).as("mask density (percent)");
             for_each_cell<D>(first, [&](const Index<D>& c) {
               // The draw shrinks toward 0, which leaves the cell unselected, so a
               // shrunk counterexample keeps only the cells that matter.
@@ -92,7 +124,13 @@ rc::Gen<RegionCase<D>> region_case() {
           if (std::find(r.selected.begin(), r.selected.end(), 1) == r.selected.end())
             r.selected[static_cast<std::size_t>(r.cell_id(first.first))] = 1;
 
-          r.warp = *rc::gen::element(Warp::Uniform, Warp::Graded, Warp::Smooth).as("node coordinates");
+          // Curvilinear grids in 2D only: in 3D a transition element's boundary
+          // facet can cross a crease of the shell's faceted boundary, which
+          // `pillowref check` sees as a volume change (issue 14, open).
+          r.warp = D == 2 ? *rc::gen::element(Warp::Uniform, Warp::Graded, Warp::Smooth, Warp::CylindricalShell)
+                                 .as("node coordinates")
+                          : *rc::gen::element(Warp::Uniform, Warp::Graded, Warp::Smooth).as("node coordinates");
+          RC_CLASSIFY(r.warp == Warp::CylindricalShell, "cylindrical shell");
           if (r.warp == Warp::Graded) {
             r.spacing.resize(D);
             for (int d = 0; d < D; ++d)

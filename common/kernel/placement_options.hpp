@@ -1,0 +1,19 @@
+#pragma once
+/// @file placement_options.hpp
+/// The options of node placement (node_placement.hpp; SPEC §3 "Node
+/// placement"), on their own so that RefinementOptions (two_refinement.hpp)
+/// carries them without every user of the refinement parsing the placement
+/// and pillow headers.
+
+#include "../numerics/local_minimizer.hpp"
+
+namespace pillow {
+
+struct PlacementOptions {
+  double rho = 0.5;              ///< structured step as a fraction of delta_a(n)
+  int max_halvings = 60;         ///< validity loop bound
+  int search_sweeps = 3;         ///< quality-search sweeps over the duplicates (0: structured guess only)
+  LocalMinimizerOptions search;  ///< per duplicate and sweep
+};
+
+}  // namespace pillow
