@@ -16,7 +16,13 @@
 ///  2. Validity (place_duplicates). Every element around a duplicate is
 ///     checked at all 2^D corners in physical space; where a scaled corner
 ///     Jacobian is below kMinScaledCorner, rho of its duplicates is halved
-///     (a small enough step inside the cone is valid, proofs/jacobian.md).
+///     (a small enough step inside the cone is valid, proofs/jacobian.md),
+///     at most max_halvings (6) times: a step 2^-7 of its length is a collapse
+///     in the making (claim C1), and a direction wrong in physical or
+///     parametric space stays wrong at any length.
+///  2b. Untangling: the duplicates of elements still below the margin
+///     descend sum (kUntangleTarget - q)^2 over their moving corners, a
+///     finite objective that an invalid start can descend.
 ///  3. Local quality search. Duplicate by duplicate, a few damped Newton
 ///     steps (smooth/local_minimizer.hpp) on a smooth stand-in for the
 ///     minimum scaled Jacobian of the corners it moves; every accepted move
@@ -59,6 +65,10 @@ inline constexpr double kSearchEnough = 0.9;
 /// placed distance from its original (scaled Jacobians cannot see a pillow
 /// element squashed flat).
 inline constexpr double kMinStepKept = 0.5;
+
+/// Untangling (step 2b) pushes every moving corner's scaled Jacobian toward
+/// at least this.
+inline constexpr double kUntangleTarget = 0.2;
 
 /// A structured step shorter than this fraction of the shortest extent of
 /// its shrink-set elements (zeroed fixed axes left only a sliver) is replaced
@@ -113,7 +123,8 @@ struct Duplicate {
 /// @post each duplicate sits at original + rho * step (parametric), moved
 ///       by the quality search of step 3 where that helped; returns the number
 ///       of affected elements left with a scaled corner Jacobian below
-///       kMinScaledCorner (0 unless the halvings run out).
+///       kMinScaledCorner (0 unless neither the halvings nor the untangling
+///       made them valid).
 template <int D>
 int place_duplicates(Mesh<D>& mesh, std::vector<Duplicate<D>>& dups, const std::vector<ElementId>& affected,
                      const PlacementOptions& opt);

@@ -185,6 +185,7 @@ int place_duplicates(Mesh<D>& mesh, std::vector<Duplicate<D>>& dups, const std::
 
   // 2. validity: halve the steps around any element below the corner margin.
   std::vector<ElementId> bad = affected;
+  bool all_valid = false;
   for (int round = 0; round < opt.max_halvings && !bad.empty(); ++round) {
     std::vector<ElementId> next;
     Marks touched;
@@ -199,13 +200,81 @@ int place_duplicates(Mesh<D>& mesh, std::vector<Duplicate<D>>& dups, const std::
         }
       }
     }
-    if (next.empty()) break;
+    if (next.empty()) {
+      all_valid = true;
+      break;
+    }
     // Elements around moved duplicates must be re-checked too.
     bad.clear();
     for (int i : touched.members())
       for (ElementId e : mesh.elements_of_node(dups[i].copy)) bad.push_back(e);
     std::sort(bad.begin(), bad.end());
     bad.erase(std::unique(bad.begin(), bad.end()), bad.end());
+  }
+
+  // The elements at a duplicate, copied once per duplicate; a trial position
+  // only overwrites the duplicate's corner in the copies. `scale` is the
+  // shortest parametric edge at the duplicate (the search's step size).
+  std::vector<std::pair<detail::PlacementCorners<D>, int>>
+      moving;  // (element's corners, local corner of the duplicate)
+  const double inf = std::numeric_limits<double>::infinity();
+  const StructuredGrid<D>& grid = mesh.grid();
+  double scale = inf;
+  auto gather = [&](const Duplicate<D>& dp) {
+    moving.clear();
+    scale = inf;
+    for (ElementId e : mesh.elements_of_node(dp.copy)) {
+      const auto& v = mesh.element(e);
+      const int k = static_cast<int>(std::find(v.begin(), v.end(), dp.copy) - v.begin());
+      moving.emplace_back(detail::PlacementCorners<D>(mesh, e), k);
+      for (int d = 0; d < D; ++d)
+        scale = std::min(scale, (mesh.param(v[Cube<D>::neighbour(k, d)]) - mesh.param(dp.copy)).norm());
+    }
+  };
+  // Calls f(q) on every moving corner's quality with the duplicate at p;
+  // stops when f returns false.
+  auto for_each_moving = [&](const Point<D>& p, auto&& f) {
+    const Point<D> x = grid.map(p);
+    for (auto& [corners, k] : moving) {
+      corners.x[k] = x;
+      if (corners.parametric_too) corners.u[k] = p;
+      for (int d = -1; d < D; ++d)
+        if (!f(corners.quality(d < 0 ? k : Cube<D>::neighbour(k, d)))) return;
+    }
+  };
+
+  // 2b. untangling: where the halvings ran out (a direction that is wrong
+  //     in physical or parametric space stays wrong at any length), each
+  //     duplicate of an element still below the margin minimises the sum of
+  //     (kUntangleTarget - q)^2 over its moving corners below the target, a
+  //     finite objective that an invalid start can descend.
+  if (!all_valid && !bad.empty()) {
+    std::vector<char> stuck(dups.size(), 0);
+    for (ElementId e : affected)
+      if (!detail::all_corners_above_margin(mesh, e))
+        for (NodeId n : mesh.element(e))
+          if (const int i = index_of(n); i >= 0) stuck[static_cast<std::size_t>(i)] = 1;
+    for (int sweep = 0; sweep < opt.search_sweeps; ++sweep)
+      for (std::size_t i = 0; i < dups.size(); ++i) {
+        if (!stuck[i]) continue;
+        Duplicate<D>& dp = dups[i];
+        gather(dp);
+        const Point<D> origin = mesh.param(dp.original);
+        auto objective = [&](const Point<D>& p) {
+          double sum = (p - origin).norm() < kMinStepKept * dp.rho * dp.step.norm() ? 1.0 : 0.0;
+          for_each_moving(p, [&](double q) {
+            const double gap = std::isnan(q) ? 2.0 : std::max(0.0, kUntangleTarget - q);
+            sum += gap * gap;
+            return true;
+          });
+          return sum;
+        };
+        const Point<D> start = mesh.param(dp.copy);
+        const double f0 = objective(start);
+        if (f0 == 0) continue;
+        const LocalMinimum<D> best = minimize_locally<D>(start, f0, dp.free_axes, scale, objective, opt.search);
+        mesh.place(dp.copy, best.p);
+      }
   }
 
   // 3. local quality search: each duplicate in turn minimises the sum of
@@ -215,23 +284,9 @@ int place_duplicates(Mesh<D>& mesh, std::vector<Duplicate<D>>& dups, const std::
   //    search never leaves a valid placement. The high exponent makes the sum
   //    a smooth stand-in for the minimum that still improves every corner,
   //    which leaves later pillows better elements to cut (proofs/jacobian.md).
-  // The elements at the duplicate, copied once per duplicate; a trial
-  // position only overwrites the duplicate's corner in the copies.
-  std::vector<std::pair<detail::PlacementCorners<D>, int>>
-      moving;  // (element's corners, local corner of the duplicate)
-  const double inf = std::numeric_limits<double>::infinity();
-  const StructuredGrid<D>& grid = mesh.grid();
   for (int sweep = 0; sweep < opt.search_sweeps; ++sweep)
     for (auto& dp : dups) {
-      moving.clear();
-      double scale = inf;
-      for (ElementId e : mesh.elements_of_node(dp.copy)) {
-        const auto& v = mesh.element(e);
-        const int k = static_cast<int>(std::find(v.begin(), v.end(), dp.copy) - v.begin());
-        moving.emplace_back(detail::PlacementCorners<D>(mesh, e), k);
-        for (int d = 0; d < D; ++d)
-          scale = std::min(scale, (mesh.param(v[Cube<D>::neighbour(k, d)]) - mesh.param(dp.copy)).norm());
-      }
+      gather(dp);
       // The scaled Jacobian does not see thickness: a pillow element squashed
       // flat keeps perfect corners. The search may not bring the duplicate
       // closer to its original than kMinStepKept of where steps 1 and 2 put
@@ -240,18 +295,14 @@ int place_duplicates(Mesh<D>& mesh, std::vector<Duplicate<D>>& dups, const std::
       const double min_distance = kMinStepKept * dp.rho * dp.step.norm();
       auto objective = [&](const Point<D>& p) {
         if ((p - origin).norm() < min_distance) return inf;
-        const Point<D> x = grid.map(p);
         double sum = 0;
-        for (auto& [corners, k] : moving) {
-          corners.x[k] = x;
-          if (corners.parametric_too) corners.u[k] = p;
-          for (int d = -1; d < D; ++d) {
-            const double q = corners.quality(d < 0 ? k : Cube<D>::neighbour(k, d));
-            if (!(q >= kMinScaledCorner)) return inf;
-            sum += inverse_power(q);
-          }
-        }
-        return sum;
+        bool valid = true;
+        for_each_moving(p, [&](double q) {
+          if (!(q >= kMinScaledCorner)) return valid = false;
+          sum += inverse_power(q);
+          return true;
+        });
+        return valid ? sum : inf;
       };
       const Point<D> start = mesh.param(dp.copy);
       const double f0 = objective(start);

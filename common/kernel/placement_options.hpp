@@ -11,7 +11,7 @@ namespace pillow {
 
 struct PlacementOptions {
   double rho = 0.5;              ///< structured step as a fraction of delta_a(n)
-  int max_halvings = 60;         ///< validity loop bound
+  int max_halvings = 6;          ///< validity loop bound (then untangling, node_placement.hpp step 2b)
   int search_sweeps = 3;         ///< quality-search sweeps over the duplicates (0: structured guess only)
   LocalMinimizerOptions search;  ///< per duplicate and sweep
 };
