@@ -50,7 +50,6 @@ Report all_cubes(const Mesh<D>& mesh) {
   const StructuredGrid<D>& grid = mesh.grid();
   std::int64_t cell = -1;
   double cell_edge = 0;  // shortest physical edge of `cell`
-  double shortest_ratio = std::numeric_limits<double>::infinity();
   for (ElementId e = 0; e < mesh.element_count(); ++e) {
     auto v = mesh.element(e);
     std::sort(v.begin(), v.end());
@@ -60,21 +59,13 @@ Report all_cubes(const Mesh<D>& mesh) {
     }
     if (mesh.info(e).cell != cell) {
       cell = mesh.info(e).cell;
-      CornerPoints<D> x;
-      const Index<D> c = grid.cell_index(cell);
-      for (int k = 0; k < Cube<D>::corners; ++k) {
-        Point<D> u;
-        for (int d = 0; d < D; ++d) u[d] = c[d] + Cube<D>::coordinate(k, d);
-        x[k] = grid.map(u);
-      }
-      cell_edge = detail::shortest_edge<D>(x);
+      cell_edge = detail::shortest_edge<D>(grid_cell_corners(grid, cell));
     }
     const CornerPoints<D> x = corner_points(mesh, e);
     for (int k = 0; k < Cube<D>::corners; ++k)
       for (int d = 0; d < D; ++d) {
         if (Cube<D>::coordinate(k, d)) continue;
         const double l = (x[Cube<D>::neighbour(k, d)] - x[k]).norm();
-        shortest_ratio = std::min(shortest_ratio, l / cell_edge);
         if (!(l >= kMinEdgeFraction * cell_edge)) {
           r.fail("element " + std::to_string(e) + " of " + cell_name(grid, cell) + " has an edge of length " +
                  number(l) + ", below 2^-18 of the cell's shortest edge " + number(cell_edge) +
