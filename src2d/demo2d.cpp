@@ -28,8 +28,9 @@ std::string pair_name(const SlicePair& p) {
 }  // namespace
 
 int run_demo2d(const RefineRequest& q, const std::string& dir, std::ostream& out) {
-  auto [built_grid, zone] = build_problem<2>(q);
-  const auto shared_grid = std::make_shared<const StructuredGrid<2>>(std::move(built_grid));
+  auto problem = build_problem<2>(q);  // no structured binding: clang 14 cannot capture one in a lambda
+  const UniformRefinementZone<2> zone = std::move(problem.second);
+  const auto shared_grid = std::make_shared<const StructuredGrid<2>>(std::move(problem.first));
   const StructuredGrid<2>& grid = *shared_grid;
   const RefinementOptions opt = refinement_options<2>(q);
   namespace fs = std::filesystem;
