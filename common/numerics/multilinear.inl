@@ -44,6 +44,19 @@ std::optional<Point<D>> reference_coordinates(const CornerPoints<D>& x0, const P
 
 template <int D>
 bool inside_element(const CornerPoints<D>& x, const Point<D>& p, double tol, double margin) {
+  // Cheap rejection first. For u in [-margin, 1 + margin]^D the shape functions'
+  // negative parts sum to at most s = ((1 + 2 margin)^D - 1) / 2, so x(u) lies in
+  // the corners' box grown by s times its extent; p lies within tol of x(u).
+  Point<D> lo = x[0], hi = x[0];
+  for (const auto& q : x) {
+    lo = lo.cwiseMin(q);
+    hi = hi.cwiseMax(q);
+  }
+  const double s = (std::pow(1 + 2 * std::max(margin, 0.0), D) - 1) / 2 + 1e-12;
+  for (int d = 0; d < D; ++d) {
+    const double pad = tol + s * (hi[d] - lo[d]);
+    if (p[d] < lo[d] - pad || p[d] > hi[d] + pad) return false;  // NaN falls through to Newton, as before
+  }
   const auto u = reference_coordinates<D>(x, p, tol);
   return u && u->minCoeff() >= -margin && u->maxCoeff() <= 1 + margin;
 }

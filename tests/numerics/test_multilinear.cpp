@@ -57,6 +57,26 @@ TEST_CASE("multilinear inverse: reference_coordinates round-trips random points 
   CHECK_FALSE(inside_element<2>(q, Point<2>(5, 5), 1e-13));  // far outside
 }
 
+TEST_CASE("inside_element: its box rejection keeps every point within the reference margin") {
+  // The margin is in reference coordinates; a corner of [-m, 1 + m]^D of a
+  // warped element can lie outside the corners' box, and must still count.
+  std::mt19937 rng(12);
+  const double m = 1e-3;
+  for (int trial = 0; trial < 200; ++trial) {
+    const CornerPoints<3> x = warped<3>(rng, 0.15);
+    for (int c = 0; c < 8; ++c) {
+      Point<3> inside, outside;
+      for (int d = 0; d < 3; ++d) {
+        const bool hi = (c >> d) & 1;
+        inside[d] = hi ? 1 + 0.9 * m : -0.9 * m;
+        outside[d] = hi ? 1 + 1.5 * m : -1.5 * m;
+      }
+      CHECK(inside_element<3>(x, multilinear_point<3, 3>(x, inside), 1e-13, m));
+      CHECK_FALSE(inside_element<3>(x, multilinear_point<3, 3>(x, outside), 1e-13, m));
+    }
+  }
+}
+
 TEST_CASE("element measure: exact for boxes, parallelepipeds and a bilinear quad") {
   CornerPoints<3> box;
   for (int c = 0; c < 8; ++c) box[c] = Point<3>(2.0 * (c & 1), 3.0 * (c >> 1 & 1), 0.5 * (c >> 2 & 1));
