@@ -4,15 +4,19 @@
 # grids, about 10 more minutes on 2 cores). --sanitize: under
 # AddressSanitizer and UndefinedBehaviorSanitizer, in build-sanitize/, every
 # label but the exhaustive grids (a slice of them runs as the unit test
-# exhaustive.smoke), with fewer property cases.
+# exhaustive.smoke), with fewer property cases and without cli.table (label
+# sanitize-long, 20 minutes under the sanitizers); --sanitize --long runs it too.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/install-deps.sh --test
 mode="${1:-}"
+long="${2:-}"
 dir=$(./scripts/build.sh "$([ "$mode" = "--sanitize" ] && echo --sanitize)" | tail -n 1)
 cd "$dir"
 case "$mode" in
-  --sanitize) ctest --output-on-failure -j "$(nproc)" -LE proof ;;
+  --sanitize)
+    if [ "$long" = "--long" ]; then ctest --output-on-failure -j "$(nproc)" -LE proof
+    else ctest --output-on-failure -j "$(nproc)" -LE 'proof|sanitize-long'; fi ;;
   --long) ctest --output-on-failure -j "$(nproc)" ;;
   *) ctest --output-on-failure -j "$(nproc)" -LE proof-long ;;
 esac
