@@ -75,10 +75,16 @@ struct PairingCheck {
   std::string within_pair() {
     for (ElementId e : s.elements)
       if (!in_pair(e)) return name(e) + " is in the shrink set but outside the pair";
-    // The pair's elements, gathered through its cells.
-    for (std::int64_t c = 0; c < mesh.grid().cell_count(); ++c)
-      if (pair().contains_layer(mesh.grid().cell_index(c)[axis()]))
-        pair_elements.insert(pair_elements.end(), mesh.elements_of_cell(c).begin(), mesh.elements_of_cell(c).end());
+    // The pair's elements, gathered through its cells (only the pair's layers
+    // are visited: the pairs of a pass together visit the grid once).
+    Index<D> lo{}, hi = mesh.grid().extents();
+    lo[axis()] = pair().first_layer;
+    hi[axis()] = pair().first_layer + pair().layers;
+    for_each_index(lo, hi, [&](const Index<D>& i) {
+      const auto& in_cell = mesh.elements_of_cell(mesh.grid().cell_id(i));
+      pair_elements.insert(pair_elements.end(), in_cell.begin(), in_cell.end());
+    });
+    std::sort(pair_elements.begin(), pair_elements.end());
     return "";
   }
 
@@ -104,11 +110,16 @@ struct PairingCheck {
     if (!std::includes(s.elements.begin(), s.elements.end(), s.closure.begin(), s.closure.end()))
       return "the congruence closure is not contained in the shrink set";
     if (ctx.element_level) {
-      std::vector<char> member(static_cast<std::size_t>(mesh.element_count()), 0);
+      // Membership over the pair's elements only (every element added is in the pair).
+      std::vector<char> member(pair_elements.size(), 0);
+      auto slot = [&](ElementId o) {
+        return static_cast<std::size_t>(std::lower_bound(pair_elements.begin(), pair_elements.end(), o) -
+                                        pair_elements.begin());
+      };
       std::vector<ElementId> work;
       auto add = [&](ElementId o) {
-        if (!member[static_cast<std::size_t>(o)]) {
-          member[static_cast<std::size_t>(o)] = 1;
+        if (!member[slot(o)]) {
+          member[slot(o)] = 1;
           work.push_back(o);
         }
       };
@@ -125,7 +136,7 @@ struct PairingCheck {
         work.pop_back();
         for (int side = 0; side < 2; ++side) {
           const ElementId o = across(e, Cube<D>::facet(d, side));
-          if (o >= 0 && in_pair(o) && (mesh.info(o).sheet_mask >> d & 1) && !member[static_cast<std::size_t>(o)]) {
+          if (o >= 0 && in_pair(o) && (mesh.info(o).sheet_mask >> d & 1) && !member[slot(o)]) {
             add(o);
             closure.push_back(o);
           }
