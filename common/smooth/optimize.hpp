@@ -33,6 +33,8 @@ namespace pillow {
 inline constexpr double kOptimizeEnough = 0.98;
 /// Sweeps over which the minimum must rise by the tolerance to go on.
 inline constexpr std::size_t kOptimizePatience = 3;
+/// The low tail whose mean also counts as progress: the worst 1 % of the elements.
+inline constexpr double kOptimizeTail = 0.01;
 
 /// @return sweeps done.
 template <int D>

@@ -20,13 +20,17 @@ int optimize_smooth(SmoothingProblem<D>& p, const SmoothOptions& opt) {
     }
     return opt.objective == SmoothObjective::InverseMeanRatio ? 1 / corner_mean_ratio<D>(a) : corner_condition<D>(a);
   };
-  std::vector<double> minima;  // mesh minimum at the start of each sweep
+  std::vector<double> minima, tails;  // mesh minimum and low-tail mean at the start of each sweep
   for (; sweep < opt.iterations; ++sweep) {
-    const double m0 = p.global_min();
-    // Stop when the minimum rose by less than the tolerance over the last
-    // kOptimizePatience sweeps.
-    if (minima.size() >= kOptimizePatience && m0 - minima[minima.size() - kOptimizePatience] < opt.tolerance) break;
+    const double m0 = p.global_min(), t0 = p.low_tail_mean(kOptimizeTail);
+    // Stop when neither the minimum nor the low tail rose by the tolerance
+    // over the last kOptimizePatience sweeps (the minimum alone can stall on
+    // one element while the others below it still improve).
+    if (minima.size() >= kOptimizePatience && m0 - minima[minima.size() - kOptimizePatience] < opt.tolerance &&
+        t0 - tails[tails.size() - kOptimizePatience] < opt.tolerance)
+      break;
     minima.push_back(m0);
+    tails.push_back(t0);
     int moved = 0;
     for (NodeId n = 0; n < p.node_count(); ++n) {
       const unsigned free = p.free[static_cast<std::size_t>(n)];
