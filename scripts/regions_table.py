@@ -5,7 +5,8 @@ before and after smoothing, whether `pillowref check` passed (refine runs it
 on what it writes), and the time. Prints a Markdown table.
    scripts/regions_table.py PILLOWREF [--quick] [--only SUBSTRING]
 --quick: the balls of 24^3 with r = 4 and 8 and one of each other region on
-the uniform grid. Regions other than balls are given as cell files (cells
+the uniform grid (random 10 % is drawn on the uniform grid only: its
+smoothing takes minutes). Regions other than balls are given as cell files (cells
 whose centre, in index space, lies in the shape), so that the same cells are
 selected on the warped and cylindrical-shell grids (node files)."""
 import json, math, os, random, subprocess, sys, tempfile, time
@@ -114,7 +115,8 @@ grids = [('', [])] if quick else [('', []), (', warped 30 %', ['--nodes', nodes_
                                    (', cylindrical shell', ['--nodes', nodes_file('shell', n, cylindrical_shell(n))])]
 for gname, gargs in grids:
     for sname, inside in shapes(n):
-        if quick and sname.startswith('random 10'): continue
+        if sname.startswith('random') and (gname or quick) and sname != 'random 30 %': continue  # random 10 %: uniform grid only
+        if sname.startswith('random') and quick: continue
         path = cells_file(sname.replace(' ', '_').replace('%', 'pc').replace('×', 'x'), n, inside)
         regions.append((f'{sname} in {n}³{gname}', ['--grid', f'{n}x{n}x{n}', '--select-file', path] + gargs))
 rows = []

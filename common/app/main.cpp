@@ -116,8 +116,8 @@ Command refine_command(CLI::App& app, Requests& r) {
   cmd->add_option("--smooth-iterations", q.smooth_iterations, "sweeps over the movable nodes at most")
       ->capture_default_str();
   cmd->add_option("--smooth-tolerance", q.smooth_tolerance,
-                  "laplace: stop when no node moved more than this times the mean edge length; optimize: when the "
-                  "minimum scaled Jacobian rose less than this over 3 sweeps")
+                  "laplace: stop when no node moved more than this times the mean edge length; optimize: when "
+                  "neither the minimum scaled Jacobian nor the mean of the worst 1 % rose by this over 3 sweeps")
       ->capture_default_str();
   cmd->add_flag("--metrics", q.metrics,
                 "print every quality metric (min, mean, max, histogram) and write them as cell data");
