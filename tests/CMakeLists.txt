@@ -87,11 +87,6 @@ add_test(NAME cli.refine_2d_legacy COMMAND ${PR} refine --grid 10x10 --select bo
 add_test(NAME cli.refine_corner_sphere COMMAND ${PR} refine --grid 8x8x8 --select sphere:0,0,0,2.5 -o ${OUT}/corner.vtu)
 add_test(NAME cli.refine_one_axis COMMAND ${PR} refine --grid 8x8x8 --select box:2:5,2:5,2:5 --axes 1 -o ${OUT}/axis1.vtu)
 add_test(NAME cli.table COMMAND ${PR} table)
-if(PILLOW_SANITIZE)
-  # The whole Table 3-1 with optimisation runs 20 minutes under the sanitizers
-  # (54 s in Release); test.sh --sanitize leaves it out, --sanitize --long runs it.
-  set_tests_properties(cli.table PROPERTIES LABELS "cli;sanitize-long")
-endif()
 set_tests_properties(cli.table PROPERTIES PASS_REGULAR_EXPRESSION "chopped-even +D +448 +3584 +3096 +3072 +3072 +yes" FAIL_REGULAR_EXPRESSION "false")
 add_test(NAME cli.demo COMMAND ${PR} demo -o ${OUT}/demo)
 add_test(NAME cli.error_out_of_range COMMAND ${PR} refine --grid 4x4x4 --select box:0:9,0:1,0:1 -o ${OUT}/never.vtu)
@@ -168,6 +163,11 @@ set_tests_properties(cli.refine_box_3d cli.refine_2d_legacy cli.refine_corner_sp
   cli.refine_warped_grid cli.error_inverted_grid cli.no_output_on_error
   cli.deterministic_run1 cli.deterministic_run2 cli.deterministic_compare cli.deterministic_compare_summary cli.deterministic_clean
   PROPERTIES LABELS cli)
+if(PILLOW_SANITIZE)
+  # (after the LABELS above, which it extends) The whole Table 3-1 with optimisation runs 20 minutes under the sanitizers
+  # (54 s in Release); test.sh --sanitize leaves it out, --sanitize --long runs it.
+  set_tests_properties(cli.table PROPERTIES LABELS "cli;sanitize-long")
+endif()
 
 # pillowref check (issue 5): our refine's meshes pass in every format, each
 # broken fixture fails with its own kind (broken_fixtures.py), and VTK, Gmsh
