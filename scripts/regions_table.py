@@ -85,9 +85,9 @@ def shapes(n):
             if tilt: p = rot(*p)
             return (p[0] / a) ** 2 + (p[1] / b) ** 2 + (p[2] / e) ** 2 <= 1
         return inside
-    rng = random.Random(14)
     mask = {}
     def random_cells(fraction):
+        rng = random.Random(14)  # one stream per fraction: the same cells on every grid
         def inside(x, y, z):
             key = (x, y, z, fraction)
             if key not in mask: mask[key] = rng.random() < fraction
