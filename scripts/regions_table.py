@@ -85,14 +85,9 @@ def shapes(n):
             if tilt: p = rot(*p)
             return (p[0] / a) ** 2 + (p[1] / b) ** 2 + (p[2] / e) ** 2 <= 1
         return inside
-    mask = {}
     def random_cells(fraction):
-        rng = random.Random(14)  # one stream per fraction: the same cells on every grid
-        def inside(x, y, z):
-            key = (x, y, z, fraction)
-            if key not in mask: mask[key] = rng.random() < fraction
-            return mask[key]
-        return inside
+        rng = random.Random(14)  # one stream per fraction, drawn in the cell files' order
+        return lambda x, y, z: rng.random() < fraction
     lo, hi, ilo, ihi = n / 6, 5 * n / 6, n / 3, 2 * n / 3
     return [
         ('ellipsoid 9×6×4', ellipsoid(0.375 * n, 0.25 * n, n / 6)),
@@ -113,11 +108,12 @@ for n in ([24] if quick else [24, 32]):
 n = 24
 grids = [('', [])] if quick else [('', []), (', warped 30 %', ['--nodes', nodes_file('warped', n, smooth_warp(n))]),
                                    (', cylindrical shell', ['--nodes', nodes_file('shell', n, cylindrical_shell(n))])]
+# Each region's cell file once (index space): every grid selects the same cells.
+cell_files = [(sname, cells_file(sname.replace(' ', '_').replace('%', 'pc').replace('×', 'x'), n, inside))
+              for sname, inside in shapes(n) if not (quick and sname.startswith('random'))]
 for gname, gargs in grids:
-    for sname, inside in shapes(n):
-        if sname.startswith('random') and (gname or quick) and sname != 'random 30 %': continue  # random 10 %: uniform grid only
-        if sname.startswith('random') and quick: continue
-        path = cells_file(sname.replace(' ', '_').replace('%', 'pc').replace('×', 'x'), n, inside)
+    for sname, path in cell_files:
+        if gname and sname == 'random 10 %': continue  # uniform grid only: its smoothing takes minutes
         regions.append((f'{sname} in {n}³{gname}', ['--grid', f'{n}x{n}x{n}', '--select-file', path] + gargs))
 rows = []
 for name, args in regions:

@@ -118,8 +118,9 @@ struct PairingCheck {
       };
       std::vector<ElementId> work;
       auto add = [&](ElementId o) {
-        if (!member[slot(o)]) {
-          member[slot(o)] = 1;
+        char& in = member[slot(o)];
+        if (!in) {
+          in = 1;
           work.push_back(o);
         }
       };

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "bounding_box.hpp"
 #include "multilinear.hpp"
 
 namespace pillow {
@@ -47,11 +48,7 @@ bool inside_element(const CornerPoints<D>& x, const Point<D>& p, double tol, dou
   // Cheap rejection first. For u in [-margin, 1 + margin]^D the shape functions'
   // negative parts sum to at most s = ((1 + 2 margin)^D - 1) / 2, so x(u) lies in
   // the corners' box grown by s times its extent; p lies within tol of x(u).
-  Point<D> lo = x[0], hi = x[0];
-  for (const auto& q : x) {
-    lo = lo.cwiseMin(q);
-    hi = hi.cwiseMax(q);
-  }
+  const auto [lo, hi] = bounding_box<D>(x, 0.0);
   const double s = (std::pow(1 + 2 * std::max(margin, 0.0), D) - 1) / 2 + 1e-12;
   for (int d = 0; d < D; ++d) {
     const double pad = tol + s * (hi[d] - lo[d]);

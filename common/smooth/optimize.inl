@@ -22,7 +22,8 @@ int optimize_smooth(SmoothingProblem<D>& p, const SmoothOptions& opt) {
   };
   std::vector<double> minima, tails;  // mesh minimum and low-tail mean at the start of each sweep
   for (; sweep < opt.iterations; ++sweep) {
-    const double m0 = p.global_min(), t0 = p.low_tail_mean(kOptimizeTail);
+    const std::pair<double, double> quality = p.min_and_low_tail(kOptimizeTail);
+    const double m0 = quality.first, t0 = quality.second;  // no structured binding: clang 14 and lambdas
     // Stop when neither the minimum nor the low tail rose by the tolerance
     // over the last kOptimizePatience sweeps (the minimum alone can stall on
     // one element while the others below it still improve).

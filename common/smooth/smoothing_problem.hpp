@@ -59,8 +59,10 @@ struct SmoothingProblem {
   CornerPoints<D> corners(ElementId e) const;
   /// Minimum scaled corner Jacobian over the mesh.
   double global_min() const;
-  /// The mean scaled Jacobian of the worst `fraction` of the elements (at least one).
-  double low_tail_mean(double fraction) const;
+  /// In one pass over the elements: the minimum scaled Jacobian and the
+  /// mean of the worst `fraction` of the elements (at least one).
+  /// @return {minimum, low-tail mean}; {inf, inf} for an empty mesh
+  std::pair<double, double> min_and_low_tail(double fraction) const;
   /// True when every edge at node n is at least its endpoints' floors.
   bool edges_long_enough(NodeId n) const;
   /// Shortest edge at node n (a length scale for its moves).

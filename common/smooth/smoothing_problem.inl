@@ -48,15 +48,19 @@ double SmoothingProblem<D>::global_min() const {
 }
 
 template <int D>
-double SmoothingProblem<D>::low_tail_mean(double fraction) const {
+std::pair<double, double> SmoothingProblem<D>::min_and_low_tail(double fraction) const {
   std::vector<double> q(static_cast<std::size_t>(mesh->element_count()));
   for (ElementId e = 0; e < mesh->element_count(); ++e) q[static_cast<std::size_t>(e)] = scaled_jacobian<D>(corners(e));
-  if (q.empty()) return std::numeric_limits<double>::infinity();
+  const double inf = std::numeric_limits<double>::infinity();
+  if (q.empty()) return {inf, inf};
   const std::size_t k = std::max<std::size_t>(1, static_cast<std::size_t>(fraction * static_cast<double>(q.size())));
   std::nth_element(q.begin(), q.begin() + static_cast<std::ptrdiff_t>(k - 1), q.end());
-  double sum = 0;
-  for (std::size_t i = 0; i < k; ++i) sum += q[i];
-  return sum / static_cast<double>(k);
+  double sum = 0, low = inf;  // the k smallest are q[0..k): the minimum is among them
+  for (std::size_t i = 0; i < k; ++i) {
+    sum += q[i];
+    low = std::min(low, q[i]);
+  }
+  return {low, sum / static_cast<double>(k)};
 }
 
 template <int D>
