@@ -96,11 +96,11 @@ if(PILLOW_EXODUS)
   target_link_libraries(pillow_io PRIVATE ${EXODUS_LIBRARY} ${NETCDF_LIBRARY})
 endif()
 pillow_layer(check
-  SOURCES common/check/check2.cpp common/check/check3.cpp common/check/report.cpp common/check/external/mesh_check_report.cpp common/check/external/check_refinement.cpp
+  SOURCES common/check/check2.cpp common/check/check3.cpp common/check/report.cpp common/check/external/mesh_check_report.cpp common/check/external/refinement_diff_report.cpp common/check/external/check_refinement.cpp
   PUBLIC pillow_io)
 pillow_layer(app
-  SOURCES common/app/app2.cpp common/app/app3.cpp common/app/check_command.cpp common/app/demo_command.cpp common/app/input_mesh.cpp
-    common/app/memory_budget.cpp common/app/quality_command.cpp common/app/refine_command.cpp common/app/selection_spec.cpp common/app/summary.cpp
+  SOURCES common/app/app2.cpp common/app/app3.cpp common/app/check_command.cpp common/app/conformance_case_files.cpp common/app/conformance_cases.cpp common/app/demo_command.cpp common/app/diff_command.cpp common/app/input_mesh.cpp
+    common/app/memory_budget.cpp common/app/quality_command.cpp common/app/refine_command.cpp common/app/selection_spec.cpp common/app/suite_command.cpp common/app/summary.cpp
   PUBLIC pillow_check)
 
 foreach(layer kernel quality smooth io check app)

@@ -32,7 +32,7 @@ doctest_discover_tests(unit_tests PROPERTIES LABELS unit)
 # longer, larger or with another seed, or to replay a failure (README).
 find_package(rapidcheck REQUIRED)
 set(PILLOW_RC_PARAMS "seed=20261214 max_success=200" CACHE STRING "RC_PARAMS for the property tests under ctest")
-add_executable(property_tests property/property_claims.cpp property/property_smoothing.cpp property/property_external_check.cpp)
+add_executable(property_tests property/property_claims.cpp property/property_smoothing.cpp property/property_external_check.cpp property/property_diff.cpp)
 target_precompile_headers(property_tests REUSE_FROM unit_tests)
 target_include_directories(property_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # Same definitions as unit_tests, or the shared precompiled header is refused.
@@ -178,6 +178,14 @@ add_test(NAME cli.check_broken_fixtures COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT
 set_tests_properties(cli.check_broken_fixtures PROPERTIES PASS_REGULAR_EXPRESSION "every broken fixture fails check with its own kind")
 add_test(NAME cli.check_oracles COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/oracles.py ${PR} ${OUT}/oracles)
 set_tests_properties(cli.check_oracles PROPERTIES PASS_REGULAR_EXPRESSION "VTK, Gmsh and meshio agree with pillowref on every file")
+# The conformance kit and pillowref diff (issue 18): Debian's Python and meshio.
+add_test(NAME cli.conformance_kit COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/conformance_kit.py ${PR} ${OUT}/conformance)
+set_tests_properties(cli.conformance_kit PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION "PASS: bad input refused with one line" FAIL_REGULAR_EXPRESSION "FAIL")
+# The whole kit: every case written, and each reference compared with itself.
+add_test(NAME cli.suite_full COMMAND bash -c "set -e; rm -rf ${OUT}/kit-full; $<TARGET_FILE:pillowref> suite -o ${OUT}/kit-full > /dev/null; n=0; for c in ${OUT}/kit-full/*/; do $<TARGET_FILE:pillowref> diff $c/reference.vtu --case $c | grep -q 'verdict: identical topology'; n=$((n+1)); done; echo \"$n cases, every reference identical to itself\"")
+set_tests_properties(cli.suite_full PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION "^5[0-9] cases, every reference identical to itself")
+add_test(NAME cli.error_diff_without_grid COMMAND ${PR} diff ${OUT}/box.vtu ${OUT}/box.vtu)
+set_tests_properties(cli.error_diff_without_grid PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION "diff: give the original grid")
 foreach(fmt vtu vtk msh)
   add_test(NAME cli.check_stair_${fmt} COMMAND bash -c "$<TARGET_FILE:pillowref> refine --shape stair -q -o ${OUT}/check-stair.${fmt} && $<TARGET_FILE:pillowref> check ${OUT}/check-stair.${fmt} --shape stair --json ${OUT}/check-stair-${fmt}.json")
   set_tests_properties(cli.check_stair_${fmt} PROPERTIES PASS_REGULAR_EXPRESSION "elements per selected cell \\(48 cells, expect 8\\): 8: 48 cells.*every check passes" LABELS cli)

@@ -2,9 +2,11 @@
 /// The command line compiled for D = 2.
 
 #include "check_command.inl"
+#include "diff_command.inl"
 #include "quality_command.inl"
 #include "refine_command.inl"
 #include "selection_spec.inl"
+#include "suite_command.inl"
 #include "summary.inl"
 
 namespace pillow {
@@ -32,6 +34,9 @@ template int run_refine<2>(const RefineRequest& q, std::ostream& out, std::ostre
 template std::vector<char> original_selection<2>(const CheckRequest& q, const io::ReadMesh& o,
                                                  const check::CubeMesh<2>& om);
 template check::MeshCheckReport check_report_d<2>(const CheckRequest& q, const io::ReadMesh& m);
+template check::DiffReport diff_report_d<2>(const DiffRequest&, const RefineRequest&, const io::ReadMesh&,
+                                            const std::string&, const io::ReadMesh&);
+template CaseRecord write_case<2>(const ConformanceCase& c, const std::filesystem::path& case_dir);
 template int run_quality_d<2>(const QualityRequest& q, const io::ReadMesh& m, std::ostream& out);
 
 }  // namespace pillow::app

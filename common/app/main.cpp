@@ -1,5 +1,6 @@
 /// @file main.cpp
-/// `pillowref`: the command line (CLI11). Subcommands: refine, check, quality, table, demo, demo2d, render.
+/// `pillowref`: the command line (CLI11). Subcommands: refine, check, diff, suite, quality, table, demo, demo2d,
+/// render.
 /// A --grid of two extents (or a 2D --shape) runs the quad front end
 /// (src2d/), three the hex front end (src3d/).
 
@@ -14,9 +15,11 @@
 #include "../io/printable.hpp"
 #include "check_command.hpp"
 #include "demo_command.hpp"
+#include "diff_command.hpp"
 #include "front_ends.hpp"
 #include "quality_command.hpp"
 #include "refine_command.hpp"
+#include "suite_command.hpp"
 
 namespace {
 
@@ -79,6 +82,8 @@ struct Requests {
   std::string demo2d_dir, demo_dir = "pillowref-demo";
   pillow::app::QualityRequest quality;
   pillow::app::CheckRequest check;
+  pillow::app::DiffRequest diff;
+  pillow::app::SuiteRequest suite;
   pillow::app::RenderRequest render;
 };
 
@@ -178,6 +183,57 @@ Command check_command(CLI::App& app, Requests& r) {
   return {cmd, [&q] { return pillow::app::run_check(q, std::cout); }};
 }
 
+Command diff_command(CLI::App& app, Requests& r) {
+  auto& q = r.diff;
+  auto* cmd = app.add_subcommand(
+      "diff",
+      "compare another implementation's refinement with the reference, original cell by original cell: element "
+      "counts and local patterns, decided from geometry (runs check on both first)");
+  cmd->add_option("THEIRS", q.theirs, "the mesh to judge (.vtk, .vtu or .msh)")->required();
+  cmd->add_option("REFERENCE", q.reference, "the reference refinement (default with --case: the case's reference.vtu)");
+  cmd->add_option("--case", q.case_dir, "a case folder of a conformance kit (pillowref suite): grid, cells, reference");
+  add_grid_option(cmd, q.region.grid, "the original structured grid, cells per axis (instead of --case)");
+  cmd->add_option("--shape", q.region.shape, "the original grid and selection of a built-in region");
+  cmd->add_option("--nodes", q.region.nodes_file, "node coordinates of the original grid (as refine --nodes)");
+  cmd->add_option("--select", q.region.select, "the selected cells, as refine takes them; repeatable");
+  cmd->add_option("--unselect", q.region.unselect, "remove cells from the selection; repeatable");
+  cmd->add_option("--select-file", q.region.select_files, "file of selected cells, one 'i j [k]' a line");
+  add_choice(
+      cmd, "--by", q.by,
+      [](const std::string& s) {
+        return std::optional(s == "centroid" ? pillow::check::CellAssignment::Centroid
+                                             : pillow::check::CellAssignment::OriginalCell);
+      },
+      {"centroid", "original_cell"},
+      "give elements to original cells by centroid (any mesh) or by the cell data original_cell of both files",
+      "centroid");
+  cmd->add_option("--tolerance", q.options.tolerance, "length tolerance of the checks, relative to the median edge")
+      ->capture_default_str();
+  cmd->add_option("--list", q.listed, "differing cells and violations printed (the JSON report has all)")
+      ->capture_default_str();
+  cmd->add_option("--json", q.json, "write the report as JSON");
+  add_reading_options(cmd, q.max_memory, q.allow_special_files);
+  return {cmd, [&q] { return pillow::app::run_diff(q, std::cout); }};
+}
+
+Command suite_command(CLI::App& app, Requests& r) {
+  auto& q = r.suite;
+  q.version = PILLOW_VERSION;
+  auto* cmd = app.add_subcommand(
+      "suite", "write the conformance kit: cases with their input, reference mesh and answers (README \"Conformance kit\")");
+  cmd->add_option("-o,--output", q.dir, "the kit's folder (absent, empty, or an earlier kit, which is replaced)")
+      ->required();
+  cmd->add_option_function<std::string>(
+      "--dimension",
+      [&q](const std::string& s) { q.dimension = s == "both" ? 0 : s == "2" ? 2 : 3; },
+      "2, 3 or both (default)")
+      ->check(CLI::IsMember({"2", "3", "both"}));
+  cmd->add_option("--level", q.level, "smoke (a few small cases) or full (every case)")
+      ->check(CLI::IsMember({"smoke", "full"}))
+      ->capture_default_str();
+  return {cmd, [&q] { return pillow::app::run_suite(q, std::cout); }};
+}
+
 Command demo2d_command(CLI::App& app, Requests& r) {
   auto* cmd = app.add_subcommand(
       "demo2d", "the 2D algorithm step by step: one SVG per step and an index.html to step through them");
@@ -240,8 +296,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   Requests r;
   const std::vector<Command> commands{refine_command(app, r), quality_command(app, r), check_command(app, r),
-                                      table_command(app),     demo2d_command(app, r),  render_command(app, r),
-                                      demo_command(app, r)};
+                                      diff_command(app, r),   suite_command(app, r),   table_command(app),
+                                      demo2d_command(app, r), render_command(app, r),  demo_command(app, r)};
   int parsed = 0;
   const int status = reporting_errors([&] {
     try {

@@ -5,6 +5,7 @@
 #include "conformity.inl"
 #include "determinism.inl"
 #include "element_counts.inl"
+#include "external/cell_pattern.inl"
 #include "external/check_refinement.inl"
 #include "external/cube_mesh.inl"
 #include "external/domain_checks.inl"
@@ -12,6 +13,7 @@
 #include "external/mesh_check.inl"
 #include "external/original_domain.inl"
 #include "external/point_location.inl"
+#include "external/refinement_diff.inl"
 #include "geometry.inl"
 #include "input_grid.inl"
 #include "jacobian.inl"
@@ -49,11 +51,20 @@ template double bucket_size<2>(const std::vector<Point<2>>& lo, const std::vecto
 template class BoxBuckets<2>;
 template MeshTopology<2> check_conformity<2>(const CubeMesh<2>& m, double tol, MeshCheckReport& r);
 template void check_inverted<2>(const CubeMesh<2>& m, const MeshTopology<2>& t, MeshCheckReport& r);
-template void check_against_domain<2>(const CubeMesh<2>& m, const MeshTopology<2>& t, const OriginalDomain<2>& o,
+template std::vector<std::int64_t> check_against_domain<2>(const CubeMesh<2>& m, const MeshTopology<2>& t, const OriginalDomain<2>& o,
                                       double tol, double volume_tol, int expect, MeshCheckReport& r);
 template OriginalDomain<2> original_from_grid<2>(const StructuredGrid<2>& grid, const UniformRefinementZone<2>* zone);
 template OriginalDomain<2> original_from_mesh<2>(const CubeMesh<2>& mesh, std::vector<char> selected, double tol,
                                                  const std::string& file);
+template CheckedMesh<2> checked_mesh<2>(const io::ReadMesh& read, const std::string& file,
+                                        const std::optional<OriginalDomain<2>>& domain, const MeshCheckOptions& opt);
+template std::vector<std::uint64_t> cell_patterns<2>(const CubeMesh<2>& m, const MeshTopology<2>& t,
+                                                     const OriginalDomain<2>& o,
+                                                     const std::vector<std::int64_t>& cell_of);
+template DiffReport diff_refinements<2>(const io::ReadMesh& theirs, const std::string& their_file,
+                                        const io::ReadMesh& reference, const std::string& reference_file,
+                                        const OriginalDomain<2>& domain, const MeshCheckOptions& opt,
+                                        CellAssignment by);
 template MeshCheckReport check_mesh<2>(const io::ReadMesh& read, const std::string& file,
                                        const std::optional<OriginalDomain<2>>& domain, const MeshCheckOptions& opt);
 

@@ -5,6 +5,7 @@
 #include "conformity.inl"
 #include "determinism.inl"
 #include "element_counts.inl"
+#include "external/cell_pattern.inl"
 #include "external/check_refinement.inl"
 #include "external/cube_mesh.inl"
 #include "external/domain_checks.inl"
@@ -12,6 +13,7 @@
 #include "external/mesh_check.inl"
 #include "external/original_domain.inl"
 #include "external/point_location.inl"
+#include "external/refinement_diff.inl"
 #include "geometry.inl"
 #include "input_grid.inl"
 #include "jacobian.inl"
@@ -49,11 +51,20 @@ template double bucket_size<3>(const std::vector<Point<3>>& lo, const std::vecto
 template class BoxBuckets<3>;
 template MeshTopology<3> check_conformity<3>(const CubeMesh<3>& m, double tol, MeshCheckReport& r);
 template void check_inverted<3>(const CubeMesh<3>& m, const MeshTopology<3>& t, MeshCheckReport& r);
-template void check_against_domain<3>(const CubeMesh<3>& m, const MeshTopology<3>& t, const OriginalDomain<3>& o,
+template std::vector<std::int64_t> check_against_domain<3>(const CubeMesh<3>& m, const MeshTopology<3>& t, const OriginalDomain<3>& o,
                                       double tol, double volume_tol, int expect, MeshCheckReport& r);
 template OriginalDomain<3> original_from_grid<3>(const StructuredGrid<3>& grid, const UniformRefinementZone<3>* zone);
 template OriginalDomain<3> original_from_mesh<3>(const CubeMesh<3>& mesh, std::vector<char> selected, double tol,
                                                  const std::string& file);
+template CheckedMesh<3> checked_mesh<3>(const io::ReadMesh& read, const std::string& file,
+                                        const std::optional<OriginalDomain<3>>& domain, const MeshCheckOptions& opt);
+template std::vector<std::uint64_t> cell_patterns<3>(const CubeMesh<3>& m, const MeshTopology<3>& t,
+                                                     const OriginalDomain<3>& o,
+                                                     const std::vector<std::int64_t>& cell_of);
+template DiffReport diff_refinements<3>(const io::ReadMesh& theirs, const std::string& their_file,
+                                        const io::ReadMesh& reference, const std::string& reference_file,
+                                        const OriginalDomain<3>& domain, const MeshCheckOptions& opt,
+                                        CellAssignment by);
 template MeshCheckReport check_mesh<3>(const io::ReadMesh& read, const std::string& file,
                                        const std::optional<OriginalDomain<3>>& domain, const MeshCheckOptions& opt);
 
