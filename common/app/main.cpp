@@ -101,6 +101,10 @@ Command refine_command(CLI::App& app, Requests& r) {
           q.axes.push_back(static_cast<int>(pillow::app::parse_integer(a, "--axes " + axes)));
       },
       "pass axes in order, e.g. 1,2,3 (one axis: 1-to-2 refinement)");
+  cmd->add_option("--refinement", q.refinement,
+                  "2: two-refinement (2^D elements per selected cell); 3: three-refinement by sheet insertion (3^D)")
+      ->check(CLI::IsMember({2, 3}))
+      ->capture_default_str();
   cmd->add_option("--pair-offset", q.pair_offset, "0: slice pairs {0,1},{2,3},... from the origin; 1: {0},{1,2},...")
       ->capture_default_str();
   cmd->add_flag("--whole-cell", q.whole_cell, "gather shrink sets from whole original cells (SPEC §2 option)");

@@ -39,6 +39,7 @@ struct RefineRequest {
   int pair_offset = 0;
   bool whole_cell = false;
   bool saddle_repair = true;
+  int refinement = 2;  ///< --refinement: 2 or 3
   SmoothMethod smooth = SmoothMethod::Optimize;
   std::optional<SmoothScope> smooth_scope;  ///< empty: the method's default
   SmoothObjective smooth_objective = SmoothObjective::MinScaledJacobian;

@@ -63,6 +63,7 @@ RefinementOptions refinement_options(const RefineRequest& q) {
   o.pair_offset = q.pair_offset;
   o.selection = q.whole_cell ? ShrinkSetSelection::WholeCell : ShrinkSetSelection::Element;
   o.saddle_repair = q.saddle_repair;
+  o.refinement = q.refinement;
   pass_axes<D>(o);  // validates
   return o;
 }
@@ -90,7 +91,8 @@ Refined<D> refine_problem(std::shared_ptr<const StructuredGrid<D>> grid, const U
     });
     in_phase("checking the mesh as pillowref check would", [&] {
       s.claims.push_back(
-          check::external_check_claim(check::check_refinement(mesh, zone, refines_every_axis<D>(opt))));
+          check::external_check_claim(
+              check::check_refinement(mesh, zone, refines_every_axis<D>(opt), opt.refinement)));
       out.ok = out.ok && s.claims.back().ok;
     });
   }

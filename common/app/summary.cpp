@@ -11,6 +11,7 @@ nlohmann::ordered_json to_json(const Summary& s) {
   nlohmann::ordered_json j;
   j["dimension"] = s.dimension;
   j["alternative"] = std::string(1, s.alternative);
+  j["refinement"] = s.refinement;
   j["original_cells"] = s.original_cells;
   j["urz_cells"] = s.urz_cells;
   j["elements"] = s.elements;
@@ -69,6 +70,7 @@ std::string to_table(const Summary& s) {
   };
   row("dimension", std::to_string(s.dimension));
   row("alternative", std::string(1, s.alternative));
+  row("refinement", std::to_string(s.refinement));
   row("original_cells", std::to_string(s.original_cells));
   row("urz_cells", std::to_string(s.urz_cells));
   row("elements", std::to_string(s.elements));

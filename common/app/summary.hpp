@@ -25,6 +25,7 @@ namespace pillow {
 struct Summary {
   int dimension = 0;
   char alternative = 'D';
+  int refinement = 2;  ///< 2 (two-refinement) or 3 (three-refinement)
   std::int64_t original_cells = 0;
   std::int64_t urz_cells = 0;
   std::int64_t elements = 0;

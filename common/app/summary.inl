@@ -12,10 +12,12 @@ Summary summarize(const RefinementResult<D>& r, const UniformRefinementZone<D>& 
   const Mesh<D>& m = r.mesh;
   s.dimension = D;
   s.alternative = to_char(alt);
+  s.refinement = r.refinement;
   s.original_cells = m.grid().cell_count();
   s.urz_cells = urz.size();
   s.elements = m.element_count();
-  const int target = 1 << static_cast<int>(r.passes.size());
+  int target = 1;
+  for (std::size_t p = 0; p < r.passes.size(); ++p) target *= r.refinement;
   std::int64_t non_urz_elements = 0;
   for (std::int64_t c = 0; c < s.original_cells; ++c) {
     const auto n = static_cast<std::int64_t>(m.elements_of_cell(c).size());

@@ -43,7 +43,7 @@ template CheckedRefinement<2> refine_and_check<2>(std::shared_ptr<const Structur
                                                   const RefinementObserver<2>&, bool);
 
 template MeshCheckReport check_refinement<2>(const Mesh<2>& mesh, const UniformRefinementZone<2>& urz,
-                                                bool every_axis);
+                                              bool every_axis, int refinement);
 template CubeMesh<2> cube_mesh<2>(const io::ReadMesh& m);
 template double median_edge_length<2>(const CubeMesh<2>& m);
 template std::pair<Eigen::Matrix<double, 1, 1>, double> nearest_on_facet<2>(const FacetPoints<2>& f, const Point<2>& p);

@@ -43,7 +43,7 @@ template CheckedRefinement<3> refine_and_check<3>(std::shared_ptr<const Structur
                                                   const RefinementObserver<3>&, bool);
 
 template MeshCheckReport check_refinement<3>(const Mesh<3>& mesh, const UniformRefinementZone<3>& urz,
-                                                bool every_axis);
+                                              bool every_axis, int refinement);
 template CubeMesh<3> cube_mesh<3>(const io::ReadMesh& m);
 template double median_edge_length<3>(const CubeMesh<3>& m);
 template std::pair<Eigen::Matrix<double, 2, 1>, double> nearest_on_facet<3>(const FacetPoints<3>& f, const Point<3>& p);

@@ -35,7 +35,8 @@ CheckedRefinement<D> refine_and_check(std::shared_ptr<const StructuredGrid<D>> g
                              opt.pair_offset,
                              uses_congruence(opt.alternative),
                              opt.saddle_repair,
-                             opt.selection == ShrinkSetSelection::Element};
+                             opt.selection == ShrinkSetSelection::Element,
+                             opt.refinement == 3 ? 1 : 2};
     pairing_rule(mesh, urz, s, ctx, pairing);
     before = mesh.element_count();
     if (observer.selected) observer.selected(mesh, s, pass, rule);
@@ -51,7 +52,7 @@ CheckedRefinement<D> refine_and_check(std::shared_ptr<const StructuredGrid<D>> g
   out.reports = check_result(out.result, urz, std::move(pairing), pillows);
   if (external)
     out.reports.push_back(
-        external_check_claim(check_refinement(out.result.mesh, urz, refines_every_axis<D>(opt))));
+        external_check_claim(check_refinement(out.result.mesh, urz, refines_every_axis<D>(opt), opt.refinement)));
   return out;
 }
 

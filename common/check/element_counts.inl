@@ -12,7 +12,8 @@ Report element_counts(const RefinementResult<D>& r, const UniformRefinementZone<
   rep.claim = Claim::ElementCounts;
   const Mesh<D>& m = r.mesh;
   const auto& grid = m.grid();
-  const std::int64_t per_cell = std::int64_t{1} << r.passes.size();
+  std::int64_t per_cell = 1;
+  for (std::size_t p = 0; p < r.passes.size(); ++p) per_cell *= r.refinement;
   for (std::int64_t c = 0; c < grid.cell_count(); ++c) {
     const auto n = static_cast<std::int64_t>(m.elements_of_cell(c).size());
     if (urz.contains(c)) {

@@ -41,6 +41,7 @@ struct PairingContext {
   bool congruence = true;     ///< Alternatives B, C, D
   bool saddle_free = true;    ///< saddle repair on
   bool element_level = true;  ///< ShrinkSetSelection::Element (the closure is then recomputed exactly)
+  int pair_width = 2;         ///< 2, or 1 for three-refinement
 };
 
 /// Add the pairing-rule violations of shrink set s to `r` (it stops at the

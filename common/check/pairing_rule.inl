@@ -64,7 +64,8 @@ struct PairingCheck {
   ElementId across(ElementId e, int f) const { return other_side(mesh, e, f); }
 
   std::string aligned_and_sorted() const {
-    if (!(pair() == slice_pair_of_layer(axis(), mesh.grid().extent(axis()), ctx.pair_offset, pair().first_layer)))
+    if (!(pair() == slice_pair_of_layer(axis(), mesh.grid().extent(axis()), ctx.pair_offset, pair().first_layer,
+                                        ctx.pair_width)))
       return "is not an aligned slice pair";
     if (!std::is_sorted(s.elements.begin(), s.elements.end()) ||
         std::adjacent_find(s.elements.begin(), s.elements.end()) != s.elements.end())
@@ -191,7 +192,8 @@ struct PairingCheck {
         if (!on_one_domain_plane(mesh, mesh.facet_nodes(e, k), 0.0, plane_axis, side))
           return "facet " + std::to_string(k) + " of " + name(e) +
                  " has no neighbour and is not on the domain boundary";
-        if (plane_axis == axis() && (pair().layers == 2 || (extent == 1 && side == 1))) f.push_back({e, k});
+        if (plane_axis == axis() && (pair().layers == ctx.pair_width || (extent == 1 && side == 1)))
+          f.push_back({e, k});
       }
     std::sort(f.begin(), f.end());
     if (f != s.surface)

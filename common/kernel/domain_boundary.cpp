@@ -7,7 +7,7 @@ namespace pillow {
 
 bool pillow_boundary_face(const SlicePair& pair, int extent, BoundaryPlane plane) {
   if (plane.axis != pair.axis) return false;
-  if (pair.layers == 2) return true;
+  if (pair.full()) return true;
   return extent == 1 && plane.side == 1;
 }
 

@@ -22,7 +22,8 @@ BoundaryPlane boundary_plane_of_facet(const Mesh<D>& mesh, ElementId e, int f);
 /// SPEC §3 domain-boundary rule: of the faces of S on the domain boundary,
 /// pass d pillows only those normal to d, and only for a full (two-layer)
 /// pair; in a one-layer pair none, except when axis d is a single layer
-/// thick, then its high face.
+/// thick, then its high face. In three-refinement every layer is a full pair
+/// of width 1, so both its faces normal to d are pillowed (INTERPRETATIONS I24).
 bool pillow_boundary_face(const SlicePair& pair, int extent, BoundaryPlane plane);
 
 extern template BoundaryPlane boundary_plane_of_facet<2>(const Mesh<2>&, ElementId, int);

@@ -10,7 +10,10 @@
 namespace pillow {
 
 struct PlacementOptions {
-  double rho = 0.5;              ///< structured step as a fraction of delta_a(n)
+  /// Structured step as a fraction of delta_a(n) in two-refinement (1/2
+  /// halves an element); three-refinement takes 2/3 of it (1/3: both faces
+  /// of a layer are pillowed, and the duplicates cut it in thirds).
+  double rho = 0.5;
   int max_halvings = 6;          ///< validity loop bound (then untangling, node_placement.hpp step 2b)
   int search_sweeps = 3;         ///< quality-search sweeps over the duplicates (0: structured guess only)
   LocalMinimizerOptions search;  ///< per duplicate and sweep

@@ -30,6 +30,11 @@ struct RefinementOptions {
   ShrinkSetSelection selection = ShrinkSetSelection::Element;
   bool saddle_repair = true;
   PlacementOptions placement;
+  /// 2: two-refinement (each pass halves every Ω_URZ element along its axis,
+  /// 2^D per selected cell); 3: three-refinement by sheet insertion (one-layer
+  /// pairs, each pillowed on both faces normal to the pass axis: thirds, 3^D
+  /// per selected cell; INTERPRETATIONS I24).
+  int refinement = 2;
 };
 
 /// One processed slice pair, as seen after its pillow.
@@ -67,14 +72,16 @@ struct RefinementResult {
   std::vector<char> ever_in_shrink_set;  ///< per original cell
   int invalid_after_placement =
       0;  ///< elements placement left with a scaled corner Jacobian below its margin (node_placement.hpp)
+  int refinement = 2;  ///< 2 or 3: each pass cuts every Ω_URZ element into this many
+
 };
 
 /// Validate options against the grid; throws std::invalid_argument with a one-line reason.
 template <int D>
 std::vector<int> pass_axes(const RefinementOptions& opt);
 
-/// True when the passes cover all D axes (each selected cell becomes 2^D
-/// elements), false for a refinement along fewer (`--axes 1`).
+/// True when the passes cover all D axes (each selected cell becomes 2^D, or
+/// 3^D, elements), false for a refinement along fewer (`--axes 1`).
 template <int D>
 bool refines_every_axis(const RefinementOptions& opt) {
   std::vector<int> axes = pass_axes<D>(opt);
@@ -82,11 +89,12 @@ bool refines_every_axis(const RefinementOptions& opt) {
   return std::unique(axes.begin(), axes.end()) - axes.begin() == D;
 }
 
-/// Two-refine `grid` on the zone `urz`.
+/// Two-refine `grid` on the zone `urz` (or three-refine it, when
+/// opt.refinement is 3: the same passes over one-layer pairs).
 /// @param grid  shared with the result: its mesh maps parameters through it.
 /// @pre urz.extents() == grid->extents().
-/// @post every Ω_URZ cell is covered by exactly 2^(number of passes) elements
-///       (claim 4), the mesh is conformal (claim 2).
+/// @post every Ω_URZ cell is covered by exactly opt.refinement^(number of
+///       passes) elements (claim 4), the mesh is conformal (claim 2).
 template <int D>
 RefinementResult<D> two_refine(std::shared_ptr<const StructuredGrid<D>> grid, const UniformRefinementZone<D>& urz,
                                const RefinementOptions& opt, const RefinementObserver<D>& observer = {});

@@ -21,6 +21,11 @@ std::vector<int> pass_axes(const RefinementOptions& opt) {
     if (seen[a]++) throw std::invalid_argument("pass axis " + std::to_string(a + 1) + " is given twice");
   }
   if (opt.pair_offset != 0 && opt.pair_offset != 1) throw std::invalid_argument("pair offset must be 0 or 1");
+  if (opt.refinement != 2 && opt.refinement != 3)
+    throw std::invalid_argument("refinement " + std::to_string(opt.refinement) + ": expected 2 or 3");
+  if (opt.refinement == 3 && opt.pair_offset != 0)
+    throw std::invalid_argument("a pair offset applies to two-refinement's slice pairs; three-refinement pillows every "
+                                "layer alone");
   return axes;
 }
 
@@ -31,7 +36,10 @@ RefinementResult<D> two_refine(std::shared_ptr<const StructuredGrid<D>> shared_g
   const StructuredGrid<D>& grid = *shared_grid;
   if (urz.extents() != grid.extents()) throw std::invalid_argument("selection and grid extents differ");
   const std::vector<int> axes = pass_axes<D>(opt);
-  RefinementResult<D> out{Mesh<D>(shared_grid), {}, {}, {}, {}, 0};
+  RefinementResult<D> out{Mesh<D>(shared_grid), {}, {}, {}, {}, 0, opt.refinement};
+  const int width = opt.refinement == 3 ? 1 : 2;  // three-refinement: one-layer pairs
+  PlacementOptions placement = opt.placement;
+  if (opt.refinement == 3) placement.rho = opt.placement.rho * 2 / 3;
   Mesh<D>& mesh = out.mesh;
   out.ever_in_shrink_set.assign(static_cast<std::size_t>(grid.cell_count()), 0);
   const std::vector<std::int64_t> urz_cells = urz.cells();
@@ -50,7 +58,7 @@ RefinementResult<D> two_refine(std::shared_ptr<const StructuredGrid<D>> shared_g
     const int extent = grid.extent(d);
 
     // Bucket candidate cells by pair; a pair is processed iff it holds an Ω_URZ cell.
-    const std::vector<SlicePair> pairs = slice_pairs(d, extent, opt.pair_offset);
+    const std::vector<SlicePair> pairs = slice_pairs(d, extent, opt.pair_offset, width);
     std::vector<int> pair_of_layer(extent);
     for (int k = 0; k < static_cast<int>(pairs.size()); ++k)
       for (int l = 0; l < pairs[k].layers; ++l) pair_of_layer[pairs[k].first_layer + l] = k;
@@ -78,7 +86,7 @@ RefinementResult<D> two_refine(std::shared_ptr<const StructuredGrid<D>> shared_g
         }
       }
       if (observer.selected) observer.selected(mesh, s, pass, rule);
-      const PillowResult pr = pillow(mesh, s, pass, opt.placement);
+      const PillowResult pr = pillow(mesh, s, pass, placement);
       out.invalid_after_placement += pr.invalid_elements;
       PairRecord rec{pass, pairs[k], static_cast<int>(s.elements.size()), static_cast<int>(s.surface.size()),
                      s.residual_saddles};
