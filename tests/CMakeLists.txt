@@ -67,6 +67,21 @@ foreach(alt B D)
   add_test(NAME proof.2x2x4.${alt} COMMAND exhaustive_regions --grid 2x2x4 --alternative ${alt})
   list(APPEND PILLOW_PROOF_TESTS proof.2x2x4.${alt})
 endforeach()
+# Three-refinement (INTERPRETATIONS I24): every region of a 3x3 quad grid and of a
+# 2x2x2 hex grid under every Alternative, of the 4x4 grid under D; the
+# 2x2x3 grid (about 30 s each) under B and D in proof-long.
+foreach(alt A B C D)
+  foreach(grid 3x3 2x2x2)
+    add_test(NAME proof.3ref.${grid}.${alt} COMMAND exhaustive_regions --grid ${grid} --alternative ${alt} --refinement 3)
+    list(APPEND PILLOW_PROOF_TESTS proof.3ref.${grid}.${alt})
+  endforeach()
+endforeach()
+add_test(NAME proof.3ref.4x4.D COMMAND exhaustive_regions --grid 4x4 --alternative D --refinement 3)
+list(APPEND PILLOW_PROOF_TESTS proof.3ref.4x4.D)
+foreach(alt B D)
+  add_test(NAME proof-long.3ref.2x2x3.${alt} COMMAND exhaustive_regions --grid 2x2x3 --alternative ${alt} --refinement 3)
+  list(APPEND PILLOW_PROOF_LONG_TESTS proof-long.3ref.2x2x3.${alt})
+endforeach()
 # PASS_REGULAR_EXPRESSION replaces the exit status, so sanitizer reports are failures by name.
 set(PILLOW_SANITIZER_REPORTS "FAILED:|ERROR: AddressSanitizer|ERROR: LeakSanitizer|runtime error:")
 set_tests_properties(${PILLOW_PROOF_TESTS} PROPERTIES LABELS proof PASS_REGULAR_EXPRESSION "claims C1-C6 hold on every one"

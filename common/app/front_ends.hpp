@@ -3,7 +3,8 @@
 /// The commands only one dimension has, declared here and defined by the
 /// dimension front ends above this layer (the command line calls them; the
 /// linker joins them): `demo2d` in src2d/demo2d.cpp, `render` and `table`
-/// in src3d/render_command.cpp and src3d/table_3_1.cpp. Together with
+/// in src3d/render_command.cpp and src3d/table_3_1.cpp, `compare` in
+/// src3d/table_4_1.cpp. Together with
 /// named_shapes<D>() and the instantiations of run_refine<D> in
 /// src2d/front_end_2d.cpp and src3d/front_end_3d.cpp, this is all the
 /// command line knows of the front ends: nothing includes upward.
@@ -32,5 +33,10 @@ int run_render(const RenderRequest& q, std::ostream& out);
 /// `pillowref table`: thesis Table 3-1 recomputed beside the thesis's and
 /// SPEC §2's numbers (src3d/). @return 0, or 3 when a row is not conformal.
 int run_table(std::ostream& out);
+
+/// `pillowref compare [--smooth none|laplace|optimize]`: thesis Table 4-1
+/// recomputed, two-refinement against three-refinement (src3d/table_4_1.cpp).
+/// @return 0, or 3 when a claim fails on a refinement.
+int run_compare(const SmoothOptions& smoothing, std::ostream& out);
 
 }  // namespace pillow::app

@@ -84,6 +84,7 @@ struct Requests {
   pillow::app::CheckRequest check;
   pillow::app::DiffRequest diff;
   pillow::app::SuiteRequest suite;
+  RefineRequest compare;  ///< only its smoothing options
   pillow::app::RenderRequest render;
 };
 
@@ -272,6 +273,16 @@ Command table_command(CLI::App& app) {
   return {cmd, [] { return pillow::app::run_table(std::cout); }};
 }
 
+Command compare_command(CLI::App& app, Requests& r) {
+  auto* cmd = app.add_subcommand("compare",
+                                 "thesis Table 4-1: two-refinement against three-refinement on the Table 3-1 shapes "
+                                 "and test models A and B (--shape test-a, test-b)");
+  add_choice(
+      cmd, "--smooth", r.compare.smooth, [](const std::string& s) { return pillow::parse_smooth_method(s); },
+      pillow::smooth_method_names(), "the smoother after each refinement (as refine's --smooth)", "optimize");
+  return {cmd, [&r] { return pillow::app::run_compare(pillow::app::smooth_options(r.compare), std::cout); }};
+}
+
 Command demo_command(CLI::App& app, Requests& r) {
   auto* cmd =
       app.add_subcommand("demo", "refine the thesis's 2D figures and 3D shapes into a folder, printing the summaries");
@@ -301,7 +312,8 @@ int main(int argc, char** argv) {
   Requests r;
   const std::vector<Command> commands{refine_command(app, r), quality_command(app, r), check_command(app, r),
                                       diff_command(app, r),   suite_command(app, r),   table_command(app),
-                                      demo2d_command(app, r), render_command(app, r),  demo_command(app, r)};
+                                      compare_command(app, r), demo2d_command(app, r), render_command(app, r),
+                                      demo_command(app, r)};
   int parsed = 0;
   const int status = reporting_errors([&] {
     try {

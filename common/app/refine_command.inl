@@ -121,7 +121,7 @@ int run_refine(const RefineRequest& q, std::ostream& out, std::ostream& err) {
   const SmoothOptions sopt = smooth_options(q);
   require_memory(
       "refine of " + std::to_string(grid->cell_count()) + " cells (" + std::to_string(zone.size()) + " selected)",
-      refinement_memory_estimate(*grid, zone, sopt.method != SmoothMethod::None), limit);
+      refinement_memory_estimate(*grid, zone, sopt.method != SmoothMethod::None, q.refinement), limit);
   // Open the outputs first: a path that cannot be written fails before the work.
   std::unique_ptr<io::OutputFile> mesh_file = q.output.empty() ? nullptr : io::open_mesh_output(q.output);
   std::unique_ptr<io::OutputFile> summary_file =

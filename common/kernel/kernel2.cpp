@@ -42,8 +42,8 @@ template std::vector<int> pass_axes<2>(const RefinementOptions&);
 template RefinementResult<2> two_refine<2>(std::shared_ptr<const StructuredGrid<2>>, const UniformRefinementZone<2>&,
                                            const RefinementOptions&, const RefinementObserver<2>&);
 template std::int64_t halo_cells<2>(const UniformRefinementZone<2>& urz, int radius);
-template std::int64_t element_estimate<2>(const StructuredGrid<2>& grid, const UniformRefinementZone<2>& urz);
+template std::int64_t element_estimate<2>(const StructuredGrid<2>& grid, const UniformRefinementZone<2>& urz, int refinement);
 template std::uint64_t refinement_memory_estimate<2>(const StructuredGrid<2>& grid, const UniformRefinementZone<2>& urz,
-                                                     bool smoothing);
+                                                     bool smoothing, int refinement);
 
 }  // namespace pillow

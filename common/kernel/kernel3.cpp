@@ -42,8 +42,8 @@ template std::vector<int> pass_axes<3>(const RefinementOptions&);
 template RefinementResult<3> two_refine<3>(std::shared_ptr<const StructuredGrid<3>>, const UniformRefinementZone<3>&,
                                            const RefinementOptions&, const RefinementObserver<3>&);
 template std::int64_t halo_cells<3>(const UniformRefinementZone<3>& urz, int radius);
-template std::int64_t element_estimate<3>(const StructuredGrid<3>& grid, const UniformRefinementZone<3>& urz);
+template std::int64_t element_estimate<3>(const StructuredGrid<3>& grid, const UniformRefinementZone<3>& urz, int refinement);
 template std::uint64_t refinement_memory_estimate<3>(const StructuredGrid<3>& grid, const UniformRefinementZone<3>& urz,
-                                                     bool smoothing);
+                                                     bool smoothing, int refinement);
 
 }  // namespace pillow

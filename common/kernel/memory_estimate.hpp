@@ -20,14 +20,15 @@ namespace pillow {
 template <int D>
 std::int64_t halo_cells(const UniformRefinementZone<D>& urz, int radius);
 
-/// An upper estimate of the elements two-refinement makes: each Ω_URZ cell
-/// becomes 2^D, and the cells within two of Ω_URZ (the reach of the two
-/// transition zones of rule C) 2^D more than their one on average. A single
+/// An upper estimate of the elements two-refinement makes (r = 2; r = 3 for
+/// three-refinement): each Ω_URZ cell becomes r^D, and the cells within two
+/// of Ω_URZ (the reach of the two transition zones of rule C) r^D more than
+/// their one on average. A single
 /// transition-zone cell can hold more (the thesis's heaviest 2D cells became
 /// 7: §2.2 note), but most of the cells two away hold one; the property tests
 /// check the estimate against every random region they refine.
 template <int D>
-std::int64_t element_estimate(const StructuredGrid<D>& grid, const UniformRefinementZone<D>& urz);
+std::int64_t element_estimate(const StructuredGrid<D>& grid, const UniformRefinementZone<D>& urz, int refinement = 2);
 
 /// Bytes per grid cell and per element at the peak of `refine` (refinement
 /// and every claim check), measured on balls and boxes of 16^3-64^3 grids
@@ -42,15 +43,19 @@ inline constexpr std::uint64_t kBaseBytes = 24u << 20;
 /// Peak memory of `pillowref refine` on this grid and zone, bytes.
 template <int D>
 std::uint64_t refinement_memory_estimate(const StructuredGrid<D>& grid, const UniformRefinementZone<D>& urz,
-                                         bool smoothing);
+                                         bool smoothing, int refinement = 2);
 
 extern template std::int64_t halo_cells<2>(const UniformRefinementZone<2>& urz, int radius);
 extern template std::int64_t halo_cells<3>(const UniformRefinementZone<3>& urz, int radius);
-extern template std::int64_t element_estimate<2>(const StructuredGrid<2>& grid, const UniformRefinementZone<2>& urz);
-extern template std::int64_t element_estimate<3>(const StructuredGrid<3>& grid, const UniformRefinementZone<3>& urz);
+extern template std::int64_t element_estimate<2>(const StructuredGrid<2>& grid, const UniformRefinementZone<2>& urz,
+                                                 int refinement);
+extern template std::int64_t element_estimate<3>(const StructuredGrid<3>& grid, const UniformRefinementZone<3>& urz,
+                                                 int refinement);
 extern template std::uint64_t refinement_memory_estimate<2>(const StructuredGrid<2>& grid,
-                                                            const UniformRefinementZone<2>& urz, bool smoothing);
+                                                            const UniformRefinementZone<2>& urz, bool smoothing,
+                                                            int refinement);
 extern template std::uint64_t refinement_memory_estimate<3>(const StructuredGrid<3>& grid,
-                                                            const UniformRefinementZone<3>& urz, bool smoothing);
+                                                            const UniformRefinementZone<3>& urz, bool smoothing,
+                                                            int refinement);
 
 }  // namespace pillow

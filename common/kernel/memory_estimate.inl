@@ -52,16 +52,17 @@ std::int64_t halo_cells(const UniformRefinementZone<D>& urz, int radius) {
 }
 
 template <int D>
-std::int64_t element_estimate(const StructuredGrid<D>& grid, const UniformRefinementZone<D>& urz) {
-  const std::int64_t per_cell = std::int64_t{1} << D;
+std::int64_t element_estimate(const StructuredGrid<D>& grid, const UniformRefinementZone<D>& urz, int refinement) {
+  std::int64_t per_cell = 1;
+  for (int d = 0; d < D; ++d) per_cell *= refinement;
   return grid.cell_count() + (per_cell - 1) * urz.size() + per_cell * halo_cells(urz, 2);
 }
 
 template <int D>
 std::uint64_t refinement_memory_estimate(const StructuredGrid<D>& grid, const UniformRefinementZone<D>& urz,
-                                         bool smoothing) {
+                                         bool smoothing, int refinement) {
   const auto cells = static_cast<std::uint64_t>(grid.cell_count());
-  const auto elements = static_cast<std::uint64_t>(element_estimate(grid, urz));
+  const auto elements = static_cast<std::uint64_t>(element_estimate(grid, urz, refinement));
   return kBaseBytes + kBytesPerGridCell * cells +
          (kBytesPerElement + (smoothing ? kSmoothingBytesPerElement : 0)) * elements;
 }

@@ -4,7 +4,7 @@
 // second run of every 64th region. The first failing region is printed as a
 // picture with the claim it breaks.
 //
-//   exhaustive_regions --grid 3x3x2 --alternative D [--shard 0/4]
+//   exhaustive_regions --grid 3x3x2 --alternative D [--refinement 2|3] [--shard 0/4]
 //
 // Shard k/n checks the regions whose bit mask is k modulo n, so that ctest
 // can spread one grid over several cores.
@@ -32,7 +32,7 @@ struct Tally {
 };
 
 template <int D>
-int run(const Index<D>& extents, Alternative alt, int shard, int shards) {
+int run(const Index<D>& extents, Alternative alt, int refinement, int shard, int shards) {
   pillow_test::RegionCase<D> region;
   region.extents = extents;
   const std::int64_t cells = region.cell_count();
@@ -40,6 +40,7 @@ int run(const Index<D>& extents, Alternative alt, int shard, int shards) {
   const StructuredGrid<D> grid(extents);
   RefinementOptions opt;
   opt.alternative = alt;
+  opt.refinement = refinement;
   Tally t;
   const auto start = std::chrono::steady_clock::now();
   for (std::int64_t mask = shard; mask < (std::int64_t{1} << cells); mask += shards) {
@@ -79,7 +80,7 @@ int run(const Index<D>& extents, Alternative alt, int shard, int shards) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cout << "grid ";
   for (int d = 0; d < D; ++d) std::cout << (d ? "x" : "") << extents[d];
-  std::cout << ", Alternative " << to_char(alt) << ", shard " << shard << "/" << shards << ": " << t.regions
+  std::cout << ", Alternative " << to_char(alt) << (refinement == 3 ? ", three-refinement" : "") << ", shard " << shard << "/" << shards << ": " << t.regions
             << " regions, claims C1-C6 hold on every one, C7 on " << t.determinism_runs << " re-runs, pillowref check on "
             << t.external_checks << "; " << t.concave
             << " concave, " << t.touching << " touching the boundary, " << t.with_repairs
@@ -96,9 +97,11 @@ int run(const Index<D>& extents, Alternative alt, int shard, int shards) {
 int main(int argc, char** argv) {
   CLI::App app{"Exhaustive small-scope check of every claim over every region of a small grid"};
   std::string grid_text, alt_text = "D", shard_text = "0/1";
+  int refinement = 2;
   app.add_option("--grid", grid_text, "grid extents, e.g. 4x4 or 3x3x2")->required();
   app.add_option("--alternative", alt_text, "A, B, C or D");
   app.add_option("--shard", shard_text, "k/n: check the masks equal to k modulo n");
+  app.add_option("--refinement", refinement, "2 (two-refinement) or 3 (three-refinement)")->check(CLI::IsMember({2, 3}));
   CLI11_PARSE(app, argc, argv);
   try {
     std::vector<int> ext;
@@ -111,8 +114,8 @@ int main(int argc, char** argv) {
     const int shard = std::stoi(shard_text.substr(0, slash)), shards = std::stoi(shard_text.substr(slash + 1));
     if (shards < 1 || shard < 0 || shard >= shards)
       throw std::invalid_argument("--shard " + shard_text + ": need 0 <= k < n");
-    if (ext.size() == 2) return run<2>({ext[0], ext[1]}, *alt, shard, shards);
-    if (ext.size() == 3) return run<3>({ext[0], ext[1], ext[2]}, *alt, shard, shards);
+    if (ext.size() == 2) return run<2>({ext[0], ext[1]}, *alt, refinement, shard, shards);
+    if (ext.size() == 3) return run<3>({ext[0], ext[1], ext[2]}, *alt, refinement, shard, shards);
     throw std::invalid_argument("--grid " + grid_text + ": expected 2 or 3 extents");
   } catch (const std::exception& e) {
     std::cerr << "exhaustive_regions: " << e.what() << "\n";

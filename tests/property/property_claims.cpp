@@ -137,3 +137,46 @@ RC_DOCTEST_PROP("property: 3D options (axes / whole-cell / saddle repair): claim
 }
 RC_DOCTEST_PROP("property: 2D claim C7 (deterministic)", (const RegionCase<2>& r)) { deterministic(r); }
 RC_DOCTEST_PROP("property: 3D claim C7 (deterministic)", (const RegionCase<3>& r)) { deterministic(r); }
+
+namespace {
+/// Three-refinement (INTERPRETATIONS I24): every claim, C4 with 3^passes per
+/// selected cell and C7 (refined twice, bit for bit), under every
+/// Alternative, any pass axes, element or whole-cell shrink sets.
+template <int D>
+void three_refinement_claims(const RegionCase<D>& region) {
+  classify(region);
+  RefinementOptions opt;
+  opt.refinement = 3;
+  opt.alternative = *rc::gen::element(Alternative::A, Alternative::B, Alternative::C, Alternative::D).as("alternative");
+  RC_TAG(std::string("Alternative ") + to_char(opt.alternative));
+  std::vector<int> axes(D);
+  std::iota(axes.begin(), axes.end(), 0);
+  const auto order = *rc::gen::container<std::vector<int>>(D, rc::gen::inRange(0, 1000)).as("pass-order keys");
+  std::sort(axes.begin(), axes.end(),
+            [&](int a, int b) { return order[a] < order[b] || (order[a] == order[b] && a < b); });
+  axes.resize(static_cast<std::size_t>(*rc::gen::inRange(1, D + 1).as("number of passes")));
+  opt.axes = axes;
+  opt.selection =
+      *rc::gen::element(ShrinkSetSelection::Element, ShrinkSetSelection::WholeCell).as("shrink-set selection");
+  const auto grid = region.grid();
+  const auto checked = check::refine_and_check(grid, region.zone(), opt);
+  int residual = 0;
+  for (const PairRecord& p : checked.result.pairs) residual += p.residual_saddles;
+  RC_CLASSIFY(residual > 0, "a saddle the repair could not remove");
+  assert_claims(checked, true);
+  const auto again = two_refine(grid, region.zone(), opt);
+  const check::Report same = check::same_mesh(checked.result.mesh, again.mesh);
+  if (!same.ok) RC_FAIL(std::string(check::claim_name(same.claim)) + ": " + same.first);
+  const std::int64_t estimate = element_estimate(grid, region.zone(), opt.refinement);
+  if (estimate < checked.result.mesh.element_count())
+    RC_FAIL("element_estimate " + std::to_string(estimate) + " is below the " +
+            std::to_string(checked.result.mesh.element_count()) + " elements made");
+}
+}  // namespace
+
+RC_DOCTEST_PROP("property: 2D three-refinement: claims C1-C7", (const RegionCase<2>& r)) {
+  three_refinement_claims(r);
+}
+RC_DOCTEST_PROP("property: 3D three-refinement: claims C1-C7", (const RegionCase<3>& r)) {
+  three_refinement_claims(r);
+}
