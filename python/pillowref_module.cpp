@@ -229,7 +229,8 @@ PYBIND11_MODULE(pillowref, m) {
   m.def(
       "refine",
       [](const py::object& shape, const py::object& select, const std::string& alternative, const std::string& smooth, int pair_offset,
-         const std::optional<std::vector<int>>& axes, bool saddle_repair, bool whole_cell, const std::optional<py::array_t<double>>& nodes) {
+         const std::optional<std::vector<int>>& axes, bool saddle_repair, bool whole_cell, const std::optional<py::array_t<double>>& nodes,
+         int refinement) {
         return one_line_errors([&] {
           std::vector<int> extents;
           std::string name;
@@ -248,6 +249,7 @@ PYBIND11_MODULE(pillowref, m) {
           opt.alternative = *alt;
           opt.pair_offset = pair_offset;
           opt.saddle_repair = saddle_repair;
+          opt.refinement = refinement;
           opt.selection = whole_cell ? ShrinkSetSelection::WholeCell : ShrinkSetSelection::Element;
           if (axes)
             for (int a : *axes) opt.axes.push_back(a - 1);
@@ -266,7 +268,8 @@ PYBIND11_MODULE(pillowref, m) {
       },
       py::arg("shape"), py::arg("select") = py::none(), py::arg("alternative") = "D", py::arg("smooth") = "none", py::arg("pair_offset") = 0,
       py::arg("axes") = py::none(), py::arg("saddle_repair") = true, py::arg("whole_cell") = false, py::arg("nodes") = py::none(),
-      "Two-refine a structured grid.\n\n"
+      py::arg("refinement") = 2,
+      "Two-refine a structured grid (refinement=3: three-refine it, 3^D elements per selected cell).\n\n"
       "shape: cells per axis, (nx, ny) or (nx, ny, nz), or a built-in shape's name ('stair', 'fig-1-4', ...)\n"
       "select: a mask of the grid's shape, or a list of --select specs ('box:a:b,c:d,e:f', 'sphere:cx,cy,cz,r')\n"
       "alternative: 'A'..'D' (thesis §3.1); smooth: 'none', 'laplace' or 'optimize'; axes: 1-based pass axes\n"

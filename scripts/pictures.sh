@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Regenerate the README's pictures in docs/pictures/: the 2D example's steps
-# (pillowref demo2d) and a 3D cut-away of the stair step (pillowref render).
+# (pillowref demo2d), 3D cut-aways of the stair step, and of the Ch. 4 test
+# models A and B after two- and after three-refinement, smoothed (thesis
+# Figs. 4-3 to 4-6; pillowref render).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/build.sh > /dev/null
@@ -19,4 +21,10 @@ cp "$last" "$out/demo2d-final.svg"
 ./build/pillowref render "$tmp/stair.vtu" -o "$out/stair-cutaway-zone.svg" --cut "y<7" --color zone > /dev/null
 ./build/pillowref refine --shape stair -q -o "$tmp/stair-smoothed.vtu"
 ./build/pillowref render "$tmp/stair-smoothed.vtu" -o "$out/stair-cutaway-quality.svg" --cut "y<7" --color quality > /dev/null
+for t in test-a test-b; do
+  for r in 2 3; do
+    ./build/pillowref refine --shape "$t" --refinement "$r" -q -o "$tmp/$t-$r.vtu"
+    ./build/pillowref render "$tmp/$t-$r.vtu" -o "$out/$t-${r}ref-cutaway.svg" --cut "y<8" --color zone > /dev/null
+  done
+done
 ls "$out"

@@ -193,12 +193,32 @@ add_test(NAME cli.check_broken_fixtures COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT
 set_tests_properties(cli.check_broken_fixtures PROPERTIES PASS_REGULAR_EXPRESSION "every broken fixture fails check with its own kind")
 add_test(NAME cli.check_oracles COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/oracles.py ${PR} ${OUT}/oracles)
 set_tests_properties(cli.check_oracles PROPERTIES PASS_REGULAR_EXPRESSION "VTK, Gmsh and meshio agree with pillowref on every file")
+# Three-refinement (issue 16): outputs pass check --expect 3 (and fail the 2^D count), a corner cell,
+# Table 4-1's comparison, and the options three-refinement refuses.
+add_test(NAME cli.refine3_corner_check COMMAND bash -c "$<TARGET_FILE:pillowref> refine --grid 6x6x6 --select box:0:1,0:1,0:1 --refinement 3 -q -o ${OUT}/r3corner.vtu && $<TARGET_FILE:pillowref> check ${OUT}/r3corner.vtu --grid 6x6x6 --select box:0:1,0:1,0:1 --expect 3 && ! $<TARGET_FILE:pillowref> check ${OUT}/r3corner.vtu --grid 6x6x6 --select box:0:1,0:1,0:1 > /dev/null")
+set_tests_properties(cli.refine3_corner_check PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION "elements per selected cell \\(1 cells, expect 27\\): 27: 1 cell")
+foreach(fmt vtu msh)
+  add_test(NAME cli.refine3_stair_${fmt} COMMAND bash -c "$<TARGET_FILE:pillowref> refine --shape stair --refinement 3 -q -o ${OUT}/r3stair.${fmt} --summary ${OUT}/r3stair-${fmt}.json && $<TARGET_FILE:pillowref> check ${OUT}/r3stair.${fmt} --shape stair --expect 3")
+  set_tests_properties(cli.refine3_stair_${fmt} PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION "every check passes")
+endforeach()
+add_test(NAME cli.compare COMMAND ${PR} compare --smooth none)
+set_tests_properties(cli.compare PROPERTIES LABELS cli
+  PASS_REGULAR_EXPRESSION "test-b +2632 .*hold.*factor of 2 \\(ratio > 2\\): +yes.*before smoothing: +yes.*thesis's before smoothing: +yes"
+  FAIL_REGULAR_EXPRESSION "FAIL|NO")
+add_test(NAME proof-long.compare_smoothed COMMAND ${PR} compare)
+set_tests_properties(proof-long.compare_smoothed PROPERTIES LABELS proof-long
+  PASS_REGULAR_EXPRESSION "factor of 2 \\(ratio > 2\\): +yes" FAIL_REGULAR_EXPRESSION "FAIL")
+add_test(NAME cli.error_refine3_offset COMMAND ${PR} refine --grid 4x4 --select box:1:2,1:2 --refinement 3 --pair-offset 1)
+set_tests_properties(cli.error_refine3_offset PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION "three-refinement pillows every layer alone")
+add_test(NAME cli.error_refine_4 COMMAND ${PR} refine --grid 4x4 --select box:1:2,1:2 --refinement 4)
+set_tests_properties(cli.error_refine_4 PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION "--refinement: 4 not in")
+
 # The conformance kit and pillowref diff (issue 18): Debian's Python and meshio.
 add_test(NAME cli.conformance_kit COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/conformance_kit.py ${PR} ${OUT}/conformance)
 set_tests_properties(cli.conformance_kit PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION "PASS: bad input refused with one line" FAIL_REGULAR_EXPRESSION "FAIL")
 # The whole kit: every case written, and each reference compared with itself.
 add_test(NAME cli.suite_full COMMAND bash -c "set -e; rm -rf ${OUT}/kit-full; $<TARGET_FILE:pillowref> suite -o ${OUT}/kit-full > /dev/null; n=0; for c in ${OUT}/kit-full/*/; do $<TARGET_FILE:pillowref> diff $c/reference.vtu --case $c | grep -q 'verdict: identical topology'; n=$((n+1)); done; echo \"$n cases, every reference identical to itself\"")
-set_tests_properties(cli.suite_full PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION "^5[0-9] cases, every reference identical to itself")
+set_tests_properties(cli.suite_full PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION "^6[0-9] cases, every reference identical to itself")
 add_test(NAME cli.error_diff_without_grid COMMAND ${PR} diff ${OUT}/box.vtu ${OUT}/box.vtu)
 set_tests_properties(cli.error_diff_without_grid PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION "diff: give the original grid")
 foreach(fmt vtu vtk msh)

@@ -90,8 +90,9 @@ for name in cases:
         fail(f"{name}: cells.txt, input.json and elements_per_cell.txt disagree on the selection")
     if sum(counts) != ans["elements"] or sum(parents) != ans["elements"]:
         fail(f"{name}: elements_per_cell.txt sums to {sum(counts)} and {sum(parents)}, answers.json says {ans['elements']}")
-    if any(int(p[dim + 1]) != 2 ** dim or int(p[dim + 2]) != 2 ** dim for p in per if p[dim] == "1"):
-        fail(f"{name}: a selected cell does not hold 2^D elements")
+    r = inp["refinement"]
+    if any(int(p[dim + 1]) != r ** dim or int(p[dim + 2]) != r ** dim for p in per if p[dim] == "1"):
+        fail(f"{name}: a selected cell does not hold {r}^D elements")
     # The summary's histogram also counts transition cells that stayed one element (INTERPRETATIONS I8).
     if hist != {k: v for k, v in ans["tz_histogram"].items() if k != "1"}:
         fail(f"{name}: the transition zone's histogram {ans['tz_histogram']} is not the cells' {hist}")

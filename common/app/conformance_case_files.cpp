@@ -47,7 +47,7 @@ void write_case_input(const std::filesystem::path& dir, const CaseInput& in) {
   j["nodes"] = in.nodes ? nlohmann::ordered_json("nodes.txt") : nlohmann::ordered_json(nullptr);
   j["cells"] = "cells.txt";
   j["selected_cells"] = in.cells.size();
-  j["refinement"] = 2;
+  j["refinement"] = in.refinement;
   j["alternative"] = std::string(1, in.alternative);
   j["axes"] = in.axes;
   j["pair_offset"] = in.pair_offset;
@@ -57,10 +57,11 @@ void write_case_input(const std::filesystem::path& dir, const CaseInput& in) {
   j["reference"] = "reference.vtu";
   const std::string options = " --alternative " + std::string(1, in.alternative) + " --axes " + join(in.axes, ",") +
                               " --pair-offset " + std::to_string(in.pair_offset) +
-                              (in.whole_cell ? " --whole-cell" : "") + (in.saddle_repair ? "" : " --saddle-repair off");
+                              (in.whole_cell ? " --whole-cell" : "") + (in.saddle_repair ? "" : " --saddle-repair off") +
+                              (in.refinement == 3 ? " --refinement 3" : "");
   j["commands"] = {
       {"refine", "pillowref refine " + region_options(in) + options + " --smooth none -o reference.vtu"},
-      {"check", "pillowref check THEIRS.vtu " + region_options(in)},
+      {"check", "pillowref check THEIRS.vtu " + region_options(in) + (in.refinement == 3 ? " --expect 3" : "")},
       {"diff", "pillowref diff THEIRS.vtu --case ."}};
   write_kit_file(dir / "input.json", j.dump(2) + "\n");
 }
@@ -129,6 +130,8 @@ RefineRequest read_case_request(const std::filesystem::path& dir) {
     q.pair_offset = need("pair_offset").get<int>();
     q.whole_cell = need("shrink_set_selection").get<std::string>() == "whole-cell";
     q.saddle_repair = need("saddle_repair").get<bool>();
+    q.refinement = need("refinement").get<int>();
+    if (q.refinement != 2 && q.refinement != 3) throw std::invalid_argument(name + ": \"refinement\" is not 2 or 3");
     q.smooth = SmoothMethod::None;
   } catch (const nlohmann::json::exception& e) {
     throw std::invalid_argument(name + ": a value of the wrong type (" + std::string(e.what()) + ")");

@@ -28,6 +28,7 @@ struct CaseInput {
   int pair_offset = 0;
   bool whole_cell = false;
   bool saddle_repair = true;
+  int refinement = 2;                   ///< 2 or 3
 };
 
 /// One original cell of the reference, for elements_per_cell.txt.

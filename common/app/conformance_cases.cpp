@@ -163,6 +163,19 @@ std::vector<ConformanceCase> build_cases() {
   b.region("3d-cylindrical-shell", "a block of a quarter cylindrical shell grid (curvilinear)", {8, 10, 4},
            {"box:2:5,3:7,1:3"})
       .nodes = CaseNodes::Shell;
+  // Three-refinement (INTERPRETATIONS I24): one-layer pairs, 3^D per selected cell.
+  auto three = [](ConformanceCase& c) -> ConformanceCase& {
+    c.request.refinement = 3;
+    return c;
+  };
+  three(b.shape("3ref-fig-1-3", "three-refinement of thesis Fig. 1-3's 2x2 quads", 2, true, "fig-1-3"));
+  three(b.region("3ref-2d-boundary-corner", "three-refinement of a 3x3 region in a corner of the domain", {8, 8},
+                 {"box:0:3,0:3"}));
+  three(b.shape("3ref-table-3-1-cube-D", "three-refinement of Table 3-1's cube, Alternative D", 3, true, "cube"));
+  three(b.shape("3ref-table-3-1-tripod-B", "three-refinement of the tripod, Alternative B (repairs)", 3, false, "tripod",
+                Alternative::B));
+  three(b.region("3ref-3d-corner", "three-refinement of a 2x2x2 block in a corner of the domain", {5, 5, 5},
+                 {"box:0:2,0:2,0:2"}));
   return std::move(b.cases);
 }
 

@@ -13,7 +13,7 @@ check::DiffReport diff_report(const DiffRequest& q) {
   RefineRequest region = q.region;
   std::string reference = q.reference;
   if (!q.case_dir.empty()) {
-    if (!q.region.grid.empty() || !q.region.shape.empty() || !q.region.nodes_file.empty() ||
+    if (!q.region.grid.empty() || !q.region.shape.empty() || !q.region.nodes_file.empty() || q.region.refinement != 2 ||
         !q.region.select.empty() || !q.region.select_files.empty() || !q.region.unselect.empty())
       throw std::invalid_argument("diff: give --case or --grid/--shape/--select, not both");
     region = read_case_request(q.case_dir);

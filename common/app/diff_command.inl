@@ -12,7 +12,9 @@ check::DiffReport diff_report_d(const DiffRequest& q, const RefineRequest& regio
   auto [grid, zone] = build_problem<D>(region, false);
   const check::OriginalDomain<D> domain = check::original_from_grid<D>(grid, zone.empty() ? nullptr : &zone);
   return in_phase("comparing " + q.theirs + " with " + reference_file, [&] {
-    return check::diff_refinements<D>(theirs, q.theirs, reference, reference_file, domain, q.options, q.by);
+    check::MeshCheckOptions opt = q.options;
+    opt.expect = region.refinement;
+    return check::diff_refinements<D>(theirs, q.theirs, reference, reference_file, domain, opt, q.by);
   });
 }
 

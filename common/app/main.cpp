@@ -64,7 +64,8 @@ void add_region_options(CLI::App* cmd, RefineRequest& q) {
   cmd->add_option("--unselect", q.unselect, "remove a box or sphere from the selection; repeatable");
   cmd->add_option(
       "--shape", q.shape,
-      "a built-in region: cube, stair, tripod, chopped-odd, chopped-even, fig-1-3, fig-1-4, fig-1-5, example-2d");
+      "a built-in region: cube, stair, tripod, chopped-odd, chopped-even, test-a, test-b, fig-1-3, fig-1-4, fig-1-5, "
+      "example-2d");
   add_choice(
       cmd, "--alternative", q.alternative, [](const std::string& s) { return pillow::parse_alternative(s); },
       {"A", "B", "C", "D", "a", "b", "c", "d"}, "A, B, C or D (thesis §3.1)", "D");
@@ -203,6 +204,10 @@ Command diff_command(CLI::App& app, Requests& r) {
   cmd->add_option("--select", q.region.select, "the selected cells, as refine takes them; repeatable");
   cmd->add_option("--unselect", q.region.unselect, "remove cells from the selection; repeatable");
   cmd->add_option("--select-file", q.region.select_files, "file of selected cells, one 'i j [k]' a line");
+  cmd->add_option("--expect", q.region.refinement,
+                  "2: a two-refinement (2^D per selected cell), 3: a three-refinement (3^D); --case reads it")
+      ->check(CLI::IsMember({2, 3}))
+      ->capture_default_str();
   add_choice(
       cmd, "--by", q.by,
       [](const std::string& s) {

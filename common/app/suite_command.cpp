@@ -22,7 +22,8 @@ std::string kit_readme(const SuiteRequest& q, const std::vector<CaseRecord>& cas
       "# pillowref conformance kit\n\n"
       "Written by `pillowref suite` (pillowref " + q.version + ", kit format " + std::to_string(kKitFormatVersion) +
       ", level " + q.level + "). Each folder is one case of two-refinement by pillowing (J. B. Malone, *Two-Refinement "
-      "by Pillowing for Structured Hexahedral Meshes*, BYU):\n\n"
+      "by Pillowing for Structured Hexahedral Meshes*, BYU), or, where `input.json` says `\"refinement\": 3`, of "
+      "three-refinement by the same algorithm with one-layer slice pairs (3^D elements per selected cell):\n\n"
       "- `input.json`: the grid (cells per axis), `nodes` (a node file, `x y [z]` a line, axis 1 fastest, or null for "
       "unit spacing), `cells` (the selected cells, `i j [k]` a line, 0-based), the Alternative, the pass axes in "
       "order (1-based), the pair offset (0: slice pairs {0,1}, {2,3}, ...; 1: {0}, {1,2}, ...), how shrink sets are "

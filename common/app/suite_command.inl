@@ -43,6 +43,7 @@ CaseRecord write_case(const ConformanceCase& c, const std::filesystem::path& cas
   in.pair_offset = opt.pair_offset;
   in.whole_cell = q.whole_cell;
   in.saddle_repair = q.saddle_repair;
+  in.refinement = q.refinement;
   write_case_input(case_dir, in);
   // The reference mesh, then the answers from the mesh as written and read back.
   const std::filesystem::path vtu = case_dir / "reference.vtu";
@@ -50,7 +51,9 @@ CaseRecord write_case(const ConformanceCase& c, const std::filesystem::path& cas
   io::write_mesh<D>(vtu.string(), io::MeshArrays<D>{mesh.points(), mesh.elements()}, r.fields);
   const io::ReadMesh back = read_input_mesh(vtu.string(), "", false);
   const check::OriginalDomain<D> domain = check::original_from_grid<D>(*grid, &zone);
-  const check::CheckedMesh<D> checked = check::checked_mesh<D>(back, vtu.string(), domain, {});
+  check::MeshCheckOptions copt;
+  copt.expect = q.refinement;
+  const check::CheckedMesh<D> checked = check::checked_mesh<D>(back, vtu.string(), domain, copt);
   if (!checked.report.ok())
     throw std::runtime_error("suite: case " + c.name + ": the reference fails pillowref check: " +
                              checked.report.violations.front().message);

@@ -143,3 +143,12 @@ TEST_CASE("options: whole-cell shrink sets, one pass axis, pair offset 1 and pas
     CHECK(total_measure(r.mesh) == doctest::Approx(8.0 * 7 * 6));
   }
 }
+
+TEST_CASE("three-refinement's one-layer pairs pillow both of their boundary faces normal to the pass axis, no other") {
+  const SlicePair layer{0, 0, 1, 1};  // axis 1, layer 0, one layer, width 1
+  CHECK(pillow_boundary_face(layer, 4, {0, 0}));
+  CHECK(pillow_boundary_face(layer, 4, {0, 1}));
+  CHECK_FALSE(pillow_boundary_face(layer, 4, {1, 0}));
+  const SlicePair two_ref_end{0, 3, 1, 2};  // two-refinement's odd last layer
+  CHECK_FALSE(pillow_boundary_face(two_ref_end, 4, {0, 1}));
+}

@@ -32,3 +32,16 @@ TEST_CASE("a one-layer axis is one pair of one") {
   CHECK(p[0].contains_layer(0));
   CHECK_FALSE(p[0].contains_layer(1));
 }
+
+TEST_CASE("slice pairs of width 1 (three-refinement): every layer is a full pair of its own") {
+  const auto p = slice_pairs(1, 4, 0, 1);
+  REQUIRE(p.size() == 4);
+  for (int l = 0; l < 4; ++l) {
+    CHECK(p[static_cast<std::size_t>(l)].first_layer == l);
+    CHECK(p[static_cast<std::size_t>(l)].layers == 1);
+    CHECK(p[static_cast<std::size_t>(l)].full());
+    CHECK(slice_pair_of_layer(1, 4, 0, l, 1) == p[static_cast<std::size_t>(l)]);
+  }
+  CHECK_FALSE(slice_pairs(0, 5, 0)[2].full());  // two-refinement's odd last layer
+  CHECK(slice_pairs(0, 5, 0)[0].full());
+}

@@ -55,6 +55,19 @@ class Refine(unittest.TestCase):
                     self.assertEqual(m.summary["min_scaled_jacobian"], s["min_scaled_jacobian"], (shape, alt))
                 self.assertEqual(pillowref.refine(shape=shape).summary["tz_increase"], SPEC_D[shape])
 
+    def test_three_refinement_is_the_command_lines(self):
+        m = pillowref.refine(shape=(6, 6, 6), select=["box:0:1,0:1,0:1"], refinement=3)
+        self.assertTrue(m.ok)
+        self.assertEqual(m.summary["refinement"], 3)
+        self.assertEqual(m.summary["urz_elements"], 27)
+        with tempfile.TemporaryDirectory() as d:
+            cli("refine", "--grid", "6x6x6", "--select", "box:0:1,0:1,0:1", "--refinement", "3", "--smooth", "none",
+                "-q", "--summary", f"{d}/r3.json")
+            with open(f"{d}/r3.json") as f:
+                self.assertEqual(json.load(f), m.summary)
+        with self.assertRaisesRegex(ValueError, "expected 2 or 3"):
+            pillowref.refine(shape=(4, 4), select=["box:1:2,1:2"], refinement=4)
+
     def test_a_2d_mask_and_node_coordinates(self):
         mask = np.zeros((6, 5), dtype=bool)
         mask[2:4, 1:3] = True
