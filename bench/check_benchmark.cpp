@@ -1,13 +1,17 @@
 // Benchmarks (Google Benchmark; a separate target, not a test): how long
 // `pillowref check`'s library takes on meshes our refinement makes, and how
-// long the readers take on them, as the mesh grows. Prints elements per
-// second; run build/bench/check_benchmark.
+// long the readers and writers take on them, as the mesh grows. Prints
+// elements per second (and the writers' bytes); run build/bench/check_benchmark.
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
+#include <map>
+#include <sstream>
 
 #include "common/check/external/mesh_check.hpp"
+#include "common/io/gmsh_writer.hpp"
 #include "common/io/mesh_writer.hpp"
+#include "common/io/vtk_writer.hpp"
 #include "common/kernel/two_refinement.hpp"
 
 using namespace pillow;
@@ -19,7 +23,10 @@ struct Case {
   StructuredGrid<3> grid;
   UniformRefinementZone<3> zone;
   io::ReadMesh read;
-  std::string vtu, vtk_binary, msh;
+  std::string vtu, vtu_binary, vtk_binary, msh;
+  std::vector<Point<3>> points;
+  std::vector<std::array<NodeId, 8>> cells;
+  io::CellFields fields;
   explicit Case(int n) : grid({n, n, n}), zone(grid.extents()) {
     for (std::int64_t c = 0; c < grid.cell_count(); ++c) {
       const Index<3> i = grid.cell_index(c);
@@ -29,13 +36,18 @@ struct Case {
     const auto r = two_refine(grid, zone, RefinementOptions{});
     const auto dir = std::filesystem::temp_directory_path();
     vtu = (dir / ("pillowref-bench-" + std::to_string(n) + ".vtu")).string();
+    vtu_binary = (dir / ("pillowref-bench-" + std::to_string(n) + "-binary.vtu")).string();
     vtk_binary = (dir / ("pillowref-bench-" + std::to_string(n) + ".vtk")).string();
     msh = (dir / ("pillowref-bench-" + std::to_string(n) + ".msh")).string();
     const io::CellFields f = io::cell_fields(r.mesh, zone);
     io::write_mesh<3>(vtu, r.mesh, f);
+    io::write_mesh<3>(vtu_binary, r.mesh, f, io::Encoding::Binary);
     io::write_mesh<3>(vtk_binary, r.mesh, f, io::Encoding::Binary);
     io::write_mesh<3>(msh, r.mesh, f);
     read = io::read_mesh(vtu);
+    points = r.mesh.points();
+    cells = r.mesh.elements();
+    fields = f;
   }
 };
 
@@ -61,10 +73,29 @@ void BM_check(benchmark::State& state) {
 
 void BM_read(benchmark::State& state, int which) {
   Case& c = case_of(static_cast<int>(state.range(0)));
-  const std::string& path = which == 0 ? c.vtu : which == 1 ? c.vtk_binary : c.msh;
+  const std::string& path = which == 0 ? c.vtu : which == 1 ? c.vtk_binary : which == 2 ? c.msh : c.vtu_binary;
   for (auto _ : state) benchmark::DoNotOptimize(io::read_mesh(path).cells.size());
   state.counters["elements/s"] =
       benchmark::Counter(static_cast<double>(c.read.cells.size()), benchmark::Counter::kIsIterationInvariantRate);
+}
+
+/// Encoding a mesh (into memory: the format's own cost, not the disk's).
+void BM_write(benchmark::State& state, int which) {
+  Case& c = case_of(static_cast<int>(state.range(0)));
+  const io::MeshArrays<3> mesh{c.points, c.cells};
+  std::size_t bytes = 0;
+  for (auto _ : state) {
+    std::ostringstream o;
+    if (which == 0) io::write_vtu<3>(o, mesh, c.fields, io::Encoding::Ascii);
+    if (which == 1) io::write_vtu<3>(o, mesh, c.fields, io::Encoding::Binary);
+    if (which == 2) io::write_legacy_vtk<3>(o, mesh, c.fields, io::Encoding::Binary);
+    if (which == 3) io::write_gmsh<3>(o, mesh, c.fields);
+    bytes = o.str().size();
+    benchmark::DoNotOptimize(bytes);
+  }
+  state.counters["MB"] = static_cast<double>(bytes) / 1e6;
+  state.counters["elements/s"] =
+      benchmark::Counter(static_cast<double>(c.cells.size()), benchmark::Counter::kIsIterationInvariantRate);
 }
 
 }  // namespace
@@ -73,4 +104,9 @@ BENCHMARK(BM_check)->Arg(12)->Arg(24)->Arg(36)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_read, vtu_ascii, 0)->Arg(24)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_read, vtk_binary, 1)->Arg(24)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_read, msh_ascii, 2)->Arg(24)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_read, vtu_binary_zlib, 3)->Arg(24)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_write, vtu_ascii, 0)->Arg(36)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_write, vtu_binary_zlib, 1)->Arg(36)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_write, vtk_binary, 2)->Arg(36)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_write, msh_ascii, 3)->Arg(36)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

@@ -134,7 +134,7 @@ Command refine_command(CLI::App& app, Requests& r) {
                 "print every quality metric (min, mean, max, histogram) and write them as cell data");
   cmd->add_option("-o,--output", q.output,
                   "output mesh: .vtu, .vtk, .msh (Gmsh 4.1), .inp (Abaqus) or .exo (Exodus II)");
-  cmd->add_flag("--binary", q.binary, "binary VTK data (.vtk: big-endian blocks; .vtu: inline base64)");
+  cmd->add_flag("--binary", q.binary, "binary VTK data (.vtk: big-endian blocks; .vtu: raw appended, zlib-compressed)");
   cmd->add_option("--summary", q.summary, "write the summary as JSON");
   cmd->add_flag("-q,--quiet", q.quiet, "do not print the summary table");
   cmd->add_option("--max-memory", q.max_memory,

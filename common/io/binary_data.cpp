@@ -69,6 +69,40 @@ Bytes zlib_compress(const unsigned char* data, std::size_t n) {
   return out;
 }
 
+Bytes zlib_compress(const unsigned char* data, std::size_t n, int level) {
+  uLongf size = compressBound(static_cast<uLong>(n));
+  Bytes out(size);
+  if (compress2(out.data(), &size, data, static_cast<uLong>(n), level) != Z_OK)
+    throw std::runtime_error("zlib compression failed");
+  out.resize(size);
+  return out;
+}
+
+void ZlibBlockWriter::flush() {
+  if (block_.empty()) return;
+  compressed_.push_back(zlib_compress(block_.data(), block_.size(), kLevel));
+  last_ = block_.size();
+  block_.clear();
+}
+
+Bytes ZlibBlockWriter::finish() {
+  flush();
+  Bytes out;
+  append_little_endian<std::uint64_t>(out, compressed_.size());
+  append_little_endian<std::uint64_t>(out, kBlockSize);
+  append_little_endian<std::uint64_t>(out, compressed_.empty() ? 0 : last_);
+  std::size_t total = out.size() + 8 * compressed_.size();
+  for (const Bytes& b : compressed_) {
+    append_little_endian<std::uint64_t>(out, b.size());
+    total += b.size();
+  }
+  out.reserve(total);
+  for (const Bytes& b : compressed_) out.insert(out.end(), b.begin(), b.end());
+  compressed_.clear();
+  last_ = 0;
+  return out;
+}
+
 Bytes zlib_uncompress(const unsigned char* data, std::size_t n, std::size_t expected) {
   Bytes out(expected);
   uLongf size = static_cast<uLongf>(expected);

@@ -79,6 +79,44 @@ Bytes base64_decode(const std::string& text);
 /// zlib-compress (default level).
 Bytes zlib_compress(const unsigned char* data, std::size_t n);
 
+/// zlib-compress at `level` (1 fastest .. 9 smallest).
+Bytes zlib_compress(const unsigned char* data, std::size_t n, int level);
+
+/// One array as VTK's vtkZLibDataCompressor stores it in a `.vtu` file's
+/// appended data with header_type UInt64 (VTK file formats, "XML File
+/// Formats", compressed data): the number of blocks, the uncompressed block
+/// size, the uncompressed size of the last block, each block's compressed
+/// size, then the compressed blocks. Values arrive one at a time; each full
+/// block is compressed as soon as it is full, so the uncompressed array is
+/// never held whole.
+class ZlibBlockWriter {
+ public:
+  static constexpr std::size_t kBlockSize = 32768;  ///< VTK's default block size
+  /// zlib level 1 (fastest): against level 6 on the 36^3 ball of bench/check_benchmark.cpp it
+  /// writes 4.1 times faster (108 against 439 ms) for a file 7 % larger (3.40 against 3.19 MB).
+  static constexpr int kLevel = 1;
+
+  template <class T>
+  void put_little_endian(T value) {
+    unsigned char b[sizeof(T)];
+    std::memcpy(b, &value, sizeof(T));
+    if constexpr (std::endian::native != std::endian::little)
+      for (std::size_t i = 0; i < sizeof(T) / 2; ++i) std::swap(b[i], b[sizeof(T) - 1 - i]);
+    for (unsigned char c : b) {
+      block_.push_back(c);
+      if (block_.size() == kBlockSize) flush();
+    }
+  }
+  /// The header and the compressed blocks. @post the writer is empty.
+  Bytes finish();
+
+ private:
+  void flush();
+  Bytes block_;
+  std::vector<Bytes> compressed_;
+  std::uint64_t last_ = 0;  ///< uncompressed size of the last block flushed
+};
+
 /// Inflate a zlib stream whose uncompressed size is known.
 /// @throws std::invalid_argument when the stream is corrupt or of another size.
 Bytes zlib_uncompress(const unsigned char* data, std::size_t n, std::size_t expected);

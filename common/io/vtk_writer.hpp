@@ -2,8 +2,9 @@
 /// @file vtk_writer.hpp
 /// VTK output (VTK file formats: legacy "simple legacy format" version 4.2
 /// and XML UnstructuredGrid .vtu), ASCII or binary (legacy: big-endian
-/// blocks; XML: inline base64 of a UInt64 size header and the data, encoded
-/// as two streams as VTK does), with named cell data. 2D meshes are written
+/// blocks; XML: raw appended data, each array zlib-compressed in 32 KiB
+/// blocks under a UInt64 header, as VTK's vtkZLibDataCompressor writes it),
+/// with named cell data. 2D meshes are written
 /// with z = 0. Corner order is converted through vertex_order.hpp.
 
 #include <cmath>

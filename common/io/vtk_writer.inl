@@ -24,18 +24,28 @@ inline void write_value(std::ostream& o, const CellField& f, double v) {
   o << "\n";
 }
 
-/// One inline-binary VTU array: base64 of its UInt64 byte count, then base64
-/// of the data as `fill` puts it (two streams, as VTK writes them).
-template <class Fill>
-void vtu_binary(std::ostream& o, std::uint64_t bytes, Fill&& fill) {
-  Base64Writer header(o);
-  header.put_little_endian<std::uint64_t>(bytes);
-  header.finish();
-  Base64Writer data(o);
-  fill(data);
-  data.finish();
-  o << "\n";
-}
+/// The binary `.vtu` arrays, zlib-compressed in blocks (ZlibBlockWriter),
+/// gathered before the XML is written: each array's offset into the
+/// appended data must be known when its DataArray element is.
+struct AppendedArrays {
+  std::vector<Bytes> arrays;
+  std::uint64_t offset = 0;  ///< of the next array
+
+  template <class Fill>
+  std::uint64_t add(Fill&& fill) {
+    ZlibBlockWriter w;
+    fill(w);
+    arrays.push_back(w.finish());
+    const std::uint64_t at = offset;
+    offset += arrays.back().size();
+    return at;
+  }
+  void write(std::ostream& o) const {
+    o << "<AppendedData encoding=\"raw\">\n_";
+    for (const Bytes& b : arrays) o.write(reinterpret_cast<const char*>(b.data()), static_cast<std::streamsize>(b.size()));
+    o << "\n</AppendedData>\n";
+  }
+};
 }  // namespace detail
 
 template <int D>
@@ -56,66 +66,72 @@ void write_vtu(std::ostream& o, const MeshArrays<D>& mesh, const CellFields& f, 
   use_exact_numbers(o);
   const auto perm = corner_of_format_vertex<D>(VertexOrder::Vtk);
   const bool bin = enc == Encoding::Binary;
-  const char* format = bin ? "binary" : "ascii";
   const auto np = static_cast<std::uint64_t>(mesh.points.size()), ne = static_cast<std::uint64_t>(mesh.cells.size());
-  o << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
-       "header_type=\"UInt64\">\n"
-    << "<UnstructuredGrid>\n<Piece NumberOfPoints=\"" << np << "\" NumberOfCells=\"" << ne << "\">\n";
-  o << "<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"" << format << "\">\n";
+  // Binary: every array compressed first (their offsets go into the XML), appended raw after it.
+  detail::AppendedArrays appended;
+  std::vector<std::uint64_t> at;
   if (bin) {
-    detail::vtu_binary(o, np * 3 * 8, [&](Base64Writer& b) {
+    at.push_back(appended.add([&](ZlibBlockWriter& b) {
       for (const Point<D>& x : mesh.points)
         for (int d = 0; d < 3; ++d) b.put_little_endian<double>(d < D ? x[d] : 0.0);
-    });
-  } else {
-    for (const Point<D>& x : mesh.points) write_point<D>(o, x);
-  }
-  o << "</DataArray>\n</Points>\n<Cells>\n<DataArray type=\"Int64\" Name=\"connectivity\" format=\"" << format
-    << "\">\n";
-  if (bin) {
-    detail::vtu_binary(o, ne * Cube<D>::corners * 8, [&](Base64Writer& b) {
+    }));
+    at.push_back(appended.add([&](ZlibBlockWriter& b) {
       for (const auto& cell : mesh.cells)
         for (int v = 0; v < Cube<D>::corners; ++v) b.put_little_endian<std::int64_t>(cell[perm[v]]);
-    });
-    o << "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"binary\">\n";
-    detail::vtu_binary(o, ne * 8, [&](Base64Writer& b) {
+    }));
+    at.push_back(appended.add([&](ZlibBlockWriter& b) {
       for (std::uint64_t e = 0; e < ne; ++e)
         b.put_little_endian<std::int64_t>(static_cast<std::int64_t>(e + 1) * Cube<D>::corners);
-    });
-    o << "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"binary\">\n";
-    detail::vtu_binary(o, ne, [&](Base64Writer& b) {
+    }));
+    at.push_back(appended.add([&](ZlibBlockWriter& b) {
       for (std::uint64_t e = 0; e < ne; ++e)
         b.put_little_endian<std::uint8_t>(static_cast<std::uint8_t>(vtk_cell_type<D>()));
-    });
-  } else {
-    for (const auto& cell : mesh.cells) {
-      for (int v = 0; v < Cube<D>::corners; ++v) o << (v ? " " : "") << cell[perm[v]];
-      o << "\n";
-    }
-    o << "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
-    for (std::uint64_t e = 0; e < ne; ++e) o << (e + 1) * Cube<D>::corners << "\n";
-    o << "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
-    for (std::uint64_t e = 0; e < ne; ++e) o << vtk_cell_type<D>() << "\n";
-  }
-  o << "</DataArray>\n</Cells>\n<CellData" << (f.empty() ? "" : " Scalars=\"" + f.back().name + "\"") << ">\n";
-  for (const CellField& a : f) {
-    o << "<DataArray type=\"" << (a.integer ? "Int64" : "Float64") << "\" Name=\"" << a.name << "\" format=\"" << format
-      << "\">\n";
-    if (bin) {
-      detail::vtu_binary(o, static_cast<std::uint64_t>(a.values.size()) * 8, [&](Base64Writer& b) {
+    }));
+    for (const CellField& a : f)
+      at.push_back(appended.add([&](ZlibBlockWriter& b) {
         for (double v : a.values) {
           if (a.integer)
             b.put_little_endian<std::int64_t>(static_cast<std::int64_t>(v));
           else
             b.put_little_endian<double>(detail::finite_value(v));
         }
-      });
-    } else {
-      for (double v : a.values) detail::write_value(o, a, v);
+      }));
+  }
+  std::size_t next = 0;
+  // The attributes that say where an array's values are: inline text, or an offset into the appended data.
+  auto format = [&]() -> std::string {
+    return bin ? "format=\"appended\" offset=\"" + std::to_string(at[next++]) + "\"" : "format=\"ascii\"";
+  };
+  o << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
+       "header_type=\"UInt64\""
+    << (bin ? " compressor=\"vtkZLibDataCompressor\"" : "") << ">\n"
+    << "<UnstructuredGrid>\n<Piece NumberOfPoints=\"" << np << "\" NumberOfCells=\"" << ne << "\">\n";
+  o << "<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" " << format() << ">\n";
+  if (!bin)
+    for (const Point<D>& x : mesh.points) write_point<D>(o, x);
+  o << "</DataArray>\n</Points>\n<Cells>\n<DataArray type=\"Int64\" Name=\"connectivity\" " << format() << ">\n";
+  if (!bin)
+    for (const auto& cell : mesh.cells) {
+      for (int v = 0; v < Cube<D>::corners; ++v) o << (v ? " " : "") << cell[perm[v]];
+      o << "\n";
     }
+  o << "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" " << format() << ">\n";
+  if (!bin)
+    for (std::uint64_t e = 0; e < ne; ++e) o << (e + 1) * Cube<D>::corners << "\n";
+  o << "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" " << format() << ">\n";
+  if (!bin)
+    for (std::uint64_t e = 0; e < ne; ++e) o << vtk_cell_type<D>() << "\n";
+  o << "</DataArray>\n</Cells>\n<CellData" << (f.empty() ? "" : " Scalars=\"" + f.back().name + "\"") << ">\n";
+  for (const CellField& a : f) {
+    o << "<DataArray type=\"" << (a.integer ? "Int64" : "Float64") << "\" Name=\"" << a.name << "\" " << format()
+      << ">\n";
+    if (!bin)
+      for (double v : a.values) detail::write_value(o, a, v);
     o << "</DataArray>\n";
   }
-  o << "</CellData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
+  o << "</CellData>\n</Piece>\n</UnstructuredGrid>\n";
+  if (bin) appended.write(o);
+  o << "</VTKFile>\n";
 }
 
 template <int D>

@@ -21,3 +21,32 @@ TEST_CASE("base64: RFC 4648 vectors and two streams one after the other") {
   const io::Bytes back = io::zlib_uncompress(z.data(), z.size(), s.size());
   CHECK(std::string(back.begin(), back.end()) == s);
 }
+
+TEST_CASE("ZlibBlockWriter: VTK's block layout, 32 KiB blocks, each inflating to its part of the array") {
+  io::ZlibBlockWriter w;
+  const std::size_t n = 10000;  // 80 000 bytes: blocks of 32 768, 32 768 and 14 464
+  for (std::size_t k = 0; k < n; ++k) w.put_little_endian<double>(0.5 * static_cast<double>(k));
+  const io::Bytes out = w.finish();
+  auto u64 = [&](std::size_t at) { return io::decode_unsigned(out.data() + at, 8, false); };
+  REQUIRE(out.size() > 48);
+  CHECK(u64(0) == 3);
+  CHECK(u64(8) == 32768);
+  CHECK(u64(16) == 80000 - 2 * 32768);
+  std::size_t at = 48;
+  io::Bytes whole;
+  for (int b = 0; b < 3; ++b) {
+    const std::size_t size = u64(24 + 8 * static_cast<std::size_t>(b));
+    const std::size_t expect = b < 2 ? 32768 : 80000 - 2 * 32768;
+    const io::Bytes part = io::zlib_uncompress(out.data() + at, size, expect);
+    whole.insert(whole.end(), part.begin(), part.end());
+    at += size;
+  }
+  CHECK(at == out.size());
+  const std::vector<double> v = io::decode_numbers(whole.data(), whole.size(), n, {8, io::NumberType::Real}, false);
+  for (std::size_t k = 0; k < n; k += 997) CHECK(v[k] == 0.5 * static_cast<double>(k));
+  // Empty: no blocks.
+  io::ZlibBlockWriter empty;
+  const io::Bytes e = empty.finish();
+  CHECK(e.size() == 24);
+  CHECK(io::decode_unsigned(e.data(), 8, false) == 0);
+}

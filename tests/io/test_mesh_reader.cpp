@@ -36,11 +36,14 @@ TEST_CASE("corrupt files: one-line errors naming the file and where") {
   fails("badtype.vtk", t.substr(0, t.find("CELL_TYPES")) + "CELL_TYPES 1\n77\n", "cell types");
   std::string b = slurp(goodb);
   fails("cut-binary.vtk", b.substr(0, b.find("CELLS") + 40), "cells announced, the file is shorter");
+  // Binary .vtu: raw appended data, each array zlib-compressed; the points come first (a header of 4 UInt64 for
+  // one block, then the block): a byte of that block broken, and the appended data cut short.
   std::string u = slurp(goodu);
-  const auto arr = u.find("Name=\"connectivity\" format=\"binary\">\n") + 38;
-  std::string bad64 = u;
-  bad64[arr + 3] = '*';
-  fails("bad64.vtu", bad64, "connectivity: invalid base64 character");
+  const auto appended = u.find("<AppendedData encoding=\"raw\">\n_") + 31;
+  std::string badz = u;
+  badz[appended + 32 + 2] = static_cast<char>(badz[appended + 32 + 2] ^ 0x5a);
+  fails("badzlib.vtu", badz, "Points");
+  fails("cut.vtu", u.substr(0, appended + 40), "cut.vtu: Points: compressed block 0 runs past the data");
   fails("huge.vtk",
         "# vtk DataFile Version 3.0\nt\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 2000000000 double\n0 0 0\n",
         "line 5: 2000000000 points announced");
