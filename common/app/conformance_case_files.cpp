@@ -68,26 +68,20 @@ void write_case_input(const std::filesystem::path& dir, const CaseInput& in) {
 
 void write_case_answers(const std::filesystem::path& dir, const CaseAnswers& a) {
   const Summary& s = a.summary;
+  // The summary's own keys (summary.hpp, INTERPRETATIONS I8), those that say what the refinement made.
+  const nlohmann::ordered_json summary = to_json(s);
   nlohmann::ordered_json j;
   j["format"] = "pillowref-conformance-answers " + std::to_string(kKitFormatVersion);
   j["elements"] = s.elements;
   j["nodes"] = a.nodes;
-  j["original_cells"] = s.original_cells;
-  j["urz_cells"] = s.urz_cells;
-  j["urz_elements"] = s.urz_elements;
-  j["tz_cells"] = s.tz_cells;
-  j["tz_increase"] = s.tz_increase;
-  nlohmann::ordered_json h = nlohmann::ordered_json::object();
-  for (const auto& [k, n] : s.tz_histogram) h[std::to_string(k)] = n;
-  j["tz_histogram"] = h;
-  j["new_elements_per_pass"] = s.new_elements_per_pass;
-  j["manifold_repairs"] = s.manifold_repairs;
-  j["saddle_repairs"] = s.saddle_repairs;
-  j["residual_saddles"] = s.residual_saddles;
+  for (const char* key : {"original_cells", "urz_cells", "urz_elements", "tz_cells", "tz_increase", "tz_histogram",
+                          "new_elements_per_pass", "manifold_repairs", "saddle_repairs", "residual_saddles"})
+    j[key] = summary.at(key);
   nlohmann::ordered_json claims = nlohmann::ordered_json::array();
   for (const check::Report& r : s.claims) claims.push_back(std::string(check::claim_name(r.claim)));
   j["claims_that_hold"] = claims;
-  j["check"] = "pillowref check passes (every check, 2^D elements in every selected cell)";
+  j["check"] = std::string("pillowref check passes (every check, ") + (s.refinement == 3 ? "3^D" : "2^D") +
+               " elements in every selected cell)";
   j["elements_per_cell"] = "elements_per_cell.txt";
   write_kit_file(dir / "answers.json", j.dump(2) + "\n");
   const bool three = !a.cells.empty() && a.cells.front().index.size() == 3;

@@ -7,6 +7,7 @@
 
 #include <zlib.h>
 
+#include <array>
 #include <bit>
 #include <cstdint>
 #include <cstring>
@@ -23,6 +24,16 @@ using Bytes = std::vector<unsigned char>;
 std::string base64_encode(const unsigned char* data, std::size_t n);
 std::string base64_encode(const Bytes& b);
 
+/// The bytes of a value in little-endian order.
+template <class T>
+std::array<unsigned char, sizeof(T)> little_endian_bytes(T value) {
+  std::array<unsigned char, sizeof(T)> b;
+  std::memcpy(b.data(), &value, sizeof(T));
+  if constexpr (std::endian::native != std::endian::little)
+    for (std::size_t i = 0; i < sizeof(T) / 2; ++i) std::swap(b[i], b[sizeof(T) - 1 - i]);
+  return b;
+}
+
 /// Base64 written to a stream as the bytes arrive (RFC 4648), so that a
 /// large array is never held twice in memory; finish() writes the padding.
 class Base64Writer {
@@ -36,11 +47,8 @@ class Base64Writer {
   }
   template <class T>
   void put_little_endian(T value) {
-    unsigned char b[sizeof(T)];
-    std::memcpy(b, &value, sizeof(T));
-    if constexpr (std::endian::native != std::endian::little)
-      for (std::size_t i = 0; i < sizeof(T) / 2; ++i) std::swap(b[i], b[sizeof(T) - 1 - i]);
-    put(b, sizeof(T));
+    const auto b = little_endian_bytes(value);
+    put(b.data(), b.size());
   }
   void finish() {
     if (have_) emit();
@@ -98,11 +106,7 @@ class ZlibBlockWriter {
 
   template <class T>
   void put_little_endian(T value) {
-    unsigned char b[sizeof(T)];
-    std::memcpy(b, &value, sizeof(T));
-    if constexpr (std::endian::native != std::endian::little)
-      for (std::size_t i = 0; i < sizeof(T) / 2; ++i) std::swap(b[i], b[sizeof(T) - 1 - i]);
-    for (unsigned char c : b) {
+    for (unsigned char c : little_endian_bytes(value)) {
       block_.push_back(c);
       if (block_.size() == kBlockSize) flush();
     }

@@ -90,6 +90,18 @@ RC_DOCTEST_PROP("property: 3D Alternative D: claims C1-C6", (const RegionCase<3>
 }
 
 namespace {
+/// Pass axes: any non-empty subset of the D axes, in any order.
+template <int D>
+std::vector<int> drawn_pass_axes() {
+  std::vector<int> axes(D);
+  std::iota(axes.begin(), axes.end(), 0);
+  const auto order = *rc::gen::container<std::vector<int>>(D, rc::gen::inRange(0, 1000)).as("pass-order keys");
+  std::sort(axes.begin(), axes.end(),
+            [&](int a, int b) { return order[a] < order[b] || (order[a] == order[b] && a < b); });
+  axes.resize(static_cast<std::size_t>(*rc::gen::inRange(1, D + 1).as("number of passes")));
+  return axes;
+}
+
 /// The other options: pass axes (any subset, any order), whole-cell shrink
 /// sets, and saddle repair off (then C5 is not claimed and C3 asks only for
 /// a manifold F, SPEC §3).
@@ -98,13 +110,7 @@ void options_keep_claims(const RegionCase<D>& region) {
   classify(region);
   RefinementOptions opt;
   opt.alternative = *rc::gen::element(Alternative::A, Alternative::B, Alternative::C, Alternative::D).as("alternative");
-  std::vector<int> axes(D);
-  std::iota(axes.begin(), axes.end(), 0);
-  const auto order = *rc::gen::container<std::vector<int>>(D, rc::gen::inRange(0, 1000)).as("pass-order keys");
-  std::sort(axes.begin(), axes.end(),
-            [&](int a, int b) { return order[a] < order[b] || (order[a] == order[b] && a < b); });
-  axes.resize(static_cast<std::size_t>(*rc::gen::inRange(1, D + 1).as("number of passes")));
-  opt.axes = axes;
+  opt.axes = drawn_pass_axes<D>();
   opt.selection =
       *rc::gen::element(ShrinkSetSelection::Element, ShrinkSetSelection::WholeCell).as("shrink-set selection");
   opt.saddle_repair = *rc::gen::arbitrary<bool>().as("saddle repair");
@@ -149,13 +155,7 @@ void three_refinement_claims(const RegionCase<D>& region) {
   opt.refinement = 3;
   opt.alternative = *rc::gen::element(Alternative::A, Alternative::B, Alternative::C, Alternative::D).as("alternative");
   RC_TAG(std::string("Alternative ") + to_char(opt.alternative));
-  std::vector<int> axes(D);
-  std::iota(axes.begin(), axes.end(), 0);
-  const auto order = *rc::gen::container<std::vector<int>>(D, rc::gen::inRange(0, 1000)).as("pass-order keys");
-  std::sort(axes.begin(), axes.end(),
-            [&](int a, int b) { return order[a] < order[b] || (order[a] == order[b] && a < b); });
-  axes.resize(static_cast<std::size_t>(*rc::gen::inRange(1, D + 1).as("number of passes")));
-  opt.axes = axes;
+  opt.axes = drawn_pass_axes<D>();
   opt.selection =
       *rc::gen::element(ShrinkSetSelection::Element, ShrinkSetSelection::WholeCell).as("shrink-set selection");
   const auto grid = region.grid();
