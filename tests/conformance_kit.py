@@ -142,8 +142,9 @@ for extra, want in ((["--alternative", "B"], "cells differ"), (["--axes", "2,1,3
     report = json.load(open(other + ".json")) if os.path.exists(other + ".json") else {}
     if rc != 3 or ("verdict: " + "") not in out or want not in out or want not in report.get("verdict", ""):
         fail(f"cube with {extra}: status {rc}, expected '{want}'\n{out}{err}")
-    elif not report["differences"] or report["first_pass_that_differs"] is None:
-        fail(f"cube with {extra}: the JSON report names no differing cell or pass")
+    elif not report["differences"] or (extra[0] == "--alternative") != (report["first_pass_that_differs"] is not None):
+        # Other pass axes keep every cell's count per created_pass: which pass differs is then unknown.
+        fail(f"cube with {extra}: the JSON report's differing cells or first pass")
     else:
         print(f"PASS: cube with {' '.join(extra)}: {report['verdict']}, first pass {report['first_pass_that_differs']}")
 
@@ -153,10 +154,10 @@ block = m.cells[0]
 broken = os.path.join(OUT, "cube-broken.vtu")
 meshio.write(broken, meshio.Mesh(m.points, [(block.type, block.data[1:])]))
 rc, out, err = run("diff", broken, "--case", cube)
-if rc != 3 or "check of theirs" not in out or "volume" not in out or "verdict: 1 cell differs" not in out:
+if rc != 3 or "check of theirs" not in out or "volume" not in out or "verdict: 4 cells differ" not in out:
     fail(f"broken cube: status {rc}\n{out}{err}")
 else:
-    print("PASS: a hex removed: check's violations and the differing cell reported, status 3")
+    print("PASS: a hex removed: check's violations, the emptied cell and its 3 neighbours' patterns, status 3")
 
 # 5b. Smoothing moves nodes, and may carry a transition element's centroid
 # into the next cell; by original_cell (both files carry it) the smoothed

@@ -113,19 +113,40 @@ RefineRequest read_case_request(const std::filesystem::path& dir) {
     if (format != "pillowref-conformance-case " + std::to_string(kKitFormatVersion))
       throw std::invalid_argument(name + ": format \"" + io::printable(format, 60) + "\", this pillowref reads \"" +
                                   "pillowref-conformance-case " + std::to_string(kKitFormatVersion) + "\"");
-    q.grid = need("grid").get<std::vector<int>>();
-    if (q.grid.size() != 2 && q.grid.size() != 3) throw std::invalid_argument(name + ": \"grid\" needs 2 or 3 extents");
+    // Integers in range, checked here so that the message names the file (a
+    // JSON number is a double, and a cast of 1e20 to int is undefined).
+    auto integer = [&](const nlohmann::json& v, const char* key, long lo, long hi) {
+      if (!v.is_number_integer() || v.get<long long>() < lo || v.get<long long>() > hi)
+        throw std::invalid_argument(name + ": \"" + key + "\" holds " + io::printable(v.dump(), 40) +
+                                    ", not an integer from " + std::to_string(lo) + " to " + std::to_string(hi));
+      return static_cast<int>(v.get<long long>());
+    };
+    const nlohmann::json& grid = need("grid");
+    if (!grid.is_array() || (grid.size() != 2 && grid.size() != 3))
+      throw std::invalid_argument(name + ": \"grid\" needs 2 or 3 extents");
+    for (const auto& v : grid) q.grid.push_back(integer(v, "grid", 1, 1 << 20));
     if (!need("nodes").is_null()) q.nodes_file = (dir / need("nodes").get<std::string>()).string();
     q.select_files.push_back((dir / need("cells").get<std::string>()).string());
     const auto a = parse_alternative(need("alternative").get<std::string>());
     if (!a) throw std::invalid_argument(name + ": \"alternative\" is not A, B, C or D");
     q.alternative = *a;
-    q.axes = need("axes").get<std::vector<int>>();
-    q.pair_offset = need("pair_offset").get<int>();
-    q.whole_cell = need("shrink_set_selection").get<std::string>() == "whole-cell";
+    const nlohmann::json& axes = need("axes");
+    if (!axes.is_array() || axes.empty() || axes.size() > q.grid.size())
+      throw std::invalid_argument(name + ": \"axes\" needs 1 to " + std::to_string(q.grid.size()) + " pass axes");
+    for (const auto& v : axes) {
+      const int a = integer(v, "axes", 1, static_cast<long>(q.grid.size()));
+      if (std::find(q.axes.begin(), q.axes.end(), a) != q.axes.end())
+        throw std::invalid_argument(name + ": \"axes\" names axis " + std::to_string(a) + " twice");
+      q.axes.push_back(a);
+    }
+    q.pair_offset = integer(need("pair_offset"), "pair_offset", 0, 1);
+    const std::string selection = need("shrink_set_selection").get<std::string>();
+    if (selection != "element" && selection != "whole-cell")
+      throw std::invalid_argument(name + ": \"shrink_set_selection\" is " + io::printable(selection, 40) +
+                                  ", not element or whole-cell");
+    q.whole_cell = selection == "whole-cell";
     q.saddle_repair = need("saddle_repair").get<bool>();
-    q.refinement = need("refinement").get<int>();
-    if (q.refinement != 2 && q.refinement != 3) throw std::invalid_argument(name + ": \"refinement\" is not 2 or 3");
+    q.refinement = integer(need("refinement"), "refinement", 2, 3);
     q.smooth = SmoothMethod::None;
   } catch (const nlohmann::json::exception& e) {
     throw std::invalid_argument(name + ": a value of the wrong type (" + std::string(e.what()) + ")");

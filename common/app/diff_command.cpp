@@ -15,7 +15,8 @@ check::DiffReport diff_report(const DiffRequest& q) {
   if (!q.case_dir.empty()) {
     if (!q.region.grid.empty() || !q.region.shape.empty() || !q.region.nodes_file.empty() || q.region.refinement != 2 ||
         !q.region.select.empty() || !q.region.select_files.empty() || !q.region.unselect.empty())
-      throw std::invalid_argument("diff: give --case or --grid/--shape/--select, not both");
+      throw std::invalid_argument(
+          "diff: --case gives the grid, nodes, cells and refinement: drop --grid/--shape/--nodes/--select/--expect");
     region = read_case_request(q.case_dir);
     if (reference.empty()) reference = (std::filesystem::path(q.case_dir) / "reference.vtu").string();
   } else {

@@ -102,7 +102,7 @@ Command refine_command(CLI::App& app, Requests& r) {
         for (const auto& a : pillow::app::split(axes, ','))
           q.axes.push_back(static_cast<int>(pillow::app::parse_integer(a, "--axes " + axes)));
       },
-      "pass axes in order, e.g. 1,2,3 (one axis: 1-to-2 refinement)");
+      "pass axes in order, e.g. 1,2,3 (one axis: refine along it only)");
   cmd->add_option("--refinement", q.refinement,
                   "2: two-refinement (2^D elements per selected cell); 3: three-refinement by sheet insertion (3^D)")
       ->check(CLI::IsMember({2, 3}))
@@ -325,7 +325,10 @@ int main(int argc, char** argv) {
       app.parse(argc, argv);
       parsed = 1;
     } catch (const CLI::ParseError& e) {
-      return app.exit(e);
+      if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+      // A wrong option is bad input like any other: one line, exit status 1.
+      std::cerr << "pillowref: error: " << pillow::io::printable(e.what()) << " (pillowref --help lists the options)\n";
+      return 1;
     }
     return 0;
   });

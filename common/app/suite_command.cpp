@@ -5,6 +5,8 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <fstream>
 #include <iomanip>
 #include <nlohmann/json.hpp>
 
@@ -48,12 +50,28 @@ std::string kit_readme(const SuiteRequest& q, const std::vector<CaseRecord>& cas
   return s;
 }
 
+/// Whether `dir` holds an earlier kit and nothing else: a kit.json of this
+/// program's format, its README.md, and case folders (each with an input.json).
+bool earlier_kit(const fs::path& dir) {
+  std::error_code ec;
+  std::ifstream in(dir / "kit.json");
+  std::string head(256, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  if (head.find("\"format\": \"pillowref-conformance-kit ") == std::string::npos) return false;
+  for (const fs::directory_entry& e : fs::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    if (name == "kit.json" || name == "README.md") continue;
+    if (!e.is_directory(ec) || e.is_symlink(ec) || !fs::is_regular_file(e.path() / "input.json", ec)) return false;
+  }
+  return !ec;
+}
+
 /// Whether `dir` may receive the kit: absent, an empty folder, or an earlier kit.
 bool replaceable(const fs::path& dir) {
   std::error_code ec;
   if (!fs::exists(fs::symlink_status(dir, ec))) return true;
   if (!fs::is_directory(fs::symlink_status(dir, ec))) return false;
-  return fs::is_empty(dir, ec) || fs::is_regular_file(dir / "kit.json", ec);
+  return fs::is_empty(dir, ec) || earlier_kit(dir);
 }
 
 }  // namespace
@@ -64,7 +82,17 @@ int run_suite(const SuiteRequest& q, std::ostream& out) {
   if (q.dimension != 0 && q.dimension != 2 && q.dimension != 3)
     throw std::invalid_argument("--dimension: expected 2, 3 or both");
   if (q.dir.empty()) throw std::invalid_argument("suite: give the kit's folder with -o DIR");
-  const fs::path dir = fs::path(q.dir).lexically_normal();
+  // The folder by its absolute name without a trailing separator ("kit/", "." and "a/.." name a folder too).
+  fs::path dir = fs::absolute(fs::path(q.dir)).lexically_normal();
+  while (!dir.has_filename() && dir != dir.root_path()) dir = dir.parent_path();
+  if (dir == dir.root_path()) throw std::invalid_argument(q.dir + ": the root folder cannot be a kit");
+  {
+    std::error_code ec;
+    const fs::path cwd = fs::current_path(ec).lexically_normal();
+    const auto [end, rest] = std::mismatch(dir.begin(), dir.end(), cwd.begin(), cwd.end());
+    if (!ec && end == dir.end())
+      throw std::invalid_argument(q.dir + ": is the current folder or holds it; write the kit from outside it");
+  }
   if (!replaceable(dir))
     throw std::invalid_argument(q.dir + ": exists and is neither an empty folder nor a conformance kit (kit.json); "
                                 "refusing to replace it");
@@ -102,8 +130,18 @@ int run_suite(const SuiteRequest& q, std::ostream& out) {
     j["cases"] = cases;
     write_kit_file(staging / "README.md", kit_readme(q, written));
     write_kit_file(staging / "kit.json", j.dump(2) + "\n");
-    if (fs::exists(fs::symlink_status(dir, ec))) fs::remove_all(dir);
-    fs::rename(staging, dir);
+    // Replace an earlier kit by renames only: the old one is moved aside, the
+    // new one takes its name, and the old one is put back if that fails.
+    const bool existed = fs::exists(fs::symlink_status(dir, ec));
+    const fs::path old = parent / ("." + dir.filename().string() + ".old-" + std::to_string(::getpid()));
+    if (existed) fs::rename(dir, old);
+    try {
+      fs::rename(staging, dir);
+    } catch (...) {
+      if (existed) fs::rename(old, dir, ec);
+      throw;
+    }
+    if (existed) fs::remove_all(old, ec);
     out << written.size() << " cases written to " << q.dir << "\n";
   } catch (...) {
     fs::remove_all(staging, ec);
