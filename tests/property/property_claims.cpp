@@ -42,6 +42,22 @@ void assert_claims(const check::CheckedRefinement<D>& checked, bool positive_jac
   }
 }
 
+/// Every claim (C5 claimed: saddle repair on) with the unremoved saddles
+/// classified, and the memory estimate (memory_estimate.hpp), which rests on
+/// an upper estimate of the elements made.
+template <int D>
+void every_claim_and_the_estimate(const check::CheckedRefinement<D>& checked, const StructuredGrid<D>& grid,
+                                  const UniformRefinementZone<D>& zone, const RefinementOptions& opt) {
+  int residual = 0;
+  for (const PairRecord& p : checked.result.pairs) residual += p.residual_saddles;
+  RC_CLASSIFY(residual > 0, "a saddle the repair could not remove");
+  assert_claims(checked, true);
+  const std::int64_t estimate = element_estimate(grid, zone, opt.refinement);
+  if (estimate < checked.result.mesh.element_count())
+    RC_FAIL("element_estimate " + std::to_string(estimate) + " is below the " +
+            std::to_string(checked.result.mesh.element_count()) + " elements made");
+}
+
 /// C1–C6 with the default options and a drawn slice-pair offset.
 template <int D>
 void every_claim_holds(const RegionCase<D>& region, Alternative alt) {
@@ -50,16 +66,7 @@ void every_claim_holds(const RegionCase<D>& region, Alternative alt) {
   opt.alternative = alt;
   opt.pair_offset = *rc::gen::inRange(0, 2).as("slice-pair offset");
   const auto grid = region.grid();
-  const auto checked = check::refine_and_check(grid, region.zone(), opt);
-  int residual = 0;
-  for (const PairRecord& p : checked.result.pairs) residual += p.residual_saddles;
-  RC_CLASSIFY(residual > 0, "a saddle the repair could not remove");
-  assert_claims(checked, true);
-  // The memory estimate (memory_estimate.hpp) rests on an upper estimate of the elements made.
-  const std::int64_t estimate = element_estimate(grid, region.zone());
-  if (estimate < checked.result.mesh.element_count())
-    RC_FAIL("element_estimate " + std::to_string(estimate) + " is below the " +
-            std::to_string(checked.result.mesh.element_count()) + " elements made");
+  every_claim_and_the_estimate(check::refine_and_check(grid, region.zone(), opt), grid, region.zone(), opt);
 }
 
 }  // namespace
@@ -160,17 +167,10 @@ void three_refinement_claims(const RegionCase<D>& region) {
       *rc::gen::element(ShrinkSetSelection::Element, ShrinkSetSelection::WholeCell).as("shrink-set selection");
   const auto grid = region.grid();
   const auto checked = check::refine_and_check(grid, region.zone(), opt);
-  int residual = 0;
-  for (const PairRecord& p : checked.result.pairs) residual += p.residual_saddles;
-  RC_CLASSIFY(residual > 0, "a saddle the repair could not remove");
-  assert_claims(checked, true);
+  every_claim_and_the_estimate(checked, grid, region.zone(), opt);
   const auto again = two_refine(grid, region.zone(), opt);
   const check::Report same = check::same_mesh(checked.result.mesh, again.mesh);
   if (!same.ok) RC_FAIL(std::string(check::claim_name(same.claim)) + ": " + same.first);
-  const std::int64_t estimate = element_estimate(grid, region.zone(), opt.refinement);
-  if (estimate < checked.result.mesh.element_count())
-    RC_FAIL("element_estimate " + std::to_string(estimate) + " is below the " +
-            std::to_string(checked.result.mesh.element_count()) + " elements made");
 }
 }  // namespace
 
