@@ -100,7 +100,7 @@ pillow_layer(check
   PUBLIC pillow_io)
 pillow_layer(app
   SOURCES common/app/app2.cpp common/app/app3.cpp common/app/check_command.cpp common/app/conformance_case_files.cpp common/app/conformance_cases.cpp common/app/demo_command.cpp common/app/diff_command.cpp common/app/input_mesh.cpp
-    common/app/memory_budget.cpp common/app/quality_command.cpp common/app/refine_command.cpp common/app/selection_spec.cpp common/app/suite_command.cpp common/app/summary.cpp
+    common/app/memory_budget.cpp common/app/nested_refine.cpp common/app/quality_command.cpp common/app/refine_command.cpp common/app/selection_spec.cpp common/app/suite_command.cpp common/app/summary.cpp
   PUBLIC pillow_check)
 
 foreach(layer kernel quality smooth io check app)

@@ -3,6 +3,7 @@
 
 #include "check_command.inl"
 #include "diff_command.inl"
+#include "nested_refine.inl"
 #include "quality_command.inl"
 #include "refine_command.inl"
 #include "selection_spec.inl"
@@ -17,6 +18,8 @@ template Summary summarize<2>(const RefinementResult<2>& r, const UniformRefinem
 
 namespace pillow::app {
 
+template NestedRefined<2> refine_nested<2>(std::shared_ptr<const StructuredGrid<2>>, const UniformRefinementZone<2>&,
+                                           int, const LevelRegion<2>&, const RefinementOptions&, const SmoothOptions&);
 template void apply_selection<2>(const std::string& spec, bool on, const StructuredGrid<2>& grid,
                                  UniformRefinementZone<2>& zone);
 template void apply_cell_text<2>(const std::string& name, const std::string& text, const StructuredGrid<2>& grid,

@@ -3,6 +3,7 @@
 
 #include "check_command.inl"
 #include "diff_command.inl"
+#include "nested_refine.inl"
 #include "quality_command.inl"
 #include "refine_command.inl"
 #include "selection_spec.inl"
@@ -17,6 +18,8 @@ template Summary summarize<3>(const RefinementResult<3>& r, const UniformRefinem
 
 namespace pillow::app {
 
+template NestedRefined<3> refine_nested<3>(std::shared_ptr<const StructuredGrid<3>>, const UniformRefinementZone<3>&,
+                                           int, const LevelRegion<3>&, const RefinementOptions&, const SmoothOptions&);
 template void apply_selection<3>(const std::string& spec, bool on, const StructuredGrid<3>& grid,
                                  UniformRefinementZone<3>& zone);
 template void apply_cell_text<3>(const std::string& name, const std::string& text, const StructuredGrid<3>& grid,

@@ -96,6 +96,11 @@ Command refine_command(CLI::App& app, Requests& r) {
   cmd->add_option("--nodes", q.nodes_file,
                   "node coordinates, one 'x y [z]' a line, axis 1 fastest (default: unit spacing)");
   cmd->add_option("--select-file", q.select_files, "file of cells, one 'i j [k]' a line; repeatable");
+  cmd->add_option("--level", q.levels,
+                  "L:SPEC adds SPEC (box or sphere, as --select) to level L's region, L >= 2, nested in level L-1's: "
+                  "index ranges in level L's cells (level 1's x 2^(L-1)), spheres in physical coordinates; level L+1 "
+                  "keeps D+1 of its cells (D+2 under Alternative C) from the outside of level L's region (README "
+                  "\"Nested levels\"); repeatable");
   cmd->add_option_function<std::string>(
       "--axes",
       [&q](const std::string& axes) {

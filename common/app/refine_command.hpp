@@ -22,6 +22,7 @@
 #include "../smooth/smooth.hpp"
 #include "memory_budget.hpp"
 #include "named_shapes.hpp"
+#include "nested_refine.hpp"
 #include "selection_spec.hpp"
 #include "summary.hpp"
 
@@ -33,6 +34,7 @@ struct RefineRequest {
   std::vector<int> grid;  ///< extents; empty: take the shape's grid
   std::string nodes_file;
   std::vector<std::string> select, unselect, select_files;
+  std::vector<std::string> levels;  ///< --level L:SPEC (nested_refine.hpp); empty: one level
   std::string shape;
   Alternative alternative = Alternative::D;
   std::vector<int> axes;  ///< 1-based as typed

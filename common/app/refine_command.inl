@@ -112,6 +112,15 @@ Refined<D> refine_problem(std::shared_ptr<const StructuredGrid<D>> grid, const U
   return out;
 }
 
+/// Write what a refinement made: the mesh (unless it fails the external
+/// check) and the summary, committed together; the table on `out`.
+/// @return 0 when `ok`, else 3.
+template <int D>
+int commit_refinement(const RefineRequest& q, const io::MeshArrays<D>& mesh, const io::CellFields& fields,
+                      const Summary& summary, const check::Report* failed_external_check, bool ok,
+                      std::unique_ptr<io::OutputFile> mesh_file, std::unique_ptr<io::OutputFile> summary_file,
+                      std::ostream& out, std::ostream& err);
+
 template <int D>
 int run_refine(const RefineRequest& q, std::ostream& out, std::ostream& err) {
   const MemoryLimit limit = memory_limit(q.max_memory);
@@ -126,28 +135,60 @@ int run_refine(const RefineRequest& q, std::ostream& out, std::ostream& err) {
   std::unique_ptr<io::OutputFile> mesh_file = q.output.empty() ? nullptr : io::open_mesh_output(q.output);
   std::unique_ptr<io::OutputFile> summary_file =
       q.summary.empty() ? nullptr : std::make_unique<io::OutputFile>(q.summary);
+  if (!q.levels.empty()) {
+    if (q.metrics) throw std::invalid_argument("--metrics takes one level (pillowref quality measures a nested mesh)");
+    const std::vector<LevelSpec> specs = parse_level_specs(q.levels);
+    int levels = 1;
+    for (const LevelSpec& l : specs) levels = std::max(levels, l.level);
+    const LevelRegion<D> region = [&specs](int l, const StructuredGrid<D>& g, const UniformRefinementZone<D>&) {
+      UniformRefinementZone<D> z(g.extents());
+      for (const LevelSpec& s : specs)
+        if (s.level == l) try {
+            apply_selection(s.spec, true, g, z);
+          } catch (const std::invalid_argument& e) {
+            // apply_selection names the spec as --select's; this one is --level's
+            std::string m = e.what();
+            const std::string sel = "--select ";
+            throw std::invalid_argument(m.rfind(sel, 0) == 0 ? "--level " + std::to_string(l) + ":" + m.substr(sel.size())
+                                                             : m);
+          }
+      return z;
+    };
+    const NestedRefined<D> r = refine_nested<D>(grid, zone, levels, region, opt, sopt);
+    return commit_refinement<D>(q, io::MeshArrays<D>{r.mesh.points, r.mesh.elements}, r.fields, r.summary,
+                                r.failed_external_check(), r.ok, std::move(mesh_file), std::move(summary_file), out,
+                                err);
+  }
   const Refined<D> r = refine_problem<D>(grid, zone, opt, sopt, q.metrics);
   const Mesh<D>& mesh = r.checked.result.mesh;
+  return commit_refinement<D>(q, io::MeshArrays<D>{mesh.points(), mesh.elements()}, r.fields, r.summary,
+                              r.failed_external_check(), r.ok, std::move(mesh_file), std::move(summary_file), out, err);
+}
+
+template <int D>
+int commit_refinement(const RefineRequest& q, const io::MeshArrays<D>& mesh, const io::CellFields& fields,
+                      const Summary& summary, const check::Report* failed_external_check, bool ok,
+                      std::unique_ptr<io::OutputFile> mesh_file, std::unique_ptr<io::OutputFile> summary_file,
+                      std::ostream& out, std::ostream& err) {
   std::vector<io::OutputFile*> outputs;
-  if (const check::Report* bad = r.failed_external_check(); bad && mesh_file) {
+  if (const check::Report* bad = failed_external_check; bad && mesh_file) {
     err << "pillowref refine: " << q.output << " not written: the refined mesh fails pillowref check ("
         << bad->violations << " violations; first " << bad->first << ")\n";
     mesh_file.reset();  // discarded: no file, no temporary
   }
   if (mesh_file) {
     in_phase("writing " + q.output, [&] {
-      io::write_mesh<D>(*mesh_file, io::MeshArrays<D>{mesh.points(), mesh.elements()}, r.fields,
-                        q.binary ? io::Encoding::Binary : io::Encoding::Ascii);
+      io::write_mesh<D>(*mesh_file, mesh, fields, q.binary ? io::Encoding::Binary : io::Encoding::Ascii);
     });
     outputs.push_back(mesh_file.get());
   }
   if (summary_file) {
-    in_phase("writing " + q.summary, [&] { summary_file->stream() << summary_json(r.summary); });
+    in_phase("writing " + q.summary, [&] { summary_file->stream() << summary_json(summary); });
     outputs.push_back(summary_file.get());
   }
   io::commit_together(outputs);
-  if (!q.quiet) out << to_table(r.summary);
-  return r.ok ? 0 : 3;
+  if (!q.quiet) out << to_table(summary);
+  return ok ? 0 : 3;
 }
 
 }  // namespace pillow::app

@@ -50,11 +50,28 @@ nlohmann::ordered_json to_json(const Summary& s) {
                       {"min_scaled_jacobian_after", m.min_scaled_jacobian_after}};
   }
   if (s.quality) j["metrics"] = to_json(*s.quality);
+  if (!s.levels.empty()) {
+    nlohmann::ordered_json levels = nlohmann::ordered_json::array();
+    for (const LevelSummary& l : s.levels) {
+      nlohmann::ordered_json h = nlohmann::ordered_json::object();
+      for (const auto& [k, v] : l.tz_histogram) h[std::to_string(k)] = v;
+      levels.push_back({{"level", l.level},
+                        {"grid_cells", l.grid_cells},
+                        {"region_cells", l.region_cells},
+                        {"elements_added", l.elements_added},
+                        {"elements", l.elements},
+                        {"tz_cells", l.tz_cells},
+                        {"tz_histogram", h},
+                        {"min_scaled_jacobian", l.min_scaled_jacobian}});
+    }
+    j["levels"] = levels;
+  }
   if (!s.claims.empty()) {
     nlohmann::ordered_json c = nlohmann::ordered_json::array();
     for (const auto& r : s.claims) {
       nlohmann::ordered_json k{
           {"claim", std::string(check::claim_name(r.claim))}, {"holds", r.ok}, {"violations", r.violations}};
+      if (r.level) k["level"] = r.level;
       if (!r.ok) k["first_violation"] = r.first;
       c.push_back(k);
     }
@@ -92,7 +109,7 @@ std::string to_table(const Summary& s) {
   row("residual_saddles", std::to_string(s.residual_saddles));
   std::ostringstream q;
   q << std::fixed << std::setprecision(4) << s.min_scaled_jacobian << " (mean " << s.mean_scaled_jacobian << ")";
-  row("min_scaled_jacobian", q.str() + (s.smoothing ? ", before smoothing" : ""));
+  row("min_scaled_jacobian", q.str() + (!s.levels.empty() ? ", the final mesh" : s.smoothing ? ", before smoothing" : ""));
   row("nonpositive_corners", std::to_string(s.nonpositive_corners));
   std::string hist;
   for (int b = 0; b < 20; ++b)
@@ -113,8 +130,17 @@ std::string to_table(const Summary& s) {
       << s.smoothing->min_scaled_jacobian_after;
     row("smoothing", t.str());
   }
+  for (const LevelSummary& l : s.levels) {
+    std::ostringstream t;
+    std::string h;
+    for (const auto& [k, v] : l.tz_histogram) h += (h.empty() ? "" : ", ") + std::to_string(k) + ": " + std::to_string(v);
+    t << l.region_cells << " of " << l.grid_cells << " cells, " << l.elements_added << " elements added, "
+      << l.elements << " in the mesh, tz {" << h << "}, min scaled Jacobian " << std::fixed << std::setprecision(4)
+      << l.min_scaled_jacobian;
+    row("level " + std::to_string(l.level), t.str());
+  }
   for (const auto& r : s.claims)
-    row(std::string(check::claim_name(r.claim)),
+    row(std::string(check::claim_name(r.claim)) + (r.level ? " (level " + std::to_string(r.level) + ")" : ""),
         r.ok ? "holds" : "FAILS, " + std::to_string(r.violations) + " violation(s); first: " + r.first);
   if (s.quality) o << "metrics (final mesh; definitions: common/quality/metrics.hpp)\n" << to_table(*s.quality);
   return o.str();

@@ -22,6 +22,18 @@
 
 namespace pillow {
 
+/// One level of a nested refinement (kernel/nested_levels.hpp), as the summary reports it.
+struct LevelSummary {
+  int level = 1;
+  std::int64_t grid_cells = 0;      ///< cells of the level's grid (2^(l-1) N per axis)
+  std::int64_t region_cells = 0;    ///< cells of its region (its Ω_URZ)
+  std::int64_t elements_added = 0;  ///< elements its pillows added
+  std::int64_t elements = 0;        ///< elements of the final mesh with this level
+  std::int64_t tz_cells = 0;        ///< cells of its transition zone (outside its region, in a shrink set)
+  std::map<int, std::int64_t> tz_histogram;  ///< elements per transition-zone cell -> cells, in the level's own result
+  double min_scaled_jacobian = 0;   ///< over the final mesh's elements of this level
+};
+
 struct Summary {
   int dimension = 0;
   char alternative = 'D';
@@ -51,6 +63,9 @@ struct Summary {
   std::vector<check::Report> claims;      ///< every claim of the register, when checked (check/claims.hpp)
   std::optional<SmoothReport> smoothing;  ///< when a smoother ran (the other figures are before it)
   std::optional<QualityReport> quality;   ///< --metrics: every metric, on the final mesh
+  /// Nested levels (`--level`, `adapt`): one entry per level, level 1 first; empty for one level.
+  /// With levels, `elements` and the scaled-Jacobian figures are the final mesh's, the other keys level 1's.
+  std::vector<LevelSummary> levels;
 };
 
 /// Summarise a refinement.

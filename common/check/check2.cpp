@@ -7,6 +7,7 @@
 #include "element_counts.inl"
 #include "external/cell_pattern.inl"
 #include "external/check_refinement.inl"
+#include "nested_counts.inl"
 #include "external/cube_mesh.inl"
 #include "external/domain_checks.inl"
 #include "external/geometric_conformity.inl"
@@ -44,6 +45,9 @@ template CheckedRefinement<2> refine_and_check<2>(std::shared_ptr<const Structur
 
 template MeshCheckReport check_refinement<2>(const Mesh<2>& mesh, const UniformRefinementZone<2>& urz,
                                               bool every_axis, int refinement);
+template MeshCheckReport check_refined_arrays<2>(const std::vector<Point<2>>&,
+                                                  const std::vector<std::array<NodeId, Cube<2>::corners>>&,
+                                                  const StructuredGrid<2>&, const UniformRefinementZone<2>*, int);
 template CubeMesh<2> cube_mesh<2>(const io::ReadMesh& m);
 template double median_edge_length<2>(const CubeMesh<2>& m);
 template std::pair<Eigen::Matrix<double, 1, 1>, double> nearest_on_facet<2>(const FacetPoints<2>& f, const Point<2>& p);
@@ -67,5 +71,8 @@ template DiffReport diff_refinements<2>(const io::ReadMesh& theirs, const std::s
                                         CellAssignment by);
 template MeshCheckReport check_mesh<2>(const io::ReadMesh& read, const std::string& file,
                                        const std::optional<OriginalDomain<2>>& domain, const MeshCheckOptions& opt);
+
+template Report nested_element_counts<2>(const LeveledMesh<2>&, const std::vector<const UniformRefinementZone<2>*>&,
+                                         const std::vector<const std::vector<char>*>&);
 
 }  // namespace pillow::check

@@ -7,6 +7,7 @@
 #include "element_counts.inl"
 #include "external/cell_pattern.inl"
 #include "external/check_refinement.inl"
+#include "nested_counts.inl"
 #include "external/cube_mesh.inl"
 #include "external/domain_checks.inl"
 #include "external/geometric_conformity.inl"
@@ -44,6 +45,9 @@ template CheckedRefinement<3> refine_and_check<3>(std::shared_ptr<const Structur
 
 template MeshCheckReport check_refinement<3>(const Mesh<3>& mesh, const UniformRefinementZone<3>& urz,
                                               bool every_axis, int refinement);
+template MeshCheckReport check_refined_arrays<3>(const std::vector<Point<3>>&,
+                                                  const std::vector<std::array<NodeId, Cube<3>::corners>>&,
+                                                  const StructuredGrid<3>&, const UniformRefinementZone<3>*, int);
 template CubeMesh<3> cube_mesh<3>(const io::ReadMesh& m);
 template double median_edge_length<3>(const CubeMesh<3>& m);
 template std::pair<Eigen::Matrix<double, 2, 1>, double> nearest_on_facet<3>(const FacetPoints<3>& f, const Point<3>& p);
@@ -67,5 +71,8 @@ template DiffReport diff_refinements<3>(const io::ReadMesh& theirs, const std::s
                                         CellAssignment by);
 template MeshCheckReport check_mesh<3>(const io::ReadMesh& read, const std::string& file,
                                        const std::optional<OriginalDomain<3>>& domain, const MeshCheckOptions& opt);
+
+template Report nested_element_counts<3>(const LeveledMesh<3>&, const std::vector<const UniformRefinementZone<3>*>&,
+                                         const std::vector<const std::vector<char>*>&);
 
 }  // namespace pillow::check

@@ -29,6 +29,8 @@ std::string_view claim_name(Claim c) {
       return "input-grid-oriented";
     case Claim::ExternalCheck:
       return "pillowref-check";
+    case Claim::NestedElementCounts:
+      return "C4-nested-element-counts";
   }
   return "?";
 }

@@ -28,6 +28,7 @@ enum class Claim {
   PositiveJacobiansAfterSmoothing,  ///< C5 on the smoothed mesh
   InputGridOriented,                ///< the user's node coordinates
   ExternalCheck,                    ///< `pillowref check` on the mesh as written
+  NestedElementCounts,              ///< C4 across nested levels (check/nested_counts.hpp)
 };
 
 /// The claim's name in reports and JSON, e.g. "C2-conformal" (the one table of names).
@@ -40,6 +41,7 @@ struct Report {
   bool ok = true;
   long violations = 0;
   std::string first;  ///< first violation, empty when ok
+  int level = 0;      ///< the nested level it was checked on (kernel/nested_levels.hpp); 0: not nested
 
   void fail(const std::string& what) {
     if (ok) first = what;

@@ -5,6 +5,7 @@
 #include "facet_normals.inl"
 #include "memory_estimate.inl"
 #include "mesh.inl"
+#include "nested_levels.inl"
 #include "node_placement.inl"
 #include "pillow.inl"
 #include "pillow_surface.inl"
@@ -45,5 +46,11 @@ template std::int64_t halo_cells<2>(const UniformRefinementZone<2>& urz, int rad
 template std::int64_t element_estimate<2>(const StructuredGrid<2>& grid, const UniformRefinementZone<2>& urz, int refinement);
 template std::uint64_t refinement_memory_estimate<2>(const StructuredGrid<2>& grid, const UniformRefinementZone<2>& urz,
                                                      bool smoothing, int refinement);
+
+template LevelGrid<2> level_grid<2>(const Mesh<2>&, const UniformRefinementZone<2>&);
+template UniformRefinementZone<2> children<2>(const UniformRefinementZone<2>&);
+template std::optional<Index<2>> nesting_violation<2>(const UniformRefinementZone<2>&,
+                                                       const UniformRefinementZone<2>&, int);
+template LeveledMesh<2> compose_levels<2>(const std::vector<LevelInput<2>>&);
 
 }  // namespace pillow

@@ -5,6 +5,7 @@
 #include "facet_normals.inl"
 #include "memory_estimate.inl"
 #include "mesh.inl"
+#include "nested_levels.inl"
 #include "node_placement.inl"
 #include "pillow.inl"
 #include "pillow_surface.inl"
@@ -45,5 +46,11 @@ template std::int64_t halo_cells<3>(const UniformRefinementZone<3>& urz, int rad
 template std::int64_t element_estimate<3>(const StructuredGrid<3>& grid, const UniformRefinementZone<3>& urz, int refinement);
 template std::uint64_t refinement_memory_estimate<3>(const StructuredGrid<3>& grid, const UniformRefinementZone<3>& urz,
                                                      bool smoothing, int refinement);
+
+template LevelGrid<3> level_grid<3>(const Mesh<3>&, const UniformRefinementZone<3>&);
+template UniformRefinementZone<3> children<3>(const UniformRefinementZone<3>&);
+template std::optional<Index<3>> nesting_violation<3>(const UniformRefinementZone<3>&,
+                                                       const UniformRefinementZone<3>&, int);
+template LeveledMesh<3> compose_levels<3>(const std::vector<LevelInput<3>>&);
 
 }  // namespace pillow

@@ -12,9 +12,10 @@ using check::Claim;
 TEST_CASE("claims: one distinct name each, the register's ids first") {
   std::set<std::string> names;
   for (Claim c : {Claim::AllCubes, Claim::Conformal, Claim::PairingRule, Claim::ElementCounts, Claim::PositiveJacobians, Claim::GeometryPreserved,
-                  Claim::Deterministic, Claim::SmoothingKeptDomainAndQuality, Claim::PositiveJacobiansAfterSmoothing, Claim::InputGridOriented})
+                  Claim::Deterministic, Claim::SmoothingKeptDomainAndQuality, Claim::PositiveJacobiansAfterSmoothing, Claim::InputGridOriented,
+                  Claim::ExternalCheck, Claim::NestedElementCounts})
     names.insert(std::string(check::claim_name(c)));
-  CHECK(names.size() == 10);
+  CHECK(names.size() == 12);
   CHECK(check::claim_name(Claim::Conformal) == "C2-conformal");
   CHECK(check::claim_name(Claim::SmoothingKeptDomainAndQuality).substr(0, 3) == "S1-");
 }
