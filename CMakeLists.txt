@@ -89,21 +89,22 @@ pillow_layer(io
   SOURCES common/io/io2.cpp common/io/io3.cpp common/io/binary_data.cpp common/io/gmsh_reader.cpp common/io/mesh_reader.cpp
     common/io/mesh_writer.cpp common/io/output_file.cpp common/io/parse_number.cpp common/io/printable.cpp common/io/read_mesh.cpp
     common/io/svg.cpp common/io/text_file.cpp common/io/tokens.cpp common/io/vtk_legacy_reader.cpp common/io/vtk_types.cpp
-    common/io/vtu_reader.cpp ${PILLOW_EXODUS_SOURCE}
+    common/io/triangle_surface_reader.cpp common/io/vtu_reader.cpp ${PILLOW_EXODUS_SOURCE}
   PUBLIC pillow_smooth PRIVATE ZLIB::ZLIB)
 if(PILLOW_EXODUS)
   target_include_directories(pillow_io PRIVATE ${EXODUS_INCLUDE_DIR})
   target_link_libraries(pillow_io PRIVATE ${EXODUS_LIBRARY} ${NETCDF_LIBRARY})
 endif()
+pillow_layer(geometry SOURCES common/geometry/solid.cpp common/geometry/triangle_solid.cpp PUBLIC pillow_io)
 pillow_layer(check
   SOURCES common/check/check2.cpp common/check/check3.cpp common/check/report.cpp common/check/external/mesh_check_report.cpp common/check/external/refinement_diff_report.cpp common/check/external/check_refinement.cpp
   PUBLIC pillow_io)
 pillow_layer(app
-  SOURCES common/app/app2.cpp common/app/app3.cpp common/app/check_command.cpp common/app/conformance_case_files.cpp common/app/conformance_cases.cpp common/app/demo_command.cpp common/app/diff_command.cpp common/app/input_mesh.cpp
+  SOURCES common/app/app2.cpp common/app/app3.cpp common/app/adapt_command.cpp common/app/check_command.cpp common/app/conformance_case_files.cpp common/app/conformance_cases.cpp common/app/demo_command.cpp common/app/diff_command.cpp common/app/input_mesh.cpp
     common/app/memory_budget.cpp common/app/nested_refine.cpp common/app/quality_command.cpp common/app/refine_command.cpp common/app/selection_spec.cpp common/app/suite_command.cpp common/app/summary.cpp
-  PUBLIC pillow_check)
+  PUBLIC pillow_check pillow_geometry)
 
-foreach(layer kernel quality smooth io check app)
+foreach(layer kernel quality smooth io geometry check app)
   pillow_share_pch(pillow_${layer})
 endforeach()
 # Files that include little: loading the precompiled header (about 0.8 s)
@@ -147,11 +148,11 @@ pillow_use_front_ends(pillowref)
 # cmake --install: the headers of common/ as include/pillowref/<layer>/, the
 # static libraries of the layers below the command line, and
 # pillowrefConfig.cmake with the targets pillowref::numerics, ::kernel,
-# ::quality, ::smooth, ::io, ::check (README "Using the library").
+# ::quality, ::smooth, ::io, ::geometry, ::check (README "Using the library").
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(DIRECTORY common/ DESTINATION include/pillowref FILES_MATCHING PATTERN "*.hpp" PATTERN "*.inl" PATTERN "app" EXCLUDE)
-install(TARGETS pillow_numerics pillow_kernel pillow_quality pillow_smooth pillow_io pillow_check EXPORT pillowrefTargets
+install(TARGETS pillow_numerics pillow_kernel pillow_quality pillow_smooth pillow_io pillow_geometry pillow_check EXPORT pillowrefTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS pillowref RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(EXPORT pillowrefTargets NAMESPACE pillowref:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pillowref)

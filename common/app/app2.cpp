@@ -1,6 +1,7 @@
 /// @file app2.cpp
 /// The command line compiled for D = 2.
 
+#include "adapt_command.inl"
 #include "check_command.inl"
 #include "diff_command.inl"
 #include "nested_refine.inl"
@@ -18,6 +19,10 @@ template Summary summarize<2>(const RefinementResult<2>& r, const UniformRefinem
 
 namespace pillow::app {
 
+template UniformRefinementZone<2> surface_cells<2>(const StructuredGrid<2>&, const geometry::Solid&,
+                                                  const UniformRefinementZone<2>*);
+template UniformRefinementZone<2> dilated<2>(const UniformRefinementZone<2>&, int);
+template int run_adapt<2>(const AdaptRequest&, std::ostream&, std::ostream&);
 template NestedRefined<2> refine_nested<2>(std::shared_ptr<const StructuredGrid<2>>, const UniformRefinementZone<2>&,
                                            int, const LevelRegion<2>&, const RefinementOptions&, const SmoothOptions&);
 template void apply_selection<2>(const std::string& spec, bool on, const StructuredGrid<2>& grid,

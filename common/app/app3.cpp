@@ -1,6 +1,7 @@
 /// @file app3.cpp
 /// The command line compiled for D = 3.
 
+#include "adapt_command.inl"
 #include "check_command.inl"
 #include "diff_command.inl"
 #include "nested_refine.inl"
@@ -18,6 +19,10 @@ template Summary summarize<3>(const RefinementResult<3>& r, const UniformRefinem
 
 namespace pillow::app {
 
+template UniformRefinementZone<3> surface_cells<3>(const StructuredGrid<3>&, const geometry::Solid&,
+                                                  const UniformRefinementZone<3>*);
+template UniformRefinementZone<3> dilated<3>(const UniformRefinementZone<3>&, int);
+template int run_adapt<3>(const AdaptRequest&, std::ostream&, std::ostream&);
 template NestedRefined<3> refine_nested<3>(std::shared_ptr<const StructuredGrid<3>>, const UniformRefinementZone<3>&,
                                            int, const LevelRegion<3>&, const RefinementOptions&, const SmoothOptions&);
 template void apply_selection<3>(const std::string& spec, bool on, const StructuredGrid<3>& grid,

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "../io/printable.hpp"
+#include "adapt_command.hpp"
 #include "check_command.hpp"
 #include "demo_command.hpp"
 #include "diff_command.hpp"
@@ -86,8 +87,41 @@ struct Requests {
   pillow::app::DiffRequest diff;
   pillow::app::SuiteRequest suite;
   RefineRequest compare;  ///< only its smoothing options
+  pillow::app::AdaptRequest adapt;
   pillow::app::RenderRequest render;
 };
+
+/// The smoothing options of refine and adapt.
+void add_smoothing_options(CLI::App* cmd, RefineRequest& q) {
+  add_choice(
+      cmd, "--smooth", q.smooth, [](const std::string& s) { return pillow::parse_smooth_method(s); },
+      pillow::smooth_method_names(), "none, laplace or optimize (after refinement; README \"Smoothing\")", "optimize");
+  add_choice(
+      cmd, "--smooth-scope", q.smooth_scope, [](const std::string& s) { return pillow::parse_smooth_scope(s); },
+      pillow::smooth_scope_names(),
+      "created (refinement's nodes) or all; default: created for laplace, all for optimize");
+  add_choice(
+      cmd, "--smooth-objective", q.smooth_objective,
+      [](const std::string& s) { return pillow::parse_smooth_objective(s); }, pillow::smooth_objective_names(),
+      "optimize: min-sj (maximise the minimum scaled Jacobian), mean-ratio or condition (condition number)", "min-sj");
+  cmd->add_option("--smooth-iterations", q.smooth_iterations, "sweeps over the movable nodes at most")
+      ->capture_default_str();
+  cmd->add_option("--smooth-tolerance", q.smooth_tolerance,
+                  "laplace: stop when no node moved more than this times the mean edge length; optimize: when "
+                  "neither the minimum scaled Jacobian nor the mean of the worst 1 % rose by this over 3 sweeps")
+      ->capture_default_str();
+}
+
+/// The outputs of refine and adapt.
+void add_output_options(CLI::App* cmd, RefineRequest& q) {
+  cmd->add_option("-o,--output", q.output,
+                  "output mesh: .vtu, .vtk, .msh (Gmsh 4.1), .inp (Abaqus) or .exo (Exodus II)");
+  cmd->add_flag("--binary", q.binary, "binary VTK data (.vtk: big-endian blocks; .vtu: raw appended, zlib-compressed)");
+  cmd->add_option("--summary", q.summary, "write the summary as JSON");
+  cmd->add_flag("-q,--quiet", q.quiet, "do not print the summary table");
+  cmd->add_option("--max-memory", q.max_memory,
+                  "refuse a run estimated to need more, e.g. 4G (default: the memory available; README \"Memory\")");
+}
 
 Command refine_command(CLI::App& app, Requests& r) {
   RefineRequest& q = r.refine;
@@ -118,33 +152,40 @@ Command refine_command(CLI::App& app, Requests& r) {
   add_choice(
       cmd, "--saddle-repair", q.saddle_repair, [](const std::string& s) { return std::optional<bool>(s == "on"); },
       {"on", "off"}, "on or off", "on");
-  add_choice(
-      cmd, "--smooth", q.smooth, [](const std::string& s) { return pillow::parse_smooth_method(s); },
-      pillow::smooth_method_names(), "none, laplace or optimize (after refinement; README \"Smoothing\")", "optimize");
-  add_choice(
-      cmd, "--smooth-scope", q.smooth_scope, [](const std::string& s) { return pillow::parse_smooth_scope(s); },
-      pillow::smooth_scope_names(),
-      "created (refinement's nodes) or all; default: created for laplace, all for optimize");
-  add_choice(
-      cmd, "--smooth-objective", q.smooth_objective,
-      [](const std::string& s) { return pillow::parse_smooth_objective(s); }, pillow::smooth_objective_names(),
-      "optimize: min-sj (maximise the minimum scaled Jacobian), mean-ratio or condition (condition number)", "min-sj");
-  cmd->add_option("--smooth-iterations", q.smooth_iterations, "sweeps over the movable nodes at most")
-      ->capture_default_str();
-  cmd->add_option("--smooth-tolerance", q.smooth_tolerance,
-                  "laplace: stop when no node moved more than this times the mean edge length; optimize: when "
-                  "neither the minimum scaled Jacobian nor the mean of the worst 1 % rose by this over 3 sweeps")
-      ->capture_default_str();
+  add_smoothing_options(cmd, q);
   cmd->add_flag("--metrics", q.metrics,
                 "print every quality metric (min, mean, max, histogram) and write them as cell data");
-  cmd->add_option("-o,--output", q.output,
-                  "output mesh: .vtu, .vtk, .msh (Gmsh 4.1), .inp (Abaqus) or .exo (Exodus II)");
-  cmd->add_flag("--binary", q.binary, "binary VTK data (.vtk: big-endian blocks; .vtu: raw appended, zlib-compressed)");
-  cmd->add_option("--summary", q.summary, "write the summary as JSON");
-  cmd->add_flag("-q,--quiet", q.quiet, "do not print the summary table");
-  cmd->add_option("--max-memory", q.max_memory,
-                  "refuse a run estimated to need more, e.g. 4G (default: the memory available; README \"Memory\")");
+  add_output_options(cmd, q);
   return {cmd, [&q] { return refine(q); }};
+}
+
+Command adapt_command(CLI::App& app, Requests& r) {
+  pillow::app::AdaptRequest& q = r.adapt;
+  auto* cmd = app.add_subcommand(
+      "adapt", "adapt an overlay grid to a geometry: nested two-refinement toward its surface (README \"Adapting an overlay grid\")");
+  add_grid_option(cmd, q.base.grid, "cells per axis, e.g. 16x16x16 (two extents: 2D)");
+  cmd->add_option("--nodes", q.base.nodes_file, "node coordinates, as refine takes them (default: unit spacing)");
+  cmd->add_option("--geometry", q.geometry,
+                  "sphere:cx,cy,cz,r, torus:cx,cy,cz,R,r (axis z), box:x0,x1,y0,y1,z0,z1, FILE.stl or FILE.obj; 2D: "
+                  "circle:cx,cy,r or box:x0,x1,y0,y1; repeatable (their union)")
+      ->required();
+  cmd->add_option("--levels", q.levels, "levels of two-refinement toward the surface (2^levels per direction at it)")
+      ->capture_default_str();
+  cmd->add_option_function<std::string>(
+         "--keep", [&q](const std::string& k) { q.keep_inside = k == "inside"; },
+         "all (the adapted grid) or inside (the elements whose centroid is inside: a stair-stepped mesh of the solid)")
+      ->check(CLI::IsMember({"all", "inside"}))
+      ->default_str("all");
+  add_choice(
+      cmd, "--alternative", q.base.alternative, [](const std::string& s) { return pillow::parse_alternative(s); },
+      {"A", "B", "C", "D", "a", "b", "c", "d"}, "A, B, C or D (thesis §3.1)", "D");
+  add_smoothing_options(cmd, q.base);
+  add_output_options(cmd, q.base);
+  return {cmd, [&q] {
+            if (q.base.grid.empty()) throw std::invalid_argument("adapt: give --grid, e.g. --grid 16x16x16");
+            return q.base.grid.size() == 2 ? pillow::app::run_adapt<2>(q, std::cout, std::cerr)
+                                           : pillow::app::run_adapt<3>(q, std::cout, std::cerr);
+          }};
 }
 
 /// --max-memory and --allow-special-files of the commands that read a mesh file.
@@ -320,7 +361,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("pillowref ") + PILLOW_VERSION + " (" + PILLOW_BUILD + " build)");
   app.require_subcommand(1);
   Requests r;
-  const std::vector<Command> commands{refine_command(app, r), quality_command(app, r), check_command(app, r),
+  const std::vector<Command> commands{refine_command(app, r), adapt_command(app, r), quality_command(app, r), check_command(app, r),
                                       diff_command(app, r),   suite_command(app, r),   table_command(app),
                                       compare_command(app, r), demo2d_command(app, r), render_command(app, r),
                                       demo_command(app, r)};

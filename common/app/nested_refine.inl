@@ -45,6 +45,19 @@ UniformRefinementZone<D> nested_region(int l, const StructuredGrid<D>& grid, con
   return z;
 }
 
+/// Nodes shared by an element of an Ω_URZ cell and an element outside Ω_URZ.
+template <int D>
+std::vector<char> zone_boundary_nodes(const Mesh<D>& mesh, const UniformRefinementZone<D>& urz) {
+  std::vector<char> outside(static_cast<std::size_t>(mesh.node_count()), 0), out(outside.size(), 0);
+  for (ElementId e = 0; e < mesh.element_count(); ++e)
+    if (!urz.contains(mesh.info(e).cell))
+      for (NodeId n : mesh.element(e)) outside[static_cast<std::size_t>(n)] = 1;
+  for (ElementId e = 0; e < mesh.element_count(); ++e)
+    if (urz.contains(mesh.info(e).cell))
+      for (NodeId n : mesh.element(e)) out[static_cast<std::size_t>(n)] = outside[static_cast<std::size_t>(n)];
+  return out;
+}
+
 /// Cells whose elements the passes changed: more than one element, or in a shrink set.
 template <int D>
 std::vector<char> touched_cells(const RefinementResult<D>& r) {
@@ -87,6 +100,9 @@ NestedRefined<D> refine_nested(std::shared_ptr<const StructuredGrid<D>> grid, co
     if (sopt.method != SmoothMethod::None) {
       SmoothOptions so = sopt;
       if (l >= 2) so.scope = SmoothScope::Created;  // the nodes it shares with level l-1 stay
+      // Below the last level, the nodes on the Ω_URZ's boundary stay too: the next level's grid
+      // takes them, and its placeholder cells outside the zone (coarse-map nodes) must stay positive.
+      if (l < levels) so.fixed_nodes = nested_detail::zone_boundary_nodes(c.result.mesh, out.zones.back());
       in_phase(lv + ": smoothing", [&] {
         Mesh<D>& mesh = c.result.mesh;
         const std::vector<Point<D>> at = mesh.points();
@@ -126,7 +142,7 @@ NestedRefined<D> refine_nested(std::shared_ptr<const StructuredGrid<D>> grid, co
   s.claims.push_back(check::nested_element_counts<D>(out.mesh, zp, tp));
   s.claims.push_back(in_phase("checking the mesh as pillowref check would", [&] {
     return check::external_check_claim(
-        check::check_refined_arrays<D>(out.mesh.points, out.mesh.elements, *g, &out.zones.back(), 2));
+        check::check_refined_arrays<D>(out.mesh.points, out.mesh.elements, g.get(), &out.zones.back(), 2));
   }));
 
   // The final mesh's figures, overall and per level.

@@ -100,6 +100,16 @@ Refined<D> refine_problem(std::shared_ptr<const StructuredGrid<D>> grid, const U
 template <int D>
 int run_refine(const RefineRequest& q, std::ostream& out, std::ostream& err);
 
+/// Write what a refinement made: the mesh (unless it fails the external
+/// check) and the summary, committed together; the table on `out`.
+/// @param q  the outputs' paths, --binary and --quiet.
+/// @return 0 when `ok`, else 3.
+template <int D>
+int commit_refinement(const RefineRequest& q, const io::MeshArrays<D>& mesh, const io::CellFields& fields,
+                      const Summary& summary, const check::Report* failed_external_check, bool ok,
+                      std::unique_ptr<io::OutputFile> mesh_file, std::unique_ptr<io::OutputFile> summary_file,
+                      std::ostream& out, std::ostream& err);
+
 extern template Refined<2> refine_problem<2>(std::shared_ptr<const StructuredGrid<2>>, const UniformRefinementZone<2>&,
                                              const RefinementOptions&, const SmoothOptions&, bool);
 extern template Refined<3> refine_problem<3>(std::shared_ptr<const StructuredGrid<3>>, const UniformRefinementZone<3>&,

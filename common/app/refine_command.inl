@@ -112,15 +112,6 @@ Refined<D> refine_problem(std::shared_ptr<const StructuredGrid<D>> grid, const U
   return out;
 }
 
-/// Write what a refinement made: the mesh (unless it fails the external
-/// check) and the summary, committed together; the table on `out`.
-/// @return 0 when `ok`, else 3.
-template <int D>
-int commit_refinement(const RefineRequest& q, const io::MeshArrays<D>& mesh, const io::CellFields& fields,
-                      const Summary& summary, const check::Report* failed_external_check, bool ok,
-                      std::unique_ptr<io::OutputFile> mesh_file, std::unique_ptr<io::OutputFile> summary_file,
-                      std::ostream& out, std::ostream& err);
-
 template <int D>
 int run_refine(const RefineRequest& q, std::ostream& out, std::ostream& err) {
   const MemoryLimit limit = memory_limit(q.max_memory);

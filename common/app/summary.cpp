@@ -66,6 +66,7 @@ nlohmann::ordered_json to_json(const Summary& s) {
     }
     j["levels"] = levels;
   }
+  if (s.kept_elements) j["kept_elements"] = *s.kept_elements;
   if (!s.claims.empty()) {
     nlohmann::ordered_json c = nlohmann::ordered_json::array();
     for (const auto& r : s.claims) {
@@ -139,6 +140,7 @@ std::string to_table(const Summary& s) {
       << l.min_scaled_jacobian;
     row("level " + std::to_string(l.level), t.str());
   }
+  if (s.kept_elements) row("kept_elements", std::to_string(*s.kept_elements) + " (centroid inside the geometry)");
   for (const auto& r : s.claims)
     row(std::string(check::claim_name(r.claim)) + (r.level ? " (level " + std::to_string(r.level) + ")" : ""),
         r.ok ? "holds" : "FAILS, " + std::to_string(r.violations) + " violation(s); first: " + r.first);

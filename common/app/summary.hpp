@@ -66,6 +66,8 @@ struct Summary {
   /// Nested levels (`--level`, `adapt`): one entry per level, level 1 first; empty for one level.
   /// With levels, `elements` and the scaled-Jacobian figures are the final mesh's, the other keys level 1's.
   std::vector<LevelSummary> levels;
+  /// `adapt --keep inside`: the elements written (those whose centroid is inside the geometry).
+  std::optional<std::int64_t> kept_elements;
 };
 
 /// Summarise a refinement.

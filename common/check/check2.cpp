@@ -47,7 +47,7 @@ template MeshCheckReport check_refinement<2>(const Mesh<2>& mesh, const UniformR
                                               bool every_axis, int refinement);
 template MeshCheckReport check_refined_arrays<2>(const std::vector<Point<2>>&,
                                                   const std::vector<std::array<NodeId, Cube<2>::corners>>&,
-                                                  const StructuredGrid<2>&, const UniformRefinementZone<2>*, int);
+                                                  const StructuredGrid<2>*, const UniformRefinementZone<2>*, int);
 template CubeMesh<2> cube_mesh<2>(const io::ReadMesh& m);
 template double median_edge_length<2>(const CubeMesh<2>& m);
 template std::pair<Eigen::Matrix<double, 1, 1>, double> nearest_on_facet<2>(const FacetPoints<2>& f, const Point<2>& p);

@@ -47,7 +47,7 @@ template MeshCheckReport check_refinement<3>(const Mesh<3>& mesh, const UniformR
                                               bool every_axis, int refinement);
 template MeshCheckReport check_refined_arrays<3>(const std::vector<Point<3>>&,
                                                   const std::vector<std::array<NodeId, Cube<3>::corners>>&,
-                                                  const StructuredGrid<3>&, const UniformRefinementZone<3>*, int);
+                                                  const StructuredGrid<3>*, const UniformRefinementZone<3>*, int);
 template CubeMesh<3> cube_mesh<3>(const io::ReadMesh& m);
 template double median_edge_length<3>(const CubeMesh<3>& m);
 template std::pair<Eigen::Matrix<double, 2, 1>, double> nearest_on_facet<3>(const FacetPoints<3>& f, const Point<3>& p);

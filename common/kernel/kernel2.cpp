@@ -48,6 +48,7 @@ template std::uint64_t refinement_memory_estimate<2>(const StructuredGrid<2>& gr
                                                      bool smoothing, int refinement);
 
 template LevelGrid<2> level_grid<2>(const Mesh<2>&, const UniformRefinementZone<2>&);
+template bool nests<2>(const UniformRefinementZone<2>&, const Index<2>&, int);
 template UniformRefinementZone<2> children<2>(const UniformRefinementZone<2>&);
 template std::optional<Index<2>> nesting_violation<2>(const UniformRefinementZone<2>&,
                                                        const UniformRefinementZone<2>&, int);

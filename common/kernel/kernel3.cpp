@@ -48,6 +48,7 @@ template std::uint64_t refinement_memory_estimate<3>(const StructuredGrid<3>& gr
                                                      bool smoothing, int refinement);
 
 template LevelGrid<3> level_grid<3>(const Mesh<3>&, const UniformRefinementZone<3>&);
+template bool nests<3>(const UniformRefinementZone<3>&, const Index<3>&, int);
 template UniformRefinementZone<3> children<3>(const UniformRefinementZone<3>&);
 template std::optional<Index<3>> nesting_violation<3>(const UniformRefinementZone<3>&,
                                                        const UniformRefinementZone<3>&, int);

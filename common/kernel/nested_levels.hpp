@@ -66,6 +66,11 @@ LevelGrid<D> level_grid(const Mesh<D>& mesh, const UniformRefinementZone<D>& urz
 template <int D>
 UniformRefinementZone<D> children(const UniformRefinementZone<D>& urz);
 
+/// Whether fine cell `c` keeps `margin` fine cells (Chebyshev distance) from every fine cell outside
+/// children(coarse): the nesting condition for one cell.
+template <int D>
+bool nests(const UniformRefinementZone<D>& coarse, const Index<D>& c, int margin);
+
 /// The first cell of `fine` (a region of level l+1, in fine cells) closer than
 /// `margin` fine cells (Chebyshev distance) to a fine cell outside
 /// children(coarse) (the domain's boundary is no such cell: the passes
@@ -105,6 +110,8 @@ LeveledMesh<D> compose_levels(const std::vector<LevelInput<D>>& levels);
 
 extern template LevelGrid<2> level_grid<2>(const Mesh<2>&, const UniformRefinementZone<2>&);
 extern template LevelGrid<3> level_grid<3>(const Mesh<3>&, const UniformRefinementZone<3>&);
+extern template bool nests<2>(const UniformRefinementZone<2>&, const Index<2>&, int);
+extern template bool nests<3>(const UniformRefinementZone<3>&, const Index<3>&, int);
 extern template UniformRefinementZone<2> children<2>(const UniformRefinementZone<2>&);
 extern template UniformRefinementZone<3> children<3>(const UniformRefinementZone<3>&);
 extern template std::optional<Index<2>> nesting_violation<2>(const UniformRefinementZone<2>&,

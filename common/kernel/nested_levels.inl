@@ -93,23 +93,25 @@ std::optional<Index<D>> nesting_violation(const UniformRefinementZone<D>& coarse
                                           int margin) {
   if (fine.extents() != nested_detail::doubled<D>(coarse.extents()))
     throw std::invalid_argument("nesting_violation: the fine region's grid is not twice the coarse one");
-  const Index<D>& ext = fine.extents();
-  for (std::int64_t f : fine.cells()) {
-    const Index<D> c = fine.index(f);
-    Index<D> lo, hi;
-    for (int d = 0; d < D; ++d) {
-      lo[d] = std::max(0, c[d] - margin);
-      hi[d] = std::min(ext[d], c[d] + margin + 1);
-    }
-    bool ok = true;
-    for_each_index(lo, hi, [&](const Index<D>& n) {
-      Index<D> parent;
-      for (int d = 0; d < D; ++d) parent[d] = n[d] / 2;
-      ok = ok && coarse.contains(parent);
-    });
-    if (!ok) return c;
-  }
+  for (std::int64_t f : fine.cells())
+    if (!nests<D>(coarse, fine.index(f), margin)) return fine.index(f);
   return std::nullopt;
+}
+
+template <int D>
+bool nests(const UniformRefinementZone<D>& coarse, const Index<D>& c, int margin) {
+  Index<D> lo, hi;
+  for (int d = 0; d < D; ++d) {
+    lo[d] = std::max(0, c[d] - margin);
+    hi[d] = std::min(2 * coarse.extents()[d], c[d] + margin + 1);
+  }
+  bool ok = true;
+  for_each_index(lo, hi, [&](const Index<D>& n) {
+    Index<D> parent;
+    for (int d = 0; d < D; ++d) parent[d] = n[d] / 2;
+    ok = ok && coarse.contains(parent);
+  });
+  return ok;
 }
 
 template <int D>

@@ -11,7 +11,7 @@ SmoothReport smooth(Mesh<D>& mesh, const SmoothOptions& opt) {
   SmoothReport r;
   r.method = opt.method;
   r.scope = opt.scope;
-  SmoothingProblem<D> p = smoothing_problem(mesh, opt.scope);
+  SmoothingProblem<D> p = smoothing_problem(mesh, opt.scope, &opt.fixed_nodes);
   r.min_scaled_jacobian_before = p.global_min();
   for (unsigned f : p.free) r.movable_nodes += f != 0;
   if (opt.method != SmoothMethod::None) {

@@ -12,7 +12,8 @@ namespace pillow {
 
 template struct SmoothingProblem<2>;
 template bool flat_side<2>(const StructuredGrid<2>& grid, int a, int side);
-template SmoothingProblem<2> smoothing_problem<2>(const Mesh<2>& mesh, SmoothScope scope);
+template SmoothingProblem<2> smoothing_problem<2>(const Mesh<2>& mesh, SmoothScope scope,
+                                                    const std::vector<char>* fixed);
 template struct NodeStar<2>;
 template int laplace_smooth<2>(SmoothingProblem<2>& p, const SmoothOptions& opt);
 template int optimize_smooth<2>(SmoothingProblem<2>& p, const SmoothOptions& opt);

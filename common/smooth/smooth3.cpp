@@ -12,7 +12,8 @@ namespace pillow {
 
 template struct SmoothingProblem<3>;
 template bool flat_side<3>(const StructuredGrid<3>& grid, int a, int side);
-template SmoothingProblem<3> smoothing_problem<3>(const Mesh<3>& mesh, SmoothScope scope);
+template SmoothingProblem<3> smoothing_problem<3>(const Mesh<3>& mesh, SmoothScope scope,
+                                                    const std::vector<char>* fixed);
 template struct NodeStar<3>;
 template int laplace_smooth<3>(SmoothingProblem<3>& p, const SmoothOptions& opt);
 template int optimize_smooth<3>(SmoothingProblem<3>& p, const SmoothOptions& opt);

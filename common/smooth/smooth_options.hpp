@@ -30,6 +30,9 @@ struct SmoothOptions {
   /// by less than this over the last 3 sweeps.
   double tolerance = 1e-3;
   int untangle_iterations = 50;
+  /// Per node of the mesh, 1 for a node that stays where it is whatever the scope (a nested level's
+  /// nodes on its Ω_URZ's boundary, app/nested_refine.hpp); empty: none.
+  std::vector<char> fixed_nodes;
 };
 
 /// The options' names on the command line and in reports, one table per

@@ -80,14 +80,17 @@ bool flat_side(const StructuredGrid<D>& grid, int a, int side);
 /// @param mesh   a refinement whose node parameters are still the preimages
 ///               of its positions (as two_refine leaves them).
 /// @param scope  which nodes may move.
+/// @param fixed  per node, 1 for a node that stays whatever the scope; null or empty: none.
 template <int D>
-SmoothingProblem<D> smoothing_problem(const Mesh<D>& mesh, SmoothScope scope);
+SmoothingProblem<D> smoothing_problem(const Mesh<D>& mesh, SmoothScope scope, const std::vector<char>* fixed = nullptr);
 
 extern template struct SmoothingProblem<2>;
 extern template struct SmoothingProblem<3>;
 extern template bool flat_side<2>(const StructuredGrid<2>& grid, int a, int side);
 extern template bool flat_side<3>(const StructuredGrid<3>& grid, int a, int side);
-extern template SmoothingProblem<2> smoothing_problem<2>(const Mesh<2>& mesh, SmoothScope scope);
-extern template SmoothingProblem<3> smoothing_problem<3>(const Mesh<3>& mesh, SmoothScope scope);
+extern template SmoothingProblem<2> smoothing_problem<2>(const Mesh<2>& mesh, SmoothScope scope,
+                                                           const std::vector<char>* fixed);
+extern template SmoothingProblem<3> smoothing_problem<3>(const Mesh<3>& mesh, SmoothScope scope,
+                                                           const std::vector<char>* fixed);
 
 }  // namespace pillow

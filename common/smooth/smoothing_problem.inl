@@ -102,7 +102,7 @@ bool flat_side(const StructuredGrid<D>& grid, int a, int side) {
 }
 
 template <int D>
-SmoothingProblem<D> smoothing_problem(const Mesh<D>& mesh, SmoothScope scope) {
+SmoothingProblem<D> smoothing_problem(const Mesh<D>& mesh, SmoothScope scope, const std::vector<char>* fixed) {
   SmoothingProblem<D> p;
   p.mesh = &mesh;
   p.x = mesh.points();
@@ -114,6 +114,7 @@ SmoothingProblem<D> smoothing_problem(const Mesh<D>& mesh, SmoothScope scope) {
   p.free.assign(static_cast<std::size_t>(mesh.node_count()), 0);
   for (NodeId n = 0; n < mesh.node_count(); ++n) {
     if (scope == SmoothScope::Created && n < first_created) continue;
+    if (fixed && !fixed->empty() && (*fixed)[static_cast<std::size_t>(n)]) continue;
     unsigned mask = (1u << D) - 1;
     int planes = 0;
     for (int a = 0; a < D; ++a)

@@ -6,7 +6,7 @@ src2d/, src3d/) may include only files of its own layer or of a layer
 below it; the front ends may not include each other. The order, bottom to
 top (README "Layers"):
 
-    numerics < kernel < quality < smooth < io < check < app < src2d, src3d
+    numerics < kernel < quality < smooth < io < geometry < check < app < src2d, src3d
 
 Exits 1 naming every include that reaches up or sideways; prints the
 include counts between layers otherwise.
@@ -16,7 +16,7 @@ import os
 import re
 import sys
 
-ORDER = ["numerics", "kernel", "quality", "smooth", "io", "check", "app"]
+ORDER = ["numerics", "kernel", "quality", "smooth", "io", "geometry", "check", "app"]
 FRONT_ENDS = ["src2d", "src3d"]
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"', re.M)
 
