@@ -125,11 +125,19 @@ struct Drawn {
   std::string fill;
 };
 
+/// The colour of nested level l (0: cells left whole), lighter to darker blue, then warm.
+std::array<int, 3> level_rgb(int l) {
+  static const std::array<int, 3> colours[] = {{215, 215, 215}, {170, 200, 235}, {110, 160, 215}, {60, 110, 190},
+                                               {245, 150, 70},  {215, 90, 60},   {150, 60, 120}};
+  return colours[std::clamp(l, 0, 6)];
+}
+
 /// The faces that face the camera, shaded (Lambert) and coloured, sorted far to near.
 std::vector<Drawn> shaded_faces(const io::ReadMesh& m, const std::vector<std::pair<std::size_t, int>>& faces,
                                 const std::vector<double>& quality, const std::vector<char>& transition,
                                 const CutawayOptions& opt, const View& view) {
   const auto urz = m.cell_data.find("in_urz");
+  const auto level = m.cell_data.find("level");
   std::vector<Drawn> drawn;
   for (const auto& [e, f] : faces) {
     FacetPoints<3> bits;  // the facet's corners in its bit order, and p walking them as a polygon
@@ -148,6 +156,9 @@ std::vector<Drawn> shaded_faces(const io::ReadMesh& m, const std::vector<std::pa
     std::string fill;
     if (opt.colour == CutawayColour::Quality) {
       fill = quality_rgb(quality[e], shade);
+    } else if (opt.colour == CutawayColour::Level) {
+      const auto c = level_rgb(static_cast<int>(level->second[e]));
+      fill = shaded(c[0], c[1], c[2], shade);
     } else if (urz->second[e] != 0) {
       fill = shaded(110, 160, 215, shade);
     } else if (transition[e]) {
@@ -164,7 +175,7 @@ std::vector<Drawn> shaded_faces(const io::ReadMesh& m, const std::vector<std::pa
 
 /// The SVG: the faces in order, fitted to 700 pixels, and the legend.
 std::string picture(const std::vector<Drawn>& drawn, const CutawayOptions& opt, const View& view,
-                    const std::string& title, std::size_t elements_kept) {
+                    const std::string& title, std::size_t elements_kept, int deepest_level) {
   double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
   for (const auto& d : drawn)
     for (const V& p : d.corners) {
@@ -191,6 +202,12 @@ std::string picture(const std::vector<Drawn>& drawn, const CutawayOptions& opt, 
       svg.rect(lx, top + 22 * k, 16, 16, quality_rgb(q, 1), "#202020");
       svg.text(lx + 22, top + 22 * k + 13, "scaled Jacobian " + std::to_string(q).substr(0, 3), 12);
     }
+  } else if (opt.colour == CutawayColour::Level) {
+    for (int k = 0; k <= deepest_level; ++k) {
+      const auto c = level_rgb(k);
+      svg.rect(lx, top + 22 * k, 16, 16, shaded(c[0], c[1], c[2], 1), "#202020");
+      svg.text(lx + 22, top + 22 * k + 13, k ? "level " + std::to_string(k) : std::string("cells left whole"), 12);
+    }
   } else {
     const char* label[] = {"Ω_URZ elements", "transition zone", "cells left whole"};
     const std::string fill[] = {shaded(110, 160, 215, 1), shaded(245, 150, 70, 1), shaded(215, 215, 215, 1)};
@@ -209,6 +226,8 @@ CutawayResult cutaway_svg(const io::ReadMesh& m, const CutawayOptions& opt, cons
   if (m.dimension != 3) throw std::invalid_argument("render draws hex meshes; for quads use demo2d");
   if (opt.colour == CutawayColour::Zone && m.cell_data.find("in_urz") == m.cell_data.end())
     throw std::invalid_argument("the mesh has no in_urz cell data (pillowref refine writes it); use --color quality");
+  if (opt.colour == CutawayColour::Level && m.cell_data.find("level") == m.cell_data.end())
+    throw std::invalid_argument("the mesh has no level cell data (refine --level and adapt write it); use --color quality");
   const View view(opt);
   CutawayResult out;
   std::vector<char> kept;
@@ -216,7 +235,10 @@ CutawayResult cutaway_svg(const io::ReadMesh& m, const CutawayOptions& opt, cons
   keep_and_measure(m, opt, kept, quality, out);
   const std::vector<Drawn> drawn = shaded_faces(m, boundary_faces(m, kept), quality, transition_elements(m), opt, view);
   out.faces_drawn = drawn.size();
-  out.svg = picture(drawn, opt, view, title, out.elements_kept);
+  int deepest = 0;
+  if (const auto level = m.cell_data.find("level"); level != m.cell_data.end())
+    for (double l : level->second) deepest = std::max(deepest, static_cast<int>(l));
+  out.svg = picture(drawn, opt, view, title, out.elements_kept, deepest);
   return out;
 }
 

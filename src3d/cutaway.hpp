@@ -31,7 +31,7 @@ struct CutPlane {
 /// Parse "x<6", "y>2.5", "z<=1" (<= and >= mean the same as < and > for centroids).
 CutPlane parse_cut(const std::string& text);
 
-enum class CutawayColour { Quality, Zone };
+enum class CutawayColour { Quality, Zone, Level };
 
 struct CutawayOptions {
   std::optional<CutPlane> cut;

@@ -1,5 +1,5 @@
 /// @file render_command.cpp
-/// `pillowref render MESH -o OUT.svg [--cut x<6] [--color quality|zone]
+/// `pillowref render MESH -o OUT.svg [--cut x<6] [--color quality|zone|level]
 /// [--png OUT.png]`: a 3D cut-away (cutaway.hpp) of a hex mesh read from a
 /// .vtu or .vtk file; the PNG through rsvg-convert when it is installed.
 
@@ -30,15 +30,19 @@ std::string shell_quote(const std::string& s) {
 int run_render(const RenderRequest& q, std::ostream& out) {
   CutawayOptions opt;
   if (!q.cut.empty()) opt.cut = parse_cut(q.cut);
-  if (q.colour != "quality" && q.colour != "zone")
-    throw std::invalid_argument("--color " + q.colour + ": expected quality or zone");
-  opt.colour = q.colour == "zone" ? CutawayColour::Zone : CutawayColour::Quality;
+  if (q.colour != "quality" && q.colour != "zone" && q.colour != "level")
+    throw std::invalid_argument("--color " + q.colour + ": expected quality, zone or level");
+  opt.colour = q.colour == "zone"    ? CutawayColour::Zone
+               : q.colour == "level" ? CutawayColour::Level
+                                     : CutawayColour::Quality;
   const io::ReadMesh m = read_input_mesh(q.mesh, q.max_memory, q.allow_special_files);
   io::require_only_cubes(m, q.mesh);
   io::require_finite_points(m, q.mesh);
   const std::string title = std::filesystem::path(q.mesh).filename().string() +
                             (q.cut.empty() ? "" : ", cut " + q.cut) + ", coloured by " +
-                            (opt.colour == CutawayColour::Zone ? "zone" : "scaled Jacobian");
+                            (opt.colour == CutawayColour::Zone    ? "zone"
+                             : opt.colour == CutawayColour::Level ? "level"
+                                                                  : "scaled Jacobian");
   io::OutputFile svg(q.output);
   const CutawayResult r = in_phase("drawing " + q.output, [&] { return cutaway_svg(m, opt, title); });
   if (r.elements_kept == 0) throw std::invalid_argument("--cut " + q.cut + " keeps no element of " + q.mesh);

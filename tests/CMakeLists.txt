@@ -6,7 +6,7 @@ include(doctest)
 # with the heavy headers precompiled once.
 file(GLOB_RECURSE PILLOW_UNIT_TEST_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/numerics/test_*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/kernel/test_*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/quality/test_*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/smooth/test_*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/io/test_*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/check/test_*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/smooth/test_*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/io/test_*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/geometry/test_*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/check/test_*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/app/test_*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src2d/test_*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src3d/test_*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/support/test_*.cpp)
 # doctest's main, compiled once for both test executables.

@@ -21,7 +21,7 @@ namespace pillow::app {
 /// @return process exit status (0).
 int run_demo2d(const RefineRequest& q, const std::string& dir, std::ostream& out);
 
-/// `pillowref render MESH -o OUT.svg [--cut x<6] [--color quality|zone]
+/// `pillowref render MESH -o OUT.svg [--cut x<6] [--color quality|zone|level]
 /// [--png OUT.png]`: a 3D cut-away of a hex mesh (src3d/).
 struct RenderRequest {
   std::string mesh, output, cut, colour = "quality", png;

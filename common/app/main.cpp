@@ -310,8 +310,10 @@ Command render_command(CLI::App& app, Requests& r) {
   cmd->add_option("MESH", q.mesh, "the mesh (.vtu, .vtk or .msh)")->required();
   cmd->add_option("-o,--output", q.output, "the SVG to write")->required();
   cmd->add_option("--cut", q.cut, "keep the elements whose centroid satisfies e.g. x<6 or z>2.5");
-  cmd->add_option("--color", q.colour, "quality (scaled Jacobian) or zone (Ω_URZ, transition, original)")
-      ->check(CLI::IsMember({"quality", "zone"}))
+  cmd->add_option("--color", q.colour,
+                  "quality (scaled Jacobian), zone (Ω_URZ, transition, original) or level (nested levels: refine "
+                  "--level, adapt)")
+      ->check(CLI::IsMember({"quality", "zone", "level"}))
       ->capture_default_str();
   cmd->add_option("--png", q.png, "also write a PNG through rsvg-convert, when it is installed");
   add_reading_options(cmd, q.max_memory, q.allow_special_files);

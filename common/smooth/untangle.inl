@@ -11,7 +11,7 @@ int untangle(SmoothingProblem<D>& p, const SmoothOptions& opt) {
   auto tangled_nodes = [&] {
     std::vector<NodeId> out;
     for (ElementId e = 0; e < p.mesh->element_count(); ++e)
-      if (scaled_jacobian<D>(p.corners(e)) < kUntangleTarget)
+      if (scaled_jacobian<D>(p.corners(e)) < kSmoothUntangleTarget)
         for (NodeId n : p.mesh->element(e))
           if (p.free[static_cast<std::size_t>(n)]) out.push_back(n);
     std::sort(out.begin(), out.end());
@@ -48,7 +48,7 @@ int untangle(SmoothingProblem<D>& p, const SmoothOptions& opt) {
           const double q = std::isnan(s) ? -1.0 : s;
           const double q0 = start[k++];
           if (q0 > 0 && q <= 0) return ok = false;
-          const double gap = std::max(0.0, kUntangleTarget - q);
+          const double gap = std::max(0.0, kSmoothUntangleTarget - q);
           sum += gap * gap;
           return true;
         });
