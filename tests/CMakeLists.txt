@@ -32,13 +32,14 @@ doctest_discover_tests(unit_tests PROPERTIES LABELS unit)
 # longer, larger or with another seed, or to replay a failure (README).
 find_package(rapidcheck REQUIRED)
 set(PILLOW_RC_PARAMS "seed=20261214 max_success=200" CACHE STRING "RC_PARAMS for the property tests under ctest")
-add_executable(property_tests property/property_claims.cpp property/property_smoothing.cpp property/property_external_check.cpp property/property_diff.cpp)
+add_executable(property_tests property/property_claims.cpp property/property_smoothing.cpp property/property_external_check.cpp property/property_diff.cpp property/property_nested.cpp)
 target_precompile_headers(property_tests REUSE_FROM unit_tests)
 target_include_directories(property_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # Same definitions as unit_tests, or the shared precompiled header is refused.
 target_compile_definitions(property_tests PRIVATE PILLOW_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_link_libraries(property_tests PRIVATE pillow_check pillow_doctest_main doctest::doctest rapidcheck)
 target_compile_options(property_tests PRIVATE -O1)  # generators and properties; the code under test is in the libraries
+pillow_use_front_ends(property_tests)  # the nested levels' properties run the command line's layer
 doctest_discover_tests(property_tests PROPERTIES LABELS property ENVIRONMENT "RC_PARAMS=${PILLOW_RC_PARAMS}")
 
 # Exhaustive small-scope checks: every region of a 4x4 quad grid (all four

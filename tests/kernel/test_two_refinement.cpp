@@ -1,6 +1,7 @@
 // kernel/two_refinement.hpp: the passes' records and their options' checks.
 #include <doctest/doctest.h>
 
+#include "common/check/claims.hpp"
 #include "common/kernel/two_refinement.hpp"
 
 using namespace pillow;
@@ -80,4 +81,28 @@ TEST_CASE("refinement options: 2 or 3, and no pair offset with three-refinement"
   o.refinement = 3;
   o.pair_offset = 1;
   CHECK_THROWS_WITH(pass_axes<3>(o), doctest::Contains("three-refinement pillows every layer alone"));
+}
+
+TEST_CASE("a known counterexample to C5 under Alternatives A and B: a notch at the domain's edge") {
+  // Found by the nested-levels property (tests/property/property_nested.cpp) at
+  // its level 2, and the same on a uniform grid in one level: every cell of a
+  // 6x4x6 grid but a 2x4x2 notch at the edge x = 0, z = 6 (less two cells).
+  // A and B leave a transition element in cell (0,1,5) with all corners
+  // positive and a negative determinant at its centre (Verdict's); C and D do
+  // not. Recorded in proofs/README.md (C5); this test fails when it is fixed.
+  const StructuredGrid<3> grid({6, 4, 6});
+  UniformRefinementZone<3> z(grid.extents());
+  z.set_box({0, 0, 0}, {6, 4, 6}, true);
+  z.set_box({0, 0, 4}, {2, 4, 6}, false);
+  z.set(Index<3>{1, 0, 4}, true);
+  z.set(Index<3>{1, 0, 5}, true);
+  for (Alternative a : {Alternative::A, Alternative::B, Alternative::C, Alternative::D}) {
+    CAPTURE(to_char(a));
+    RefinementOptions opt;
+    opt.alternative = a;
+    const check::Report c5 = check::positive_jacobians(two_refine(grid, z, opt).mesh);
+    const bool counterexample = a == Alternative::A || a == Alternative::B;
+    CHECK(c5.ok == !counterexample);
+    if (counterexample) CHECK(c5.first.find("in cell (0,1,5)) has Jacobian determinant -") != std::string::npos);
+  }
 }
