@@ -49,6 +49,7 @@ add_executable(exhaustive_regions proof/exhaustive_regions.cpp)
 target_include_directories(exhaustive_regions PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(exhaustive_regions PRIVATE pillow_check CLI11::CLI11)
 target_compile_options(exhaustive_regions PRIVATE -O1)  # the enumeration; refining and checking are in the libraries
+pillow_use_front_ends(exhaustive_regions)  # --levels 2 runs the command line's nested refinement
 # The whole 3x3x2 grids (about 1 200 CPU-s) carry the label proof-long, run by
 # `scripts/test.sh --long` and by CI after the default run; the default run
 # (label proof) has an eighth of each, besides the 4x4 and 2x2x4 grids whole.
@@ -79,6 +80,30 @@ foreach(alt A B C D)
 endforeach()
 add_test(NAME proof.3ref.4x4.D COMMAND exhaustive_regions --grid 4x4 --alternative D --refinement 3)
 list(APPEND PILLOW_PROOF_TESTS proof.3ref.4x4.D)
+# Two nested levels (INTERPRETATIONS I26): level 1 the whole 2x2 grid and every
+# level-2 region of its 4x4 children (A and D; B and C in proof-long), and
+# every level-1 region of a 4x4 grid with the largest level-2 region it
+# admits, under every Alternative; in 3D,
+# every level-2 region of a 1x1x2 grid's 2x2x4 children (an eighth by default,
+# the whole in proof-long, about 4 min).
+foreach(alt A B C D)
+  add_test(NAME proof.nested.4x4.coarse.${alt} COMMAND exhaustive_regions --levels 2 --grid 4x4 --nested coarse --alternative ${alt})
+  list(APPEND PILLOW_PROOF_TESTS proof.nested.4x4.coarse.${alt})
+endforeach()
+foreach(alt A D)
+  add_test(NAME proof.nested.4x4.fine.${alt} COMMAND exhaustive_regions --levels 2 --grid 4x4 --nested fine --alternative ${alt})
+  list(APPEND PILLOW_PROOF_TESTS proof.nested.4x4.fine.${alt})
+endforeach()
+foreach(alt B C)
+  add_test(NAME proof-long.nested.4x4.fine.${alt} COMMAND exhaustive_regions --levels 2 --grid 4x4 --nested fine --alternative ${alt})
+  list(APPEND PILLOW_PROOF_LONG_TESTS proof-long.nested.4x4.fine.${alt})
+endforeach()
+add_test(NAME proof.nested.2x2x4.fine.D.eighth COMMAND exhaustive_regions --levels 2 --grid 2x2x4 --nested fine --alternative D --shard 5/8)
+list(APPEND PILLOW_PROOF_TESTS proof.nested.2x2x4.fine.D.eighth)
+foreach(shard RANGE 3)
+  add_test(NAME proof-long.nested.2x2x4.fine.D.shard${shard} COMMAND exhaustive_regions --levels 2 --grid 2x2x4 --nested fine --alternative D --shard ${shard}/4)
+  list(APPEND PILLOW_PROOF_LONG_TESTS proof-long.nested.2x2x4.fine.D.shard${shard})
+endforeach()
 foreach(alt B D)
   add_test(NAME proof-long.3ref.2x2x3.${alt} COMMAND exhaustive_regions --grid 2x2x3 --alternative ${alt} --refinement 3)
   list(APPEND PILLOW_PROOF_LONG_TESTS proof-long.3ref.2x2x3.${alt})

@@ -24,7 +24,8 @@ template UniformRefinementZone<2> surface_cells<2>(const StructuredGrid<2>&, con
 template UniformRefinementZone<2> dilated<2>(const UniformRefinementZone<2>&, int);
 template int run_adapt<2>(const AdaptRequest&, std::ostream&, std::ostream&);
 template NestedRefined<2> refine_nested<2>(std::shared_ptr<const StructuredGrid<2>>, const UniformRefinementZone<2>&,
-                                           int, const LevelRegion<2>&, const RefinementOptions&, const SmoothOptions&);
+                                           int, const LevelRegion<2>&, const RefinementOptions&, const SmoothOptions&,
+                                           bool);
 template void apply_selection<2>(const std::string& spec, bool on, const StructuredGrid<2>& grid,
                                  UniformRefinementZone<2>& zone);
 template void apply_cell_text<2>(const std::string& name, const std::string& text, const StructuredGrid<2>& grid,

@@ -24,7 +24,8 @@ template UniformRefinementZone<3> surface_cells<3>(const StructuredGrid<3>&, con
 template UniformRefinementZone<3> dilated<3>(const UniformRefinementZone<3>&, int);
 template int run_adapt<3>(const AdaptRequest&, std::ostream&, std::ostream&);
 template NestedRefined<3> refine_nested<3>(std::shared_ptr<const StructuredGrid<3>>, const UniformRefinementZone<3>&,
-                                           int, const LevelRegion<3>&, const RefinementOptions&, const SmoothOptions&);
+                                           int, const LevelRegion<3>&, const RefinementOptions&, const SmoothOptions&,
+                                           bool);
 template void apply_selection<3>(const std::string& spec, bool on, const StructuredGrid<3>& grid,
                                  UniformRefinementZone<3>& zone);
 template void apply_cell_text<3>(const std::string& name, const std::string& text, const StructuredGrid<3>& grid,

@@ -54,18 +54,20 @@ struct NestedRefined {
 /// @param region  level l's region for l = 2..levels.
 /// @param sopt    smoothing of level 1; levels 2.. smooth their created nodes only (the nodes
 ///                they share with the coarser level stay where it put them).
+/// @param external  also run `pillowref check` on the final mesh (what `refine` writes is always
+///                  checked; the exhaustive proof samples it).
 /// @throws std::invalid_argument for a region that breaks the nesting condition (naming the level and
 ///         its first offending cell), an empty region, or three-refinement.
 template <int D>
 NestedRefined<D> refine_nested(std::shared_ptr<const StructuredGrid<D>> grid, const UniformRefinementZone<D>& zone1,
                                int levels, const LevelRegion<D>& region, const RefinementOptions& opt,
-                               const SmoothOptions& sopt);
+                               const SmoothOptions& sopt, bool external = true);
 
 extern template NestedRefined<2> refine_nested<2>(std::shared_ptr<const StructuredGrid<2>>,
                                                   const UniformRefinementZone<2>&, int, const LevelRegion<2>&,
-                                                  const RefinementOptions&, const SmoothOptions&);
+                                                  const RefinementOptions&, const SmoothOptions&, bool);
 extern template NestedRefined<3> refine_nested<3>(std::shared_ptr<const StructuredGrid<3>>,
                                                   const UniformRefinementZone<3>&, int, const LevelRegion<3>&,
-                                                  const RefinementOptions&, const SmoothOptions&);
+                                                  const RefinementOptions&, const SmoothOptions&, bool);
 
 }  // namespace pillow::app

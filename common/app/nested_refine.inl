@@ -72,7 +72,7 @@ std::vector<char> touched_cells(const RefinementResult<D>& r) {
 template <int D>
 NestedRefined<D> refine_nested(std::shared_ptr<const StructuredGrid<D>> grid, const UniformRefinementZone<D>& zone1,
                                int levels, const LevelRegion<D>& region, const RefinementOptions& opt,
-                               const SmoothOptions& sopt) {
+                               const SmoothOptions& sopt, bool external) {
   if (opt.refinement != 2)
     throw std::invalid_argument("nested levels are two-refinement: three-refinement takes one level");
   if (levels < 1) throw std::invalid_argument("at least one level");
@@ -140,10 +140,11 @@ NestedRefined<D> refine_nested(std::shared_ptr<const StructuredGrid<D>> grid, co
     tp.push_back(&out.touched[l]);
   }
   s.claims.push_back(check::nested_element_counts<D>(out.mesh, zp, tp));
-  s.claims.push_back(in_phase("checking the mesh as pillowref check would", [&] {
-    return check::external_check_claim(
-        check::check_refined_arrays<D>(out.mesh.points, out.mesh.elements, g.get(), &out.zones.back(), 2));
-  }));
+  if (external)
+    s.claims.push_back(in_phase("checking the mesh as pillowref check would", [&] {
+      return check::external_check_claim(
+          check::check_refined_arrays<D>(out.mesh.points, out.mesh.elements, g.get(), &out.zones.back(), 2));
+    }));
 
   // The final mesh's figures, overall and per level.
   const std::size_t ne = out.mesh.elements.size();
