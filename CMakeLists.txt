@@ -117,7 +117,7 @@ set_source_files_properties(common/numerics/union_find.cpp common/kernel/alterna
 # common/app/front_ends.hpp and named_shapes.hpp. Object libraries, linked
 # directly into every program that links the command line's layer
 # (pillow_use_front_ends), so that no cycle of static libraries arises.
-add_library(pillow_front_2d OBJECT src2d/front_end_2d.cpp src2d/demo2d.cpp src2d/step_pictures.cpp src2d/step_page.cpp src2d/thesis_figures.cpp)
+add_library(pillow_front_2d OBJECT src2d/front_end_2d.cpp src2d/adapted_grid_picture.cpp src2d/demo2d.cpp src2d/step_pictures.cpp src2d/step_page.cpp src2d/thesis_figures.cpp)
 add_library(pillow_front_3d OBJECT src3d/front_end_3d.cpp src3d/table_3_1.cpp src3d/table_3_1_shapes.cpp src3d/table_4_1.cpp src3d/table_4_1_shapes.cpp src3d/cutaway.cpp src3d/render_command.cpp)
 foreach(f pillow_front_2d pillow_front_3d)
   target_link_libraries(${f} PUBLIC pillow_app)

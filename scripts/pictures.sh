@@ -27,4 +27,7 @@ for t in test-a test-b; do
     ./build/pillowref render "$tmp/$t-$r.vtu" -o "$out/$t-${r}ref-cutaway.svg" --cut "y<8" --color zone > /dev/null
   done
 done
+# The adapted overlay grids (adapt): pillowref demo draws them.
+./build/pillowref demo -o "$tmp/demo" > /dev/null
+cp "$tmp/demo/adapted-circle.svg" "$tmp/demo/adapted-sphere.svg" "$out/"
 ls "$out"

@@ -13,8 +13,14 @@ std::string palette::by_count(std::size_t n) {
 
 std::string mesh_svg(const Mesh<2>& mesh, const std::vector<std::string>& fills, const std::string& title,
                      const std::vector<std::string>& caption, const std::vector<LegendEntry>& legend) {
+  return mesh_svg(mesh.points(), mesh.elements(), fills, title, caption, legend);
+}
+
+std::string mesh_svg(const std::vector<Point<2>>& points, const std::vector<std::array<NodeId, 4>>& elements,
+                     const std::vector<std::string>& fills, const std::string& title,
+                     const std::vector<std::string>& caption, const std::vector<LegendEntry>& legend) {
   double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
-  for (const Point<2>& p : mesh.points()) {
+  for (const Point<2>& p : points) {
     x0 = std::min(x0, p.x());
     y0 = std::min(y0, p.y());
     x1 = std::max(x1, p.x());
@@ -30,10 +36,10 @@ std::string mesh_svg(const Mesh<2>& mesh, const std::vector<std::string>& fills,
     return std::make_pair(margin + scale * (p.x() - x0), top + scale * (y1 - p.y()));
   };
   const double stroke = std::clamp(scale / 60, 0.4, 1.2);
-  for (ElementId e = 0; e < mesh.element_count(); ++e) {
-    const auto& v = mesh.element(e);
-    svg.polygon({px(mesh.x(v[0])), px(mesh.x(v[1])), px(mesh.x(v[3])), px(mesh.x(v[2]))},
-                fills[static_cast<std::size_t>(e)], "#222222", stroke, " data-element=\"" + std::to_string(e) + "\"");
+  for (std::size_t e = 0; e < elements.size(); ++e) {
+    const auto& v = elements[e];
+    svg.polygon({px(points[v[0]]), px(points[v[1]]), px(points[v[3]]), px(points[v[2]])}, fills[e], "#222222", stroke,
+                " data-element=\"" + std::to_string(e) + "\"");
   }
   const double lx = 2 * margin + scale * (x1 - x0);
   for (std::size_t k = 0; k < legend.size(); ++k) {
@@ -41,7 +47,7 @@ std::string mesh_svg(const Mesh<2>& mesh, const std::vector<std::string>& fills,
     svg.rect(lx, y, 16, 16, legend[k].fill, "#222222");
     svg.text(lx + 22, y + 13, legend[k].label, 12);
   }
-  return svg.str(title, " data-elements=\"" + std::to_string(mesh.element_count()) + "\"");
+  return svg.str(title, " data-elements=\"" + std::to_string(elements.size()) + "\"");
 }
 
 std::vector<std::string> role_fills(const Mesh<2>& mesh, const UniformRefinementZone<2>& urz,

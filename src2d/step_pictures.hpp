@@ -41,6 +41,11 @@ struct LegendEntry {
 std::string mesh_svg(const Mesh<2>& mesh, const std::vector<std::string>& fills, const std::string& title,
                      const std::vector<std::string>& caption, const std::vector<LegendEntry>& legend);
 
+/// The same for any quad mesh given as points and elements (internal corner order).
+std::string mesh_svg(const std::vector<Point<2>>& points, const std::vector<std::array<NodeId, 4>>& elements,
+                     const std::vector<std::string>& fills, const std::string& title,
+                     const std::vector<std::string>& caption, const std::vector<LegendEntry>& legend);
+
 /// Fills: Ω_URZ elements, the rest plain, `highlight` (sorted) in `colour`.
 std::vector<std::string> role_fills(const Mesh<2>& mesh, const UniformRefinementZone<2>& urz,
                                     const std::vector<ElementId>& highlight, const char* colour);

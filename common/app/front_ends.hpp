@@ -4,7 +4,8 @@
 /// dimension front ends above this layer (the command line calls them; the
 /// linker joins them): `demo2d` in src2d/demo2d.cpp, `render` and `table`
 /// in src3d/render_command.cpp and src3d/table_3_1.cpp, `compare` in
-/// src3d/table_4_1.cpp. Together with
+/// src3d/table_4_1.cpp, the adapted grid's picture in src2d/adapted_grid_picture.cpp.
+/// Together with
 /// named_shapes<D>() and the instantiations of run_refine<D> in
 /// src2d/front_end_2d.cpp and src3d/front_end_3d.cpp, this is all the
 /// command line knows of the front ends: nothing includes upward.
@@ -12,6 +13,7 @@
 #include <ostream>
 #include <string>
 
+#include "../io/read_mesh.hpp"
 #include "refine_command.hpp"
 
 namespace pillow::app {
@@ -29,6 +31,11 @@ struct RenderRequest {
   bool allow_special_files = false;
 };
 int run_render(const RenderRequest& q, std::ostream& out);
+
+/// A 2D adapted overlay grid (`adapt`'s output, read back) as SVG, each
+/// element coloured by its `level` cell array (src2d/adapted_grid_picture.cpp).
+/// @param caption  lines under the title.
+std::string adapted_grid_svg(const io::ReadMesh& m, const std::string& title, const std::vector<std::string>& caption);
 
 /// `pillowref table`: thesis Table 3-1 recomputed beside the thesis's and
 /// SPEC §2's numbers (src3d/). @return 0, or 3 when a row is not conformal.
