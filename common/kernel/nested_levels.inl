@@ -72,6 +72,56 @@ LevelGrid<D> level_grid(const Mesh<D>& mesh, const UniformRefinementZone<D>& urz
       throw std::logic_error("level_grid: two elements of Ω_URZ cell " + nested_detail::cell_name<D>(ci) +
                              " lie in one half of it");
   }
+  // Placeholder nodes (outside the zone's closure) next to it follow its
+  // nodes: ring 1 by the mean displacement (from the coarse map) of its zone
+  // neighbours, ring 2 by half the mean of its ring-1 neighbours', so that a
+  // placeholder cell at a concave corner of the zone, with every corner but
+  // one on the zone, stays positive. On the domain's boundary they stay: the
+  // domain is the coarse grid's.
+  const std::vector<Point<D>> coarse_map = [&] {
+    std::vector<Point<D>> m(nodes.size());
+    for (std::int64_t k = 0; k < shape.node_count(); ++k) {
+      Point<D> p = shape.node_index_to_param(k);
+      for (int d = 0; d < D; ++d) p[d] /= 2;
+      m[static_cast<std::size_t>(k)] = coarse.map(p);
+    }
+    return m;
+  }();
+  std::vector<int> ring(nodes.size(), 0);  // 0: on the zone's closure, or not yet reached
+  for (std::size_t k = 0; k < nodes.size(); ++k)
+    if (out.coarse_node[k] != -1) ring[k] = -1;
+  Index<D> node_ext;
+  for (int d = 0; d < D; ++d) node_ext[d] = fine_ext[d] + 1;
+  for (int r = 1; r <= 2; ++r) {
+    std::vector<std::pair<std::size_t, Point<D>>> moves;
+    for (std::int64_t k = 0; k < shape.node_count(); ++k) {
+      const std::size_t kk = static_cast<std::size_t>(k);
+      if (ring[kk] != 0) continue;
+      const Index<D> n = multi_index(node_ext, k);
+      bool boundary = false;
+      Index<D> lo, hi;
+      for (int d = 0; d < D; ++d) {
+        boundary = boundary || n[d] == 0 || n[d] == fine_ext[d];
+        lo[d] = std::max(0, n[d] - 1);
+        hi[d] = std::min(fine_ext[d] + 1, n[d] + 2);
+      }
+      if (boundary) continue;
+      Point<D> sum = Point<D>::Zero();
+      int count = 0;
+      for_each_index(lo, hi, [&](const Index<D>& m) {
+        const std::size_t j = static_cast<std::size_t>(linear_index(node_ext, m));
+        if (ring[j] == (r == 1 ? -1 : 1)) {
+          sum += nodes[j] - coarse_map[j];
+          ++count;
+        }
+      });
+      if (count) moves.emplace_back(kk, coarse_map[kk] + sum / (r == 1 ? count : 2 * count));
+    }
+    for (const auto& [k, x] : moves) {
+      nodes[k] = x;
+      ring[k] = r;
+    }
+  }
   out.grid = std::make_shared<const StructuredGrid<D>>(fine_ext, std::move(nodes));
   return out;
 }

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 
+#include "common/app/adapt_command.hpp"
 #include "common/check/external/check_refinement.hpp"
 #include "common/kernel/nested_levels.hpp"
 #include "common/kernel/two_refinement.hpp"
@@ -82,17 +83,44 @@ TEST_CASE("level_grid: a two-refined box's uniform elements are the cells of a g
   int mapped = 0;
   for (std::int64_t k = 0; k < lg.grid->node_count(); ++k) {
     const NodeId n = lg.coarse_node[static_cast<std::size_t>(k)];
-    if (n == -1) {  // outside the zone's closure: the coarse map at half the index
-      const Point<2> p = lg.grid->node_index_to_param(k) / 2;
-      CHECK((lg.grid->node(k) - grid->map(p)).norm() == doctest::Approx(0));
+    const Point<2> p = lg.grid->node_index_to_param(k);
+    if (n == -1) {  // a placeholder: on the domain's boundary, the coarse map at half the index
+      if (p.x() == 0 || p.y() == 0 || p.x() == 8 || p.y() == 8)
+        CHECK((lg.grid->node(k) - grid->map(p / 2)).norm() == doctest::Approx(0));
       continue;
     }
     ++mapped;
     CHECK(lg.grid->node(k) == r.mesh.x(n));
   }
   CHECK(mapped == 5 * 5);  // the closure of 2x2 cells, twice as fine
+  for (std::int64_t c = 0; c < lg.grid->cell_count(); ++c) CHECK(nonpositive_corners<2>(grid_cell_corners(*lg.grid, c)) == 0);
   // Every element of a zone cell is a cell of the fine grid, with its corners in order.
   for (std::int64_t c : z.cells()) CHECK(r.mesh.elements_of_cell(c).size() == 4);
+}
+
+TEST_CASE("level_grid: placeholder cells at the zone's concave corners stay positive (a ball, three levels)") {
+  // Found on a 32^3 ball over three levels: with placeholder nodes at the
+  // coarse map, cells with 7 corners on level 2's zone and one off it were
+  // inverted (5 of them here, in 12^3, when the placeholders do not follow).
+  const auto grid = std::make_shared<const StructuredGrid<3>>(Index<3>{12, 12, 12});
+  geometry::Solid ball;
+  ball.add(geometry::Sphere{{6, 6, 6}, 3.7});
+  const int margin = nesting_margin<3>(Alternative::D);
+  const std::vector<int> widen = app::adapt_widening(3, margin);
+  const UniformRefinementZone<3> z1 = app::dilated<3>(app::surface_cells<3>(*grid, ball, nullptr), widen[0]);
+  const RefinementResult<3> r1 = two_refine<3>(grid, z1, RefinementOptions{});
+  const LevelGrid<3> lg2 = level_grid<3>(r1.mesh, z1);
+  const UniformRefinementZone<3> ch = children(z1);
+  const UniformRefinementZone<3> wide = app::dilated<3>(app::surface_cells<3>(*lg2.grid, ball, &ch), widen[1]);
+  UniformRefinementZone<3> z2(wide.extents());
+  for (std::int64_t c : wide.cells())
+    if (nests<3>(z1, wide.index(c), margin)) z2.set(c, true);
+  const RefinementResult<3> r2 = two_refine<3>(lg2.grid, z2, RefinementOptions{});
+  const LevelGrid<3> lg3 = level_grid<3>(r2.mesh, z2);
+  int inverted = 0;
+  for (std::int64_t c = 0; c < lg3.grid->cell_count(); ++c)
+    inverted += nonpositive_corners<3>(grid_cell_corners(*lg3.grid, c)) > 0;
+  CHECK(inverted == 0);
 }
 
 TEST_CASE("children and the nesting condition, with the domain's boundary not an outside") {
