@@ -29,6 +29,17 @@ double finite_coordinate(const std::string& token, const std::string& where) {
   return *v;
 }
 
+/// The three coordinates after a vertex keyword.
+Eigen::Vector3d vertex(std::istream& in, const std::string& where) {
+  Eigen::Vector3d x;
+  for (int d = 0; d < 3; ++d) {
+    std::string t;
+    if (!(in >> t)) throw std::runtime_error(where + ": a vertex needs three coordinates");
+    x[d] = finite_coordinate(t, where);
+  }
+  return x;
+}
+
 float little_endian_float(const char* p) {
   std::uint32_t u = 0;
   for (int k = 3; k >= 0; --k) u = (u << 8) | static_cast<unsigned char>(p[k]);
@@ -68,12 +79,7 @@ TriangleSurface parse_ascii_stl(const std::string& name, const std::string& text
     if (!(ls >> word)) continue;
     word = lower(word);
     if (word == "vertex") {
-      Eigen::Vector3d x;
-      for (int d = 0; d < 3; ++d) {
-        std::string t;
-        if (!(ls >> t)) throw std::runtime_error(where + ": a vertex needs three coordinates");
-        x[d] = finite_coordinate(t, where);
-      }
+      const Eigen::Vector3d x = vertex(ls, where);
       loop.push_back(static_cast<std::int32_t>(s.points.size()));
       s.points.push_back(x);
     } else if (word == "endloop") {
@@ -121,12 +127,7 @@ TriangleSurface parse_obj(const std::string& name, const std::string& text) {
     std::string word;
     if (!(ls >> word)) continue;
     if (word == "v") {
-      Eigen::Vector3d x;
-      for (int d = 0; d < 3; ++d) {
-        std::string t;
-        if (!(ls >> t)) throw std::runtime_error(where + ": a vertex needs three coordinates");
-        x[d] = finite_coordinate(t, where);
-      }
+      const Eigen::Vector3d x = vertex(ls, where);
       s.points.push_back(x);
     } else if (word == "f") {
       std::vector<std::int32_t> face;
