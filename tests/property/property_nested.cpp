@@ -18,11 +18,12 @@ inline void showValue(SmoothMethod m, std::ostream& os) { os << to_string(m); }
 
 namespace {
 
-/// Largest extent per axis of level 1's grid, per dimension and number of levels.
+/// Largest extent per axis of level 1's grid, per dimension and number of levels (three levels
+/// in 3D: 2 x 2 x 2, its finest grid 8^3, so that 200 cases take about half a minute).
 template <int D>
 int max_extent(int levels) {
-  if (D == 2) return levels == 2 ? 8 : 5;
-  return levels == 2 ? 4 : 3;
+  if (D == 2) return levels == 2 ? 10 : 6;
+  return levels == 2 ? 4 : 2;
 }
 
 /// Level 1's grid: uniform, or warped by a smooth shear of a tenth of a cell
