@@ -125,11 +125,15 @@ struct Drawn {
   std::string fill;
 };
 
+/// The nested level a `level` cell value names, clamped to the levels `refine` makes (0..8; not a number: 0).
+int level_of(double v) { return std::isfinite(v) ? static_cast<int>(std::clamp(v, 0.0, 8.0)) : 0; }
+
 /// The colour of nested level l (0: cells left whole), lighter to darker blue, then warm.
 std::array<int, 3> level_rgb(int l) {
-  static const std::array<int, 3> colours[] = {{215, 215, 215}, {170, 200, 235}, {110, 160, 215}, {60, 110, 190},
-                                               {245, 150, 70},  {215, 90, 60},   {150, 60, 120}};
-  return colours[std::clamp(l, 0, 6)];
+  static const std::array<int, 3> colours[] = {{215, 215, 215}, {170, 200, 235}, {110, 160, 215},
+                                               {60, 110, 190},  {245, 150, 70},  {215, 90, 60},
+                                               {150, 60, 120},  {90, 150, 90},   {40, 90, 40}};
+  return colours[std::clamp(l, 0, 8)];
 }
 
 /// The faces that face the camera, shaded (Lambert) and coloured, sorted far to near.
@@ -157,7 +161,7 @@ std::vector<Drawn> shaded_faces(const io::ReadMesh& m, const std::vector<std::pa
     if (opt.colour == CutawayColour::Quality) {
       fill = quality_rgb(quality[e], shade);
     } else if (opt.colour == CutawayColour::Level) {
-      const auto c = level_rgb(static_cast<int>(level->second[e]));
+      const auto c = level_rgb(level_of(level->second[e]));
       fill = shaded(c[0], c[1], c[2], shade);
     } else if (urz->second[e] != 0) {
       fill = shaded(110, 160, 215, shade);
@@ -237,7 +241,7 @@ CutawayResult cutaway_svg(const io::ReadMesh& m, const CutawayOptions& opt, cons
   out.faces_drawn = drawn.size();
   int deepest = 0;
   if (const auto level = m.cell_data.find("level"); level != m.cell_data.end())
-    for (double l : level->second) deepest = std::max(deepest, static_cast<int>(l));
+    for (double l : level->second) deepest = std::max(deepest, level_of(l));
   out.svg = picture(drawn, opt, view, title, out.elements_kept, deepest);
   return out;
 }

@@ -353,3 +353,7 @@ add_test(NAME cli.error_adapt_geometry COMMAND ${PR} adapt --grid 8x8 --geometry
 set_tests_properties(cli.error_adapt_geometry PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION "^pillowref: error: --geometry sphere:1,2,3,4: a 2D geometry is circle")
 add_test(NAME cli.error_adapt_stl COMMAND ${PR} adapt --grid 8x8x8 --geometry ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.stl)
 set_tests_properties(cli.error_adapt_stl PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION "CMakeLists.stl.*(does not exist|no such|cannot)")
+add_test(NAME cli.error_levels_memory COMMAND ${PR} refine --grid 64x64x64 --select box:0:64,0:64,0:64 --level 2:box:4:124,4:124,4:124 --level 3:box:20:40,20:40,20:40 --max-memory 1G --smooth none)
+set_tests_properties(cli.error_levels_memory PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION "^pillowref: error: refine over 3 nested levels needs about [0-9.]+ GiB, more than --max-memory 1.0 GiB")
+add_test(NAME cli.error_adapt_levels_nodes COMMAND ${PR} adapt --grid 64x64x64 --geometry sphere:32,32,32,20 --levels 6 --smooth none)
+set_tests_properties(cli.error_adapt_levels_nodes PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION "^pillowref: error: level 4's grid would have more than 33554432 nodes")

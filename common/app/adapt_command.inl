@@ -57,9 +57,11 @@ int run_adapt(const AdaptRequest& q, std::ostream& out, std::ostream& err) {
   const UniformRefinementZone<D> zone1 =
       in_phase("finding the cells the surface cuts", [&] { return dilated<D>(surface_cells<D>(*grid, solid, nullptr), widen[0]); });
   if (zone1.empty()) throw std::invalid_argument("adapt: the surface of the geometry passes through no cell of the grid");
-  require_memory("adapt of " + std::to_string(grid->cell_count()) + " cells (" + std::to_string(zone1.size()) +
-                     " at level 1)",
-                 refinement_memory_estimate(*grid, zone1, sopt.method != SmoothMethod::None, 2), limit);
+  require_memory("adapt of " + std::to_string(grid->cell_count()) + " cells over " + std::to_string(q.levels) +
+                     " levels (" + std::to_string(zone1.size()) + " at level 1)",
+                 std::max(nested_memory_floor<D>(grid->extents(), q.levels),
+                          refinement_memory_estimate(*grid, zone1, sopt.method != SmoothMethod::None, 2)),
+                 limit);
   std::unique_ptr<io::OutputFile> mesh_file = b.output.empty() ? nullptr : io::open_mesh_output(b.output);
   std::unique_ptr<io::OutputFile> summary_file =
       b.summary.empty() ? nullptr : std::make_unique<io::OutputFile>(b.summary);

@@ -23,6 +23,7 @@ template UniformRefinementZone<2> surface_cells<2>(const StructuredGrid<2>&, con
                                                   const UniformRefinementZone<2>*);
 template UniformRefinementZone<2> dilated<2>(const UniformRefinementZone<2>&, int);
 template int run_adapt<2>(const AdaptRequest&, std::ostream&, std::ostream&);
+template std::uint64_t nested_memory_floor<2>(const Index<2>&, int);
 template NestedRefined<2> refine_nested<2>(std::shared_ptr<const StructuredGrid<2>>, const UniformRefinementZone<2>&,
                                            int, const LevelRegion<2>&, const RefinementOptions&, const SmoothOptions&,
                                            bool);

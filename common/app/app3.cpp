@@ -23,6 +23,7 @@ template UniformRefinementZone<3> surface_cells<3>(const StructuredGrid<3>&, con
                                                   const UniformRefinementZone<3>*);
 template UniformRefinementZone<3> dilated<3>(const UniformRefinementZone<3>&, int);
 template int run_adapt<3>(const AdaptRequest&, std::ostream&, std::ostream&);
+template std::uint64_t nested_memory_floor<3>(const Index<3>&, int);
 template NestedRefined<3> refine_nested<3>(std::shared_ptr<const StructuredGrid<3>>, const UniformRefinementZone<3>&,
                                            int, const LevelRegion<3>&, const RefinementOptions&, const SmoothOptions&,
                                            bool);

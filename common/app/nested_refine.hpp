@@ -49,6 +49,14 @@ struct NestedRefined {
   const check::Report* failed_external_check() const;
 };
 
+/// What nested levels need before any region is known: every level's whole grid is materialised
+/// (its cells' elements, the next level's grid), level l's grid having 2^(l-1) N_d cells per axis.
+/// @return bytes: the base, and per cell of every level's grid kBytesPerGridCell plus the level
+///         grid's own arrays (a lower estimate: the regions' elements come on top).
+/// @throws std::invalid_argument naming the level whose grid would have more than kMaxNodes nodes.
+template <int D>
+std::uint64_t nested_memory_floor(const Index<D>& extents, int levels);
+
 /// Refine `levels` nested levels.
 /// @param zone1   level 1's region on `grid`.
 /// @param region  level l's region for l = 2..levels.
@@ -63,6 +71,8 @@ NestedRefined<D> refine_nested(std::shared_ptr<const StructuredGrid<D>> grid, co
                                int levels, const LevelRegion<D>& region, const RefinementOptions& opt,
                                const SmoothOptions& sopt, bool external = true);
 
+extern template std::uint64_t nested_memory_floor<2>(const Index<2>&, int);
+extern template std::uint64_t nested_memory_floor<3>(const Index<3>&, int);
 extern template NestedRefined<2> refine_nested<2>(std::shared_ptr<const StructuredGrid<2>>,
                                                   const UniformRefinementZone<2>&, int, const LevelRegion<2>&,
                                                   const RefinementOptions&, const SmoothOptions&, bool);

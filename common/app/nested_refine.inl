@@ -8,6 +8,7 @@
 #include "../check/input_grid.hpp"
 #include "../check/nested_counts.hpp"
 #include "../check/smoothing.hpp"
+#include "../kernel/memory_estimate.hpp"
 #include "../smooth/smooth.hpp"
 #include "memory_budget.hpp"
 #include "nested_refine.hpp"
@@ -70,12 +71,35 @@ std::vector<char> touched_cells(const RefinementResult<D>& r) {
 }  // namespace nested_detail
 
 template <int D>
+std::uint64_t nested_memory_floor(const Index<D>& extents, int levels) {
+  constexpr std::uint64_t kLevelGridBytesPerNode = 64;  // positions twice, coarse node, ring (level_grid())
+  std::uint64_t bytes = kBaseBytes;
+  for (int l = 1; l <= levels; ++l) {
+    std::int64_t cells = 1, nodes = 1;
+    for (int d = 0; d < D; ++d) {
+      const std::int64_t n = static_cast<std::int64_t>(extents[d]) << (l - 1);
+      cells *= n;
+      nodes *= n + 1;
+      if (nodes > kMaxNodes)
+        throw std::invalid_argument("level " + std::to_string(l) + "'s grid would have more than " +
+                                    std::to_string(kMaxNodes) + " nodes (" + std::to_string(extents[d] << (l - 1)) +
+                                    " cells on axis " + std::to_string(d + 1) + "): fewer levels or a smaller grid");
+    }
+    bytes += (kBytesPerGridCell + (l > 1 ? kLevelGridBytesPerNode : 0)) * static_cast<std::uint64_t>(cells);
+  }
+  return bytes;
+}
+
+template <int D>
 NestedRefined<D> refine_nested(std::shared_ptr<const StructuredGrid<D>> grid, const UniformRefinementZone<D>& zone1,
                                int levels, const LevelRegion<D>& region, const RefinementOptions& opt,
                                const SmoothOptions& sopt, bool external) {
   if (opt.refinement != 2)
     throw std::invalid_argument("nested levels are two-refinement: three-refinement takes one level");
   if (levels < 1) throw std::invalid_argument("at least one level");
+  if (levels > 1 && !refines_every_axis<D>(opt))
+    throw std::invalid_argument("nested levels refine along every axis: --axes with fewer than " + std::to_string(D) +
+                                " axes takes one level");
   NestedRefined<D> out;
   std::vector<Summary> before;  // each level's own summary, before its smoothing
   std::shared_ptr<const StructuredGrid<D>> g = grid;

@@ -145,6 +145,10 @@ int run_refine(const RefineRequest& q, std::ostream& out, std::ostream& err) {
           }
       return z;
     };
+    require_memory("refine over " + std::to_string(levels) + " nested levels",
+                   std::max(nested_memory_floor<D>(grid->extents(), levels),
+                            refinement_memory_estimate(*grid, zone, sopt.method != SmoothMethod::None, 2)),
+                   limit);
     const NestedRefined<D> r = refine_nested<D>(grid, zone, levels, region, opt, sopt);
     return commit_refinement<D>(q, io::MeshArrays<D>{r.mesh.points, r.mesh.elements}, r.fields, r.summary,
                                 r.failed_external_check(), r.ok, std::move(mesh_file), std::move(summary_file), out,

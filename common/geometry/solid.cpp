@@ -78,7 +78,7 @@ Part parse_part(const std::string& spec, int dimension, const io::ReadOptions& r
       const auto v = numbers(body, where);
       need(v, 4, where, "box:x0,x1,y0,y1 in 2D");
       if (!(v[0] < v[1] && v[2] < v[3])) throw std::invalid_argument(where + ": a box needs x0 < x1 and y0 < y1");
-      return Box{{v[0], v[2], -1}, {v[1], v[3], 1}};
+      return Box{{v[0], v[2], -1e300}, {v[1], v[3], 1e300}};  // unbounded in z: the 2D distance
     }
     throw std::invalid_argument(where + ": a 2D geometry is circle:cx,cy,r or box:x0,x1,y0,y1");
   }

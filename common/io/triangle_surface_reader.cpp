@@ -112,7 +112,11 @@ TriangleSurface parse_stl(const std::string& name, const std::string& bytes) {
                                       "ASCII one (no 'solid')");
     s = parse_ascii_stl(name, bytes);
   }
-  if (s.triangles.empty()) throw std::runtime_error(name + ": no triangle");
+  if (s.triangles.empty())
+    throw std::runtime_error(name + ": no triangle" +
+                             (bytes.size() >= 84 ? std::string(" (and not a binary STL either: its size is not 84 + 50 x the "
+                                                               "triangle count in bytes 80-83)")
+                                                 : std::string()));
   return s;
 }
 

@@ -35,10 +35,11 @@ namespace pillow {
 /// Ω_URZ (Chebyshev distance, in fine cells): the farthest a transition zone
 /// was seen to reach from its region, plus one cell so that no node on the
 /// coarser zone's boundary is in a pillow. Measured over random regions
-/// (tests/kernel/test_nested_levels.cpp; INTERPRETATIONS I26): D cells under
-/// Alternatives A, B and D, D + 1 under C, whose rule C in every pass lets
-/// the shrink sets grow along each axis. compose_levels() checks the result
-/// all the same.
+/// (tests/kernel/test_nested_levels.cpp; INTERPRETATIONS I26): 1 in 2D and 2
+/// in 3D under Alternatives A and B, 1 in 2D and 3 in 3D under D, 2 and 4
+/// under C, whose rule C in every pass lets the shrink sets grow along each
+/// axis; the margin is D + 1 (D + 2 under C), tight in 3D under C and D.
+/// compose_levels() checks the result all the same.
 template <int D>
 constexpr int nesting_margin(Alternative alt) {
   return alt == Alternative::C ? D + 2 : D + 1;

@@ -59,6 +59,11 @@ TEST_CASE("refine --level: a region that breaks the nesting condition is refused
   };
   CHECK_THROWS_WITH(app::refine_nested<2>(grid, z1, 2, empty, RefinementOptions{}, none),
                     doctest::Contains("level 2's region is empty"));
+  RefinementOptions partial;
+  partial.axes = {0};
+  CHECK_THROWS_WITH(app::refine_nested<2>(grid, z1, 2, region, partial, none), doctest::Contains("along every axis"));
+  CHECK_THROWS_WITH(app::nested_memory_floor<3>({64, 64, 64}, 4), doctest::Contains("level 4's grid would have more than"));
+  CHECK(app::nested_memory_floor<2>({8, 8}, 2) > app::nested_memory_floor<2>({8, 8}, 1));
   RefinementOptions three;
   three.refinement = 3;
   CHECK_THROWS_WITH(app::refine_nested<2>(grid, z1, 2, region, three, none), doctest::Contains("two-refinement"));

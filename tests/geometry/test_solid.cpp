@@ -31,6 +31,8 @@ TEST_CASE("--geometry parsing: kinds per dimension and one-line errors") {
   CHECK(std::holds_alternative<geometry::Torus>(geometry::parse_part("torus:8,8,8,5,2", 3)));
   CHECK(std::holds_alternative<geometry::Sphere>(geometry::parse_part("circle:1,2,3", 2)));
   CHECK(std::holds_alternative<geometry::Box>(geometry::parse_part("box:0,1,0,2", 2)));
+  // A 2D box's distance is the 2D one, however deep inside (it once stopped at the z extent, 1).
+  CHECK(geometry::signed_distance(geometry::parse_part("box:0,100,0,100", 2), {50, 40, 0}) == doctest::Approx(-40));
   CHECK_THROWS_WITH(geometry::parse_part("sphere:1,2,3", 3), doctest::Contains("expected sphere:cx,cy,cz,r (4 numbers), got 3"));
   CHECK_THROWS_WITH(geometry::parse_part("sphere:1,2,3,-1", 3), doctest::Contains("the radius must be positive"));
   CHECK_THROWS_WITH(geometry::parse_part("torus:0,0,0,1,2", 3), doctest::Contains("must exceed the tube radius"));
