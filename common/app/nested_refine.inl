@@ -64,7 +64,7 @@ template <int D>
 std::vector<char> touched_cells(const RefinementResult<D>& r) {
   std::vector<char> t(r.ever_in_shrink_set.size(), 0);
   for (std::size_t c = 0; c < t.size(); ++c)
-    t[c] = r.ever_in_shrink_set[c] || r.mesh.elements_of_cell(static_cast<std::int64_t>(c)).size() > 1;
+    t[c] = touched_cell<D>(r.mesh, r.ever_in_shrink_set, static_cast<std::int64_t>(c));
   return t;
 }
 

@@ -63,6 +63,13 @@ struct LevelGrid {
 template <int D>
 LevelGrid<D> level_grid(const Mesh<D>& mesh, const UniformRefinementZone<D>& urz);
 
+/// Whether the passes changed cell `cell`: it holds more than one element, or was in a shrink set
+/// (RefinementResult::ever_in_shrink_set). The one definition composing, the summary and C4 across levels use.
+template <int D>
+bool touched_cell(const Mesh<D>& mesh, const std::vector<char>& ever_in_shrink_set, std::int64_t cell) {
+  return ever_in_shrink_set[static_cast<std::size_t>(cell)] || mesh.elements_of_cell(cell).size() > 1;
+}
+
 /// The children of Ω_URZ's cells, in the fine grid (extents ×2).
 template <int D>
 UniformRefinementZone<D> children(const UniformRefinementZone<D>& urz);

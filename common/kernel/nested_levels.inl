@@ -32,12 +32,14 @@ LevelGrid<D> level_grid(const Mesh<D>& mesh, const UniformRefinementZone<D>& urz
   const StructuredGrid<D>& coarse = mesh.grid();
   const Index<D> fine_ext = nested_detail::doubled<D>(coarse.extents());
   StructuredGrid<D> shape(fine_ext);  // numbering only
-  std::vector<Point<D>> nodes(static_cast<std::size_t>(shape.node_count()));
+  // Every node at the coarse map first; the zone's closure then takes the level's own positions.
+  std::vector<Point<D>> coarse_map(static_cast<std::size_t>(shape.node_count()));
   for (std::int64_t k = 0; k < shape.node_count(); ++k) {
     Point<D> p = shape.node_index_to_param(k);
     for (int d = 0; d < D; ++d) p[d] /= 2;
-    nodes[static_cast<std::size_t>(k)] = coarse.map(p);
+    coarse_map[static_cast<std::size_t>(k)] = coarse.map(p);
   }
+  std::vector<Point<D>> nodes = coarse_map;
   LevelGrid<D> out;
   out.coarse_node.assign(nodes.size(), -1);
   for (std::int64_t c : urz.cells()) {
@@ -78,15 +80,6 @@ LevelGrid<D> level_grid(const Mesh<D>& mesh, const UniformRefinementZone<D>& urz
   // placeholder cell at a concave corner of the zone, with every corner but
   // one on the zone, stays positive. On the domain's boundary they stay: the
   // domain is the coarse grid's.
-  const std::vector<Point<D>> coarse_map = [&] {
-    std::vector<Point<D>> m(nodes.size());
-    for (std::int64_t k = 0; k < shape.node_count(); ++k) {
-      Point<D> p = shape.node_index_to_param(k);
-      for (int d = 0; d < D; ++d) p[d] /= 2;
-      m[static_cast<std::size_t>(k)] = coarse.map(p);
-    }
-    return m;
-  }();
   std::vector<int> ring(nodes.size(), 0);  // 0: on the zone's closure, or not yet reached
   for (std::size_t k = 0; k < nodes.size(); ++k)
     if (out.coarse_node[k] != -1) ring[k] = -1;
@@ -210,8 +203,7 @@ LeveledMesh<D> compose_levels(const std::vector<LevelInput<D>>& levels) {
     for (ElementId e = 0; e < mesh.element_count(); ++e) {
       const ElementInfo& info = mesh.info(e);
       const Index<D> ci = mesh.grid().cell_index(info.cell);
-      const bool touched =
-          mesh.elements_of_cell(info.cell).size() > 1 || (*levels[k].ever_in_shrink_set)[static_cast<std::size_t>(info.cell)];
+      const bool touched = touched_cell<D>(mesh, *levels[k].ever_in_shrink_set, info.cell);
       if (k > 0) {
         Index<D> parent;
         for (int d = 0; d < D; ++d) parent[d] = ci[d] / 2;

@@ -20,7 +20,7 @@ TEST_CASE("nested element counts: 16 in a cell selected at both levels, 4 where 
                                         {&r2.mesh, &z2, &r2.ever_in_shrink_set, &lg.coarse_node}});
   std::vector<char> touched1(static_cast<std::size_t>(grid->cell_count()), 1), touched2(lg.grid->cell_count(), 0);
   for (std::int64_t c = 0; c < lg.grid->cell_count(); ++c)
-    touched2[c] = r2.ever_in_shrink_set[c] || r2.mesh.elements_of_cell(c).size() > 1;
+    touched2[c] = touched_cell<2>(r2.mesh, r2.ever_in_shrink_set, c);
   const check::Report ok = check::nested_element_counts<2>(m, {&z1, &z2}, {&touched1, &touched2});
   CHECK_MESSAGE(ok.ok, ok.first);
   CHECK(ok.claim == check::Claim::NestedElementCounts);

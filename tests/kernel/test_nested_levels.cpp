@@ -33,8 +33,7 @@ int transition_reach(const RefinementResult<D>& r, const UniformRefinementZone<D
   const std::vector<std::int64_t> cells = region.cells();
   int reach = 0;
   for (std::int64_t c = 0; c < g.cell_count(); ++c) {
-    const bool touched = r.ever_in_shrink_set[static_cast<std::size_t>(c)] || r.mesh.elements_of_cell(c).size() > 1;
-    if (!touched || region.contains(c)) continue;
+    if (!touched_cell<D>(r.mesh, r.ever_in_shrink_set, c) || region.contains(c)) continue;
     const Index<D> ci = g.cell_index(c);
     int nearest = 1 << 20;
     for (std::int64_t s : cells) {
