@@ -14,8 +14,10 @@
 ///     of the cone of valid directions (direction_cone.hpp); components
 ///     normal to a domain plane that F does not cover at n are zero.
 ///  2. Validity (place_duplicates). Every element around a duplicate is
-///     checked at all 2^D corners in physical space; where a scaled corner
-///     Jacobian is below kMinScaledCorner, rho of its duplicates is halved
+///     checked at all 2^D corners in physical space, and a hex at its centre
+///     too (Verdict's principal axes, claim C5: a trilinear map can fold
+///     inside with every corner positive); where a scaled Jacobian there is
+///     below kMinScaledCorner, rho of its duplicates is halved
 ///     (a small enough step inside the cone is valid, proofs/jacobian.md),
 ///     at most max_halvings (6) times: a step 2^-7 of its length is a collapse
 ///     in the making (claim C1), and a direction wrong in physical or
@@ -26,7 +28,7 @@
 ///  3. Local quality search. Duplicate by duplicate, a few damped Newton
 ///     steps (smooth/local_minimizer.hpp) on a smooth stand-in for the
 ///     minimum scaled Jacobian of the corners it moves; every accepted move
-///     keeps them all valid. Only this pillow's duplicates move: original
+///     keeps them, and the centres of the hexes it moves, valid. Only this pillow's duplicates move: original
 ///     nodes and earlier pillows' nodes stay where they are.
 
 #include <algorithm>
@@ -45,8 +47,8 @@
 
 namespace pillow {
 
-/// Valid with a margin: every scaled corner Jacobian at least
-/// kMinScaledCorner, so that no later pass inherits a corner that rounding
+/// Valid with a margin: every scaled corner Jacobian (and a hex's at its
+/// centre) at least kMinScaledCorner, so that no later pass inherits a corner that rounding
 /// alone keeps positive.
 inline constexpr double kMinScaledCorner = 1e-3;
 
@@ -122,8 +124,8 @@ struct Duplicate {
 /// @param affected  every element holding a duplicate node.
 /// @post each duplicate sits at original + rho * step (parametric), moved
 ///       by the quality search of step 3 where that helped; returns the number
-///       of affected elements left with a scaled corner Jacobian below
-///       kMinScaledCorner (0 unless neither the halvings nor the untangling
+///       of affected elements left with a scaled corner (or hex centre)
+///       Jacobian below kMinScaledCorner (0 unless neither the halvings nor the untangling
 ///       made them valid).
 template <int D>
 int place_duplicates(Mesh<D>& mesh, std::vector<Duplicate<D>>& dups, const std::vector<ElementId>& affected,

@@ -37,15 +37,25 @@ struct PlacementCorners {
     const double q = scaled_corner_jacobian<D>(x, c);
     return parametric_too ? nan_low_min(q, scaled_corner_jacobian<D>(u, c)) : q;
   }
+  /// A hex's scaled Jacobian at its centre (Verdict's principal axes, claim
+  /// C5): a trilinear map can fold inside with every corner positive.
+  double centre_quality() const {
+    const double q = scaled_determinant<D>(centre_jacobian<D>(x));
+    return parametric_too ? nan_low_min(q, scaled_determinant<D>(centre_jacobian<D>(u))) : q;
+  }
+  /// True when the element has a centre condition beyond its corners' (hexes).
+  static constexpr bool has_centre = D == 3;
 };
 
-/// True when every corner's scaled Jacobian, as PlacementCorners judges it,
-/// is at least kMinScaledCorner (placement's idea of a valid element).
+/// True when every corner's scaled Jacobian, and a hex's at its centre, as
+/// PlacementCorners judges them, is at least kMinScaledCorner (placement's
+/// idea of a valid element).
 template <int D>
 bool all_corners_above_margin(const Mesh<D>& mesh, ElementId e) {
   const PlacementCorners<D> x(mesh, e);
   for (int c = 0; c < Cube<D>::corners; ++c)
     if (!(x.quality(c) >= kMinScaledCorner)) return false;
+  if constexpr (PlacementCorners<D>::has_centre) return x.centre_quality() >= kMinScaledCorner;
   return true;
 }
 }  // namespace detail
@@ -231,15 +241,17 @@ int place_duplicates(Mesh<D>& mesh, std::vector<Duplicate<D>>& dups, const std::
         scale = std::min(scale, (mesh.param(v[Cube<D>::neighbour(k, d)]) - mesh.param(dp.copy)).norm());
     }
   };
-  // Calls f(q) on every moving corner's quality with the duplicate at p;
-  // stops when f returns false.
+  // Calls f(q, false) on every moving corner's quality with the duplicate at
+  // p, and f(q, true) on a moving hex's centre; stops when f returns false.
   auto for_each_moving = [&](const Point<D>& p, auto&& f) {
     const Point<D> x = grid.map(p);
     for (auto& [corners, k] : moving) {
       corners.x[k] = x;
       if (corners.parametric_too) corners.u[k] = p;
       for (int d = -1; d < D; ++d)
-        if (!f(corners.quality(d < 0 ? k : Cube<D>::neighbour(k, d)))) return;
+        if (!f(corners.quality(d < 0 ? k : Cube<D>::neighbour(k, d)), false)) return;
+      if constexpr (detail::PlacementCorners<D>::has_centre)
+        if (!f(corners.centre_quality(), true)) return;
     }
   };
 
@@ -262,7 +274,7 @@ int place_duplicates(Mesh<D>& mesh, std::vector<Duplicate<D>>& dups, const std::
         const Point<D> origin = mesh.param(dp.original);
         auto objective = [&](const Point<D>& p) {
           double sum = (p - origin).norm() < kMinStepKept * dp.rho * dp.step.norm() ? 1.0 : 0.0;
-          for_each_moving(p, [&](double q) {
+          for_each_moving(p, [&](double q, bool) {
             const double gap = std::isnan(q) ? 2.0 : std::max(0.0, kUntangleTarget - q);
             sum += gap * gap;
             return true;
@@ -297,9 +309,9 @@ int place_duplicates(Mesh<D>& mesh, std::vector<Duplicate<D>>& dups, const std::
         if ((p - origin).norm() < min_distance) return inf;
         double sum = 0;
         bool valid = true;
-        for_each_moving(p, [&](double q) {
+        for_each_moving(p, [&](double q, bool centre) {
           if (!(q >= kMinScaledCorner)) return valid = false;
-          sum += inverse_power(q);
+          if (!centre) sum += inverse_power(q);  // the centre bounds the search, the corners steer it
           return true;
         });
         return valid ? sum : inf;

@@ -21,7 +21,7 @@ struct PillowResult {
   std::vector<ElementId> new_elements;  ///< one per face of F, in F's order
   int duplicated_nodes = 0;
   int invalid_elements =
-      0;  ///< elements left with a scaled corner Jacobian below kMinScaledCorner (10^-3) after placement
+      0;  ///< elements left with a scaled corner (or hex centre) Jacobian below kMinScaledCorner (10^-3)
 };
 
 /// Pillow S along its surface F.

@@ -53,6 +53,19 @@ double scaled_corner_jacobian(const CornerPoints<D>& x, int c) {
   return scaled_determinant<D>(corner_jacobian<D>(x, c));
 }
 
+/// Jacobian matrix at the element centre: column d is the mean of the
+/// 2^(D-1) edges along axis d (Verdict's principal axes divided by 2^(D-1)).
+/// For a quad its determinant is the mean of the corner determinants (the
+/// bilinear map's is affine), so only a hex's centre adds a condition.
+template <int D>
+Eigen::Matrix<double, D, D> centre_jacobian(const CornerPoints<D>& x) {
+  Eigen::Matrix<double, D, D> j = Eigen::Matrix<double, D, D>::Zero();
+  for (int c = 0; c < Cube<D>::corners; ++c)
+    for (int d = 0; d < D; ++d)
+      if (!Cube<D>::coordinate(c, d)) j.col(d) += x[Cube<D>::neighbour(c, d)] - x[c];
+  return j / static_cast<double>(Cube<D>::corners_per_facet);
+}
+
 /// The thesis's scaled Jacobian of an element (Fig. 1-1): minimum over corners.
 template <int D>
 double scaled_jacobian(const CornerPoints<D>& x) {

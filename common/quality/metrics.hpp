@@ -54,17 +54,6 @@ double corner_condition(const Eigen::Matrix<double, D, D>& a) {
   return a.norm() * a.inverse().norm() / D;
 }
 
-/// Jacobian matrix at the element centre: column d is the mean of the
-/// 2^(D-1) edges along axis d (Verdict's principal axes divided by 2^(D-1)).
-template <int D>
-Eigen::Matrix<double, D, D> centre_jacobian(const CornerPoints<D>& x) {
-  Eigen::Matrix<double, D, D> j = Eigen::Matrix<double, D, D>::Zero();
-  for (int c = 0; c < Cube<D>::corners; ++c)
-    for (int d = 0; d < D; ++d)
-      if (!Cube<D>::coordinate(c, d)) j.col(d) += x[Cube<D>::neighbour(c, d)] - x[c];
-  return j / static_cast<double>(Cube<D>::corners_per_facet);
-}
-
 /// Every metric of one element.
 struct ElementMetrics {
   double scaled_jacobian = 0;          ///< thesis Fig. 1-1, corners only

@@ -83,13 +83,13 @@ TEST_CASE("refinement options: 2 or 3, and no pair offset with three-refinement"
   CHECK_THROWS_WITH(pass_axes<3>(o), doctest::Contains("three-refinement pillows every layer alone"));
 }
 
-TEST_CASE("a known counterexample to C5 under Alternatives A and B: a notch at the domain's edge") {
+TEST_CASE("C5 at the hex centre: the notch at the domain's edge that folded an element under A and B") {
   // Found by the nested-levels property (tests/property/property_nested.cpp) at
   // its level 2, and the same on a uniform grid in one level: every cell of a
   // 6x4x6 grid but a 2x4x2 notch at the edge x = 0, z = 6 (less two cells).
-  // A and B leave a transition element in cell (0,1,5) with all corners
-  // positive and a negative determinant at its centre (Verdict's); C and D do
-  // not. Recorded in proofs/README.md (C5); this test fails when it is fixed.
+  // While placement judged corners only, A and B left a transition element in
+  // cell (0,1,5) with all corners positive and a determinant of -0.0009 at its
+  // centre (Verdict's); placement now keeps the centre valid too.
   const StructuredGrid<3> grid({6, 4, 6});
   UniformRefinementZone<3> z(grid.extents());
   z.set_box({0, 0, 0}, {6, 4, 6}, true);
@@ -101,8 +101,6 @@ TEST_CASE("a known counterexample to C5 under Alternatives A and B: a notch at t
     RefinementOptions opt;
     opt.alternative = a;
     const check::Report c5 = check::positive_jacobians(two_refine(grid, z, opt).mesh);
-    const bool counterexample = a == Alternative::A || a == Alternative::B;
-    CHECK(c5.ok == !counterexample);
-    if (counterexample) CHECK(c5.first.find("in cell (0,1,5)) has Jacobian determinant -") != std::string::npos);
+    CHECK_MESSAGE(c5.ok, c5.first);
   }
 }
