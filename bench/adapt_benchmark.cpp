@@ -10,6 +10,7 @@
 #include <iterator>
 #include <sstream>
 
+#include "bench_main.hpp"
 #include "common/app/adapt_command.hpp"
 
 using namespace pillow;
@@ -46,9 +47,16 @@ void BM_adapt_sphere(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(elements) * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
+/// 16^3 over 2 levels; 32^3 over 3 levels (the case: about 1.4
+/// million hexes, 3 GB); smoke: 8^3 over 2 levels.
+void register_all(bool smoke) {
+  auto* b = benchmark::RegisterBenchmark("BM_adapt_sphere", BM_adapt_sphere)->Unit(benchmark::kSecond)->Iterations(1);
+  if (smoke)
+    b->Args({8, 2});
+  else
+    b->Args({16, 2})->Args({32, 3});
+}
+
 }  // namespace
 
-// 16^3 over 2 levels; 32^3 over 3 levels (the case: about 1.4 million hexes, 3 GB).
-BENCHMARK(BM_adapt_sphere)->Args({16, 2})->Args({32, 3})->Unit(benchmark::kSecond)->Iterations(1);
-
-BENCHMARK_MAIN();
+int main(int argc, char** argv) { return pillow::bench::run(argc, argv, register_all); }

@@ -8,6 +8,7 @@
 #include <map>
 #include <sstream>
 
+#include "bench_main.hpp"
 #include "common/check/external/mesh_check.hpp"
 #include "common/io/gmsh_writer.hpp"
 #include "common/io/mesh_writer.hpp"
@@ -98,15 +99,25 @@ void BM_write(benchmark::State& state, int which) {
       benchmark::Counter(static_cast<double>(c.cells.size()), benchmark::Counter::kIsIterationInvariantRate);
 }
 
+/// Every benchmark at its sizes, or (smoke) once on the smallest case.
+void register_all(bool smoke) {
+  auto size = [smoke](benchmark::internal::Benchmark* b, int n) {
+    b->Arg(smoke ? 6 : n)->Unit(benchmark::kMillisecond);
+    if (smoke) b->Iterations(1);
+    return b;
+  };
+  for (int n : {12, 24, 36}) {
+    size(benchmark::RegisterBenchmark("BM_check", BM_check), n);
+    if (smoke) break;
+  }
+  const char* formats[] = {"vtu_ascii", "vtk_binary", "msh_ascii", "vtu_binary_zlib"};
+  for (int which = 0; which < 4; ++which)
+    size(benchmark::RegisterBenchmark((std::string("BM_read/") + formats[which]).c_str(), BM_read, which), 24);
+  const char* writers[] = {"vtu_ascii", "vtu_binary_zlib", "vtk_binary", "msh_ascii"};
+  for (int which = 0; which < 4; ++which)
+    size(benchmark::RegisterBenchmark((std::string("BM_write/") + writers[which]).c_str(), BM_write, which), 36);
+}
+
 }  // namespace
 
-BENCHMARK(BM_check)->Arg(12)->Arg(24)->Arg(36)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_read, vtu_ascii, 0)->Arg(24)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_read, vtk_binary, 1)->Arg(24)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_read, msh_ascii, 2)->Arg(24)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_read, vtu_binary_zlib, 3)->Arg(24)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_write, vtu_ascii, 0)->Arg(36)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_write, vtu_binary_zlib, 1)->Arg(36)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_write, vtk_binary, 2)->Arg(36)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_write, msh_ascii, 3)->Arg(36)->Unit(benchmark::kMillisecond);
-BENCHMARK_MAIN();
+int main(int argc, char** argv) { return pillow::bench::run(argc, argv, register_all); }

@@ -357,3 +357,12 @@ add_test(NAME cli.error_levels_memory COMMAND ${PR} refine --grid 64x64x64 --sel
 set_tests_properties(cli.error_levels_memory PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION "^pillowref: error: refine over 3 nested levels needs about [0-9.]+ GiB, more than --max-memory 1.0 GiB")
 add_test(NAME cli.error_adapt_levels_nodes COMMAND ${PR} adapt --grid 64x64x64 --geometry sphere:32,32,32,20 --levels 6 --smooth none)
 set_tests_properties(cli.error_adapt_levels_nodes PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION "^pillowref: error: level 4's grid would have more than 33554432 nodes")
+
+# The benchmarks (issue 15) run once at a tiny size, so that they cannot rot;
+# their figures come from scripts/bench.sh, never from a test.
+if(PILLOW_BENCHMARKS)
+  foreach(b refine_benchmark check_benchmark adapt_benchmark)
+    add_test(NAME bench.smoke.${b} COMMAND ${b} --smoke --benchmark_min_time=0)
+    set_tests_properties(bench.smoke.${b} PROPERTIES LABELS cli FAIL_REGULAR_EXPRESSION "ERROR OCCURRED|error")
+  endforeach()
+endif()

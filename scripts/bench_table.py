@@ -1,0 +1,99 @@
+#!/usr/bin/env python3
+"""Issue 15's figures in one table (scripts/bench.sh runs this after the build).
+   scripts/bench_table.py BUILD_DIR [--full] [--quick]
+Whole-process runs of `pillowref refine --smooth none` (every claim and the
+external check, no output file), `pillowref check` and the default smoothing,
+timed by /usr/bin/time (user + system CPU seconds, peak resident memory); then
+the Google Benchmark programs of bench/ for the phase shares, the writers and
+the property throughput. --full adds the 128^3 ball and the 8^3 box in 256^3
+(minutes and gigabytes); --quick keeps the small sizes only."""
+import json, os, subprocess, sys, tempfile
+
+build = sys.argv[1]
+full, quick = '--full' in sys.argv, '--quick' in sys.argv
+pr = os.path.join(build, 'pillowref')
+work = tempfile.mkdtemp(prefix='pillowref-bench-')
+
+
+def timed(args):
+    """CPU seconds (user + sys), peak RSS in bytes and the exit status of one command."""
+    out = os.path.join(work, 'time.txt')
+    r = subprocess.run(['/usr/bin/time', '-o', out, '-f', '%U %S %M'] + args, capture_output=True, text=True)
+    u, s, m = open(out).read().split()[-3:]
+    if r.returncode != 0:
+        sys.exit('bench: ' + ' '.join(args) + ' failed: ' + (r.stderr.strip().splitlines() or ['?'])[-1])
+    return float(u) + float(s), int(m) * 1024
+
+
+def refine(grid, select, extra=()):
+    summary = os.path.join(work, 's.json')
+    cpu, rss = timed([pr, 'refine', '--grid', grid, '--select', select, '-q', '--summary', summary] + list(extra))
+    return json.load(open(summary))['elements'], cpu, rss
+
+
+rows = []
+
+
+def row(case, elements, cpu, rss, note=''):
+    rows.append((case, elements, cpu, elements / cpu if cpu > 0 else float('inf'), rss / 1e6, rss / elements, note))
+
+
+ball_sizes = [16, 32] if quick else [16, 32, 64, 96] + ([128] if full else [])
+for n in ball_sizes:
+    c, r = n / 2, n / 4
+    e, cpu, rss = refine(f'{n}x{n}x{n}', f'sphere:{c},{c},{c},{r}', ['--smooth', 'none'])
+    row(f'ball r={n // 4} in {n}³', e, cpu, rss)
+box_cpu = {}
+for n in ([16, 32] if quick else [16, 32, 64, 128] + ([256] if full else [])):
+    lo, hi = n // 2 - 4, n // 2 + 4
+    e, cpu, rss = refine(f'{n}x{n}x{n}', f'box:{lo}:{hi},{lo}:{hi},{lo}:{hi}', ['--smooth', 'none'])
+    box_cpu[n] = cpu
+    row(f'8³ box in {n}³', e, cpu, rss, f'{cpu / box_cpu[32]:.1f}× the 32³ case' if 32 in box_cpu else '')
+for n in ([256] if quick else [256, 512, 1024]):
+    c, r = n / 2, n / 4
+    e, cpu, rss = refine(f'{n}x{n}', f'sphere:{c},{c},{r}', ['--smooth', 'none'])
+    row(f'2D ball r={n // 4} in {n}²', e, cpu, rss, 'quads')
+
+# The default smoothing of the 32^3 ball against its refinement alone.
+e, cpu_none, _ = refine('32x32x32', 'sphere:16,16,16,8', ['--smooth', 'none'])
+e, cpu_opt, rss = refine('32x32x32', 'sphere:16,16,16,8')
+row('ball r=8 in 32³, default smoothing', e, cpu_opt, rss, f'smoothing {(cpu_opt - cpu_none) / cpu_none:.1f}× the refinement')
+
+# pillowref check of a refined mesh (binary .vtu).
+vtu = os.path.join(work, 'ball.vtu')
+n = 32 if quick else 64
+subprocess.run([pr, 'refine', '--grid', f'{n}x{n}x{n}', '--select', f'sphere:{n/2},{n/2},{n/2},{n/4}', '--smooth', 'none',
+                '-q', '--binary', '-o', vtu], check=True)
+mb = os.path.getsize(vtu) / 1e6
+cpu, rss = timed([pr, 'check', vtu, '--grid', f'{n}x{n}x{n}', '--select', f'sphere:{n/2},{n/2},{n/2},{n/4}'])
+elements = e if quick else [r for r in rows if r[0] == f'ball r={n // 4} in {n}³'][0][1]
+row(f'check of the ball r={n // 4} in {n}³ (binary .vtu, {mb:.1f} MB)', elements, cpu, rss, 'check')
+
+
+def gbench(program, args):
+    out = os.path.join(work, 'g.json')
+    subprocess.run([os.path.join(build, 'bench', program), '--benchmark_out=' + out, '--benchmark_out_format=json'] + args,
+                   check=True, capture_output=True)
+    return {b['name']: b for b in json.load(open(out))['benchmarks']}
+
+
+phases = gbench('refine_benchmark', ['--benchmark_filter=phases_ball3|random_regions'] + (['--smoke'] if quick else []))
+ph = next(v for k, v in phases.items() if k.startswith('phases_ball3'))
+rr = next(v for k, v in phases.items() if k.startswith('random_regions'))
+writers = gbench('check_benchmark', ['--benchmark_filter=BM_write'] + (['--smoke'] if quick else []))
+
+print('| case | output elements | CPU s | elements per CPU-s | peak MB | bytes per element | note |')
+print('|---|---:|---:|---:|---:|---:|---|')
+for case, e, cpu, rate, mbytes, bpe, note in rows:
+    print(f'| {case} | {e:,} | {cpu:.2f} | {rate:,.0f} | {mbytes:.0f} | {bpe:.0f} | {note} |'.replace(',', ' '))
+print()
+print(f'Phases of `refine --smooth none` on {ph["name"].split("/")[1]}³ (ball r = n/4, {ph["elements"]:,.0f} hexes, '
+      f'{ph["total_cpu_s"]:.2f} CPU-s): kernel passes {ph["kernel_pct"]:.0f} %, claims C1-C6 {ph["claims_pct"]:.0f} %, '
+      f'external check {ph["external_pct"]:.0f} %, summary {ph["summary_pct"]:.0f} %, binary .vtu {ph["write_pct"]:.0f} % '
+      f'(all checks together {ph["claims_pct"] + ph["external_pct"]:.0f} %).'.replace(',', ' '))
+print(f'Random 3D regions on grids up to {rr["name"].split("/")[1]}³, every claim and the external check: '
+      f'{rr["regions_per_cpu_s"]:.0f} regions per CPU-second.')
+for k, v in sorted(writers.items()):
+    seconds = v['real_time'] / (1e3 if v['time_unit'] == 'ms' else 1e9 if v['time_unit'] == 'ns' else 1)
+    print(f'Writer {k.split("/")[1]}: {v["MB"]:.1f} MB in {seconds * 1e3:.0f} ms '
+          f'({v["MB"] / seconds:.0f} MB/s, {v["elements/s"]:,.0f} hexes/s).'.replace(',', ' '))
