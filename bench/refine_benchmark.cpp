@@ -131,7 +131,7 @@ void BM_phases_ball(benchmark::State& state) {
     external = cpu_seconds() - t;
     if (!r.ok() || !ext.ok()) state.SkipWithError("a claim failed");
     t = cpu_seconds();
-    benchmark::DoNotOptimize(summarize<3>(r.result, z, Alternative::D).elements);
+    benchmark::DoNotOptimize(summarize<3>(r.result, z, Alternative::D, &r.reports).elements);
     summary = cpu_seconds() - t;
     t = cpu_seconds();
     std::ostringstream o;

@@ -34,6 +34,11 @@ def refine(grid, select, extra=()):
 rows = []
 
 
+def num(x, digits=0):
+    """x with a space between thousands (the README's style)."""
+    return f'{x:,.{digits}f}'.replace(',', ' ')
+
+
 def row(case, elements, cpu, rss, note=''):
     rows.append((case, elements, cpu, elements / cpu if cpu > 0 else float('inf'), rss / 1e6, rss / elements, note))
 
@@ -85,15 +90,15 @@ writers = gbench('check_benchmark', ['--benchmark_filter=BM_write'] + (['--smoke
 print('| case | output elements | CPU s | elements per CPU-s | peak MB | bytes per element | note |')
 print('|---|---:|---:|---:|---:|---:|---|')
 for case, e, cpu, rate, mbytes, bpe, note in rows:
-    print(f'| {case} | {e:,} | {cpu:.2f} | {rate:,.0f} | {mbytes:.0f} | {bpe:.0f} | {note} |'.replace(',', ' '))
+    print(f'| {case} | {num(e)} | {cpu:.2f} | {num(rate)} | {mbytes:.0f} | {bpe:.0f} | {note} |')
 print()
-print(f'Phases of `refine --smooth none` on {ph["name"].split("/")[1]}³ (ball r = n/4, {ph["elements"]:,.0f} hexes, '
+print(f'Phases of `refine --smooth none` on {ph["name"].split("/")[1]}³ (ball r = n/4, {num(ph["elements"])} hexes, '
       f'{ph["total_cpu_s"]:.2f} CPU-s): kernel passes {ph["kernel_pct"]:.0f} %, claims C1-C6 {ph["claims_pct"]:.0f} %, '
       f'external check {ph["external_pct"]:.0f} %, summary {ph["summary_pct"]:.0f} %, binary .vtu {ph["write_pct"]:.0f} % '
-      f'(all checks together {ph["claims_pct"] + ph["external_pct"]:.0f} %).'.replace(',', ' '))
+      f'(all checks together {ph["claims_pct"] + ph["external_pct"]:.0f} %).')
 print(f'Random 3D regions on grids up to {rr["name"].split("/")[1]}³, every claim and the external check: '
       f'{rr["regions_per_cpu_s"]:.0f} regions per CPU-second.')
 for k, v in sorted(writers.items()):
     seconds = v['real_time'] / (1e3 if v['time_unit'] == 'ms' else 1e9 if v['time_unit'] == 'ns' else 1)
     print(f'Writer {k.split("/")[1]}: {v["MB"]:.1f} MB in {seconds * 1e3:.0f} ms '
-          f'({v["MB"] / seconds:.0f} MB/s, {v["elements/s"]:,.0f} hexes/s).'.replace(',', ' '))
+          f'({v["MB"] / seconds:.0f} MB/s, {num(v["elements/s"])} hexes/s).')

@@ -13,7 +13,8 @@
 
 namespace pillow {
 
-template Summary summarize<2>(const RefinementResult<2>& r, const UniformRefinementZone<2>& urz, Alternative alt);
+template Summary summarize<2>(const RefinementResult<2>& r, const UniformRefinementZone<2>& urz, Alternative alt,
+                                   const std::vector<check::Report>* checked);
 
 }  // namespace pillow
 

@@ -13,7 +13,8 @@
 
 namespace pillow {
 
-template Summary summarize<3>(const RefinementResult<3>& r, const UniformRefinementZone<3>& urz, Alternative alt);
+template Summary summarize<3>(const RefinementResult<3>& r, const UniformRefinementZone<3>& urz, Alternative alt,
+                                   const std::vector<check::Report>* checked);
 
 }  // namespace pillow
 

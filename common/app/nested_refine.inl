@@ -120,7 +120,7 @@ NestedRefined<D> refine_nested(std::shared_ptr<const StructuredGrid<D>> grid, co
     }
     check::CheckedRefinement<D> c =
         in_phase(lv + ": refining", [&] { return check::refine_and_check<D>(g, out.zones.back(), opt, {}, false); });
-    before.push_back(summarize(c.result, out.zones.back(), opt.alternative));
+    before.push_back(summarize(c.result, out.zones.back(), opt.alternative, &c.reports));
     if (sopt.method != SmoothMethod::None) {
       SmoothOptions so = sopt;
       if (l >= 2) so.scope = SmoothScope::Created;  // the nodes it shares with level l-1 stay

@@ -76,7 +76,7 @@ Refined<D> refine_problem(std::shared_ptr<const StructuredGrid<D>> grid, const U
       in_phase("refining", [&] { return check::refine_and_check<D>(grid, zone, opt, {}, !smoothing); }), {}, {}, false};
   Mesh<D>& mesh = out.checked.result.mesh;
   Summary& s = out.summary;
-  s = in_phase("summarising", [&] { return summarize(out.checked.result, zone, opt.alternative); });
+  s = in_phase("summarising", [&] { return summarize(out.checked.result, zone, opt.alternative, &out.checked.reports); });
   s.claims = out.checked.reports;
   out.ok = out.checked.ok();
   if (sopt.method != SmoothMethod::None) {

@@ -71,8 +71,11 @@ struct Summary {
 };
 
 /// Summarise a refinement.
+/// @param checked  the claims already checked on r (check::check_result, refine_and_check), or null: the summary's
+///                 `conformal` keys then come from their C1 and C2 instead of a second check of the whole mesh.
 template <int D>
-Summary summarize(const RefinementResult<D>& r, const UniformRefinementZone<D>& urz, Alternative alt);
+Summary summarize(const RefinementResult<D>& r, const UniformRefinementZone<D>& urz, Alternative alt,
+                  const std::vector<check::Report>* checked = nullptr);
 
 nlohmann::ordered_json to_json(const Summary& s);
 /// The summary as JSON text, 2-space indent, ending in a newline (`--summary`).
@@ -82,8 +85,8 @@ std::string summary_json(const Summary& s);
 std::string to_table(const Summary& s);
 
 extern template Summary summarize<2>(const RefinementResult<2>& r, const UniformRefinementZone<2>& urz,
-                                     Alternative alt);
+                                     Alternative alt, const std::vector<check::Report>* checked);
 extern template Summary summarize<3>(const RefinementResult<3>& r, const UniformRefinementZone<3>& urz,
-                                     Alternative alt);
+                                     Alternative alt, const std::vector<check::Report>* checked);
 
 }  // namespace pillow

@@ -7,7 +7,8 @@
 namespace pillow {
 
 template <int D>
-Summary summarize(const RefinementResult<D>& r, const UniformRefinementZone<D>& urz, Alternative alt) {
+Summary summarize(const RefinementResult<D>& r, const UniformRefinementZone<D>& urz, Alternative alt,
+                  const std::vector<check::Report>* checked) {
   Summary s;
   const Mesh<D>& m = r.mesh;
   s.dimension = D;
@@ -50,8 +51,14 @@ Summary summarize(const RefinementResult<D>& r, const UniformRefinementZone<D>& 
   }
   s.min_scaled_jacobian = mn;
   s.mean_scaled_jacobian = m.element_count() ? sum / m.element_count() : 0;
-  const check::Report conf = check::conformal(m);
-  const check::Report cubes = check::all_cubes(m);
+  auto claim = [&](check::Claim c, auto&& run) {
+    if (checked)
+      for (const check::Report& rep : *checked)
+        if (rep.claim == c) return rep;
+    return run();
+  };
+  const check::Report conf = claim(check::Claim::Conformal, [&] { return check::conformal(m); });
+  const check::Report cubes = claim(check::Claim::AllCubes, [&] { return check::all_cubes(m); });
   s.conformal = conf.ok && cubes.ok;
   s.conformal_first_violation = conf.ok ? cubes.first : conf.first;
   return s;
