@@ -3,16 +3,19 @@
 elements, minimum scaled Jacobian (corners; Verdict's, with the hex centre)
 before and after smoothing, whether `pillowref check` passed (refine runs it
 on what it writes), and the time. Prints a Markdown table.
-   scripts/regions_table.py PILLOWREF [--quick] [--only SUBSTRING]
+   scripts/regions_table.py PILLOWREF [--quick] [--as-placed] [--only SUBSTRING]
 --quick: the balls of 24^3 with r = 4 and 8 and one of each other region on
 the uniform grid (random 10 % is drawn on the uniform grid only: its
-smoothing takes minutes). Regions other than balls are given as cell files (cells
+smoothing takes minutes). --as-placed: no smoothed runs, and exit status 1 when
+any refine failed (the ctest cli.regions_as_placed: every region on every grid
+passes every claim and `pillowref check`). Regions other than balls are given as cell files (cells
 whose centre, in index space, lies in the shape), so that the same cells are
-selected on the warped and cylindrical-shell grids (node files)."""
+selected on the warped, cylindrical-shell and spherical-shell grids (node files)."""
 import json, math, os, random, subprocess, sys, tempfile, time
 
 pr = sys.argv[1]
 quick = '--quick' in sys.argv
+as_placed = '--as-placed' in sys.argv
 only = sys.argv[sys.argv.index('--only') + 1] if '--only' in sys.argv else None
 work = tempfile.mkdtemp(prefix='pillowref-regions-')
 
@@ -67,6 +70,15 @@ def cylindrical_shell(n):
     return place
 
 
+def spherical_shell(n):
+    """r in [1, 2] along axis 1, the polar angle in [pi/4, 3pi/4] along axis 2, the azimuth in [0, pi/2] along axis 3
+    (the property generators' spherical shell sector, tests/support/region_case.hpp)."""
+    def place(i, j, k):
+        r, polar, azimuth = 1 + i / n, math.pi / 4 + (math.pi / 2) * j / n, (math.pi / 2) * k / n
+        return (r * math.sin(polar) * math.cos(azimuth), r * math.sin(polar) * math.sin(azimuth), r * math.cos(polar))
+    return place
+
+
 def rotation(ax, ay):
     ca, sa, cb, sb = math.cos(ax), math.sin(ax), math.cos(ay), math.sin(ay)
     def rot(x, y, z):
@@ -107,19 +119,20 @@ for n in ([24] if quick else [24, 32]):
         regions.append((f'ball r = {r} in {n}³', ['--grid', f'{n}x{n}x{n}', '--select', f'sphere:{c},{c},{c},{r}']))
 n = 24
 grids = [('', [])] if quick else [('', []), (', warped 30 %', ['--nodes', nodes_file('warped', n, smooth_warp(n))]),
-                                   (', cylindrical shell', ['--nodes', nodes_file('shell', n, cylindrical_shell(n))])]
+                                   (', cylindrical shell', ['--nodes', nodes_file('shell', n, cylindrical_shell(n))]),
+                                   (', spherical shell', ['--nodes', nodes_file('sphere-shell', n, spherical_shell(n))])]
 # Each region's cell file once (index space): every grid selects the same cells.
 cell_files = [(sname, cells_file(sname.replace(' ', '_').replace('%', 'pc').replace('×', 'x'), n, inside))
               for sname, inside in shapes(n) if not (quick and sname.startswith('random'))]
 for gname, gargs in grids:
     for sname, path in cell_files:
-        if gname and sname == 'random 10 %': continue  # uniform grid only: its smoothing takes minutes
+        if gname and sname == 'random 10 %' and not as_placed: continue  # uniform grid only: its smoothing takes minutes
         regions.append((f'{sname} in {n}³{gname}', ['--grid', f'{n}x{n}x{n}', '--select-file', path] + gargs))
 rows = []
 for name, args in regions:
     if only and only not in name: continue
     code0, s0, t0, e0 = run(args + ['--smooth', 'none'])
-    code1, s1, t1, e1 = run(args)
+    code1, s1, t1, e1 = (0, None, 0.0, '') if as_placed else run(args)
     def mins(s):
         m = s['metrics']
         return '%.3f' % m['scaled_jacobian']['min'], '%.3f' % m['verdict_scaled_jacobian']['min']
@@ -132,3 +145,7 @@ for name, args in regions:
 print('| region (Alternative D) | elements | min SJ as placed | Verdict as placed | min SJ smoothed | Verdict smoothed | passes `check` | time (placed / smoothed) |')
 print('|---|---:|---:|---:|---:|---:|---|---:|')
 print('\n'.join(rows))
+failed = [r for r in rows if '| no (' in r]
+if as_placed:
+    print(f'{len(rows) - len(failed)} of {len(rows)} regions pass every claim and pillowref check', file=sys.stderr)
+    sys.exit(1 if failed or not rows else 0)

@@ -230,28 +230,38 @@ int place_duplicates(Mesh<D>& mesh, std::vector<Duplicate<D>>& dups, const std::
   const double inf = std::numeric_limits<double>::infinity();
   const StructuredGrid<D>& grid = mesh.grid();
   double scale = inf;
+  // Per moving hex, the lowest centre quality the search may leave: the
+  // margin, or the start's where the start is below it (an element the
+  // halvings and the untangling left there), so that a centre below the
+  // margin bounds the search without blocking it.
+  std::vector<double> centre_floor;
   auto gather = [&](const Duplicate<D>& dp) {
     moving.clear();
+    centre_floor.clear();
     scale = inf;
     for (ElementId e : mesh.elements_of_node(dp.copy)) {
       const auto& v = mesh.element(e);
       const int k = static_cast<int>(std::find(v.begin(), v.end(), dp.copy) - v.begin());
       moving.emplace_back(detail::PlacementCorners<D>(mesh, e), k);
+      if constexpr (detail::PlacementCorners<D>::has_centre)
+        centre_floor.push_back(detail::nan_low_min(kMinScaledCorner, moving.back().first.centre_quality()));
       for (int d = 0; d < D; ++d)
         scale = std::min(scale, (mesh.param(v[Cube<D>::neighbour(k, d)]) - mesh.param(dp.copy)).norm());
     }
   };
-  // Calls f(q, false) on every moving corner's quality with the duplicate at
-  // p, and f(q, true) on a moving hex's centre; stops when f returns false.
+  // Calls f(q, false, kMinScaledCorner) on every moving corner's quality with
+  // the duplicate at p, and f(q, true, floor) on a moving hex's centre (floor:
+  // centre_floor); stops when f returns false.
   auto for_each_moving = [&](const Point<D>& p, auto&& f) {
     const Point<D> x = grid.map(p);
-    for (auto& [corners, k] : moving) {
+    for (std::size_t j = 0; j < moving.size(); ++j) {
+      auto& [corners, k] = moving[j];
       corners.x[k] = x;
       if (corners.parametric_too) corners.u[k] = p;
       for (int d = -1; d < D; ++d)
-        if (!f(corners.quality(d < 0 ? k : Cube<D>::neighbour(k, d)), false)) return;
+        if (!f(corners.quality(d < 0 ? k : Cube<D>::neighbour(k, d)), false, kMinScaledCorner)) return;
       if constexpr (detail::PlacementCorners<D>::has_centre)
-        if (!f(corners.centre_quality(), true)) return;
+        if (!f(corners.centre_quality(), true, centre_floor[j])) return;
     }
   };
 
@@ -274,7 +284,7 @@ int place_duplicates(Mesh<D>& mesh, std::vector<Duplicate<D>>& dups, const std::
         const Point<D> origin = mesh.param(dp.original);
         auto objective = [&](const Point<D>& p) {
           double sum = (p - origin).norm() < kMinStepKept * dp.rho * dp.step.norm() ? 1.0 : 0.0;
-          for_each_moving(p, [&](double q, bool) {
+          for_each_moving(p, [&](double q, bool, double) {
             const double gap = std::isnan(q) ? 2.0 : std::max(0.0, kUntangleTarget - q);
             sum += gap * gap;
             return true;
@@ -309,8 +319,8 @@ int place_duplicates(Mesh<D>& mesh, std::vector<Duplicate<D>>& dups, const std::
         if ((p - origin).norm() < min_distance) return inf;
         double sum = 0;
         bool valid = true;
-        for_each_moving(p, [&](double q, bool centre) {
-          if (!(q >= kMinScaledCorner)) return valid = false;
+        for_each_moving(p, [&](double q, bool centre, double floor) {
+          if (!(q >= floor)) return valid = false;
           if (!centre) sum += inverse_power(q);  // the centre bounds the search, the corners steer it
           return true;
         });
