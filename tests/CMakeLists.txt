@@ -366,3 +366,15 @@ if(PILLOW_BENCHMARKS)
     set_tests_properties(bench.smoke.${b} PROPERTIES LABELS cli FAIL_REGULAR_EXPRESSION "ERROR OCCURRED|error")
   endforeach()
 endif()
+
+# Issue 14's regions (README "Regions away from the thesis's shapes"): balls of
+# radius 4-10 in 24^3 and 32^3, ellipsoids, a diagonal slab, a hollow box, a
+# half ball, random 10 % and 30 %, on the uniform, warped, cylindrical-shell
+# and spherical-shell grids, as placed: every one passes every claim and
+# `pillowref check` (refine exits 3 otherwise). About 80 s; under the
+# sanitizers it joins sanitize-long.
+add_test(NAME cli.regions_as_placed COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/regions_table.py $<TARGET_FILE:pillowref> --as-placed)
+set_tests_properties(cli.regions_as_placed PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION "36 of 36 regions pass every claim and pillowref check")
+if(PILLOW_SANITIZE)
+  set_tests_properties(cli.regions_as_placed PROPERTIES LABELS "cli;sanitize-long")
+endif()
