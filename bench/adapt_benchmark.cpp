@@ -1,14 +1,15 @@
 // Benchmark (Google Benchmark; a separate target, not a test): `pillowref
 // adapt` of a sphere in an n^3 grid over L nested levels (issue 17), every
 // claim of every level, C4 across them and the external check included, no
-// smoothing, nothing written. Prints the wall time, the final mesh's elements
-// and elements per second; run build/bench/adapt_benchmark.
+// smoothing, nothing written. Prints the wall and CPU time, the final mesh's
+// elements and elements per CPU-second; run build/bench/adapt_benchmark.
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <sstream>
+#include <unistd.h>
 
 #include "bench_main.hpp"
 #include "common/app/adapt_command.hpp"
@@ -35,7 +36,8 @@ void BM_adapt_sphere(benchmark::State& state) {
     benchmark::DoNotOptimize(elements);
   }
   // The element count, from a second run's summary (not timed).
-  q.base.summary = (std::filesystem::temp_directory_path() / "pillowref-bench-adapt.json").string();
+  q.base.summary =
+      (std::filesystem::temp_directory_path() / ("pillowref-bench-adapt-" + std::to_string(getpid()) + ".json")).string();
   std::ostringstream out, err;
   app::run_adapt<3>(q, out, err);
   std::ifstream in(q.base.summary);

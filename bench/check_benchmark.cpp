@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <map>
 #include <sstream>
+#include <unistd.h>
 
 #include "bench_main.hpp"
 #include "common/check/external/mesh_check.hpp"
@@ -35,11 +36,14 @@ struct Case {
       if (centre.norm() < n / 3.0) zone.set(c, true);
     }
     const auto r = two_refine(grid, zone, RefinementOptions{});
-    const auto dir = std::filesystem::temp_directory_path();
-    vtu = (dir / ("pillowref-bench-" + std::to_string(n) + ".vtu")).string();
-    vtu_binary = (dir / ("pillowref-bench-" + std::to_string(n) + "-binary.vtu")).string();
-    vtk_binary = (dir / ("pillowref-bench-" + std::to_string(n) + ".vtk")).string();
-    msh = (dir / ("pillowref-bench-" + std::to_string(n) + ".msh")).string();
+    // Named by process, so that two runs at once (a build and a sanitizer build's ctest) do not share files.
+    const std::string stem = (std::filesystem::temp_directory_path() /
+                              ("pillowref-bench-" + std::to_string(getpid()) + "-" + std::to_string(n)))
+                                 .string();
+    vtu = stem + ".vtu";
+    vtu_binary = stem + "-binary.vtu";
+    vtk_binary = stem + ".vtk";
+    msh = stem + ".msh";
     const io::CellFields f = io::cell_fields(r.mesh, zone);
     io::write_mesh<3>(vtu, r.mesh, f);
     io::write_mesh<3>(vtu_binary, r.mesh, f, io::Encoding::Binary);

@@ -169,10 +169,11 @@ void BM_random_regions(benchmark::State& state) {
     const auto grid = std::make_shared<const StructuredGrid<3>>(e);
     UniformRefinementZone<3> z(e);
     const std::uint64_t percent = 5 + splitmix(seed) % 56;
-    for (std::int64_t c = 0; c < grid->cell_count(); ++c) z.set(c, splitmix(seed) % 100 < percent);
+    while (z.size() == 0)  // an empty draw is drawn again: every region counted is refined
+      for (std::int64_t c = 0; c < grid->cell_count(); ++c) z.set(c, splitmix(seed) % 100 < percent);
     RefinementOptions opt;
     opt.alternative = static_cast<Alternative>(splitmix(seed) % 4);
-    if (z.size() > 0) refine_checked<3>(grid, z, state, opt);
+    refine_checked<3>(grid, z, state, opt);
     ++regions;
   }
   state.counters["regions_per_cpu_s"] =

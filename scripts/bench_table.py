@@ -79,7 +79,11 @@ def gbench(program, args):
     out = os.path.join(work, 'g.json')
     subprocess.run([os.path.join(build, 'bench', program), '--benchmark_out=' + out, '--benchmark_out_format=json'] + args,
                    check=True, capture_output=True)
-    return {b['name']: b for b in json.load(open(out))['benchmarks']}
+    runs = json.load(open(out))['benchmarks']
+    for b in runs:
+        if b.get('error_occurred'):
+            sys.exit(f'bench: {program} {b["name"]}: {b.get("error_message", "failed")}')
+    return {b['name']: b for b in runs}
 
 
 phases = gbench('refine_benchmark', ['--benchmark_filter=phases_ball3|random_regions'] + (['--smoke'] if quick else []))
@@ -95,10 +99,10 @@ print()
 print(f'Phases of `refine --smooth none` on {ph["name"].split("/")[1]}³ (ball r = n/4, {num(ph["elements"])} hexes, '
       f'{ph["total_cpu_s"]:.2f} CPU-s): kernel passes {ph["kernel_pct"]:.0f} %, claims C1-C6 {ph["claims_pct"]:.0f} %, '
       f'external check {ph["external_pct"]:.0f} %, summary {ph["summary_pct"]:.0f} %, binary .vtu {ph["write_pct"]:.0f} % '
-      f'(all checks together {ph["claims_pct"] + ph["external_pct"]:.0f} %).')
+      f'(the claims and the external check together {ph["claims_pct"] + ph["external_pct"]:.0f} %).')
 print(f'Random 3D regions on grids up to {rr["name"].split("/")[1]}³, every claim and the external check: '
       f'{rr["regions_per_cpu_s"]:.0f} regions per CPU-second.')
 for k, v in sorted(writers.items()):
-    seconds = v['real_time'] / (1e3 if v['time_unit'] == 'ms' else 1e9 if v['time_unit'] == 'ns' else 1)
+    seconds = v['cpu_time'] / {'ns': 1e9, 'us': 1e6, 'ms': 1e3, 's': 1}[v['time_unit']]
     print(f'Writer {k.split("/")[1]}: {v["MB"]:.1f} MB in {seconds * 1e3:.0f} ms '
           f'({v["MB"] / seconds:.0f} MB/s, {num(v["elements/s"])} hexes/s).')

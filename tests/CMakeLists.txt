@@ -374,7 +374,8 @@ endif()
 # `pillowref check` (refine exits 3 otherwise). About 80 s; under the
 # sanitizers it joins sanitize-long.
 add_test(NAME cli.regions_as_placed COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/regions_table.py $<TARGET_FILE:pillowref> --as-placed)
-set_tests_properties(cli.regions_as_placed PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION "36 of 36 regions pass every claim and pillowref check")
+set_tests_properties(cli.regions_as_placed PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION "36 of 36 regions pass every claim and pillowref check"
+  FAIL_REGULAR_EXPRESSION "[|] no [(]")
 if(PILLOW_SANITIZE)
   set_tests_properties(cli.regions_as_placed PROPERTIES LABELS "cli;sanitize-long")
 endif()

@@ -28,7 +28,8 @@
 ///  3. Local quality search. Duplicate by duplicate, a few damped Newton
 ///     steps (smooth/local_minimizer.hpp) on a smooth stand-in for the
 ///     minimum scaled Jacobian of the corners it moves; every accepted move
-///     keeps them, and the centres of the hexes it moves, valid. Only this pillow's duplicates move: original
+///     keeps them valid and no moving hex's centre below the margin (or below
+///     its start, where it starts lower). Only this pillow's duplicates move: original
 ///     nodes and earlier pillows' nodes stay where they are.
 
 #include <algorithm>

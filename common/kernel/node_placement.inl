@@ -268,8 +268,8 @@ int place_duplicates(Mesh<D>& mesh, std::vector<Duplicate<D>>& dups, const std::
   // 2b. untangling: where the halvings ran out (a direction that is wrong
   //     in physical or parametric space stays wrong at any length), each
   //     duplicate of an element still below the margin minimises the sum of
-  //     (kUntangleTarget - q)^2 over its moving corners below the target, a
-  //     finite objective that an invalid start can descend.
+  //     (kUntangleTarget - q)^2 over its moving corners and moving hex centres
+  //     below the target, a finite objective that an invalid start can descend.
   if (!all_valid && !bad.empty()) {
     std::vector<char> stuck(dups.size(), 0);
     for (ElementId e : affected)
@@ -302,8 +302,9 @@ int place_duplicates(Mesh<D>& mesh, std::vector<Duplicate<D>>& dups, const std::
   // 3. local quality search: each duplicate in turn minimises the sum of
   //    (1/q)^8 over the corners that move with it (its own
   //    and its edge neighbours', q the scaled corner Jacobian as
-  //    PlacementCorners judges it), with +inf below kMinScaledCorner, so the
-  //    search never leaves a valid placement. The high exponent makes the sum
+  //    PlacementCorners judges it), with +inf below kMinScaledCorner (a moving
+  //    hex's centre: below centre_floor), so the search never leaves a valid
+  //    placement. The high exponent makes the sum
   //    a smooth stand-in for the minimum that still improves every corner,
   //    which leaves later pillows better elements to cut (proofs/jacobian.md).
   for (int sweep = 0; sweep < opt.search_sweeps; ++sweep)

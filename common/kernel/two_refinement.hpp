@@ -71,7 +71,7 @@ struct RefinementResult {
   std::vector<Repair> repairs;
   std::vector<char> ever_in_shrink_set;  ///< per original cell
   int invalid_after_placement =
-      0;  ///< elements placement left with a scaled corner Jacobian below its margin (node_placement.hpp)
+      0;  ///< elements placement left with a scaled corner (or hex centre) Jacobian below its margin (node_placement.hpp)
   int refinement = 2;  ///< 2 or 3: each pass cuts every Ω_URZ element into this many
 
 };

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/app/summary.hpp"
+#include "common/check/claims.hpp"
 
 using namespace pillow;
 
@@ -25,4 +26,22 @@ TEST_CASE("summary of the simple cube: SPEC §2's counts, histogram and table") 
   const std::string table = to_table(s);
   CHECK(table.find("tz_increase             264") != std::string::npos);
   CHECK(to_json(s)["tz_increase"] == 264);
+}
+
+TEST_CASE("summary from already-checked claims: the same keys, taken from C1 and C2 when given") {
+  const StructuredGrid<3> grid({6, 6, 6});
+  UniformRefinementZone<3> z(grid.extents());
+  z.set_box({1, 1, 1}, {4, 3, 3}, true);
+  const auto checked = check::refine_and_check<3>(grid, z, RefinementOptions{}, {}, false);
+  const Summary own = summarize(checked.result, z, Alternative::D);
+  const Summary reused = summarize(checked.result, z, Alternative::D, &checked.reports);
+  CHECK(summary_json(own) == summary_json(reused));
+  CHECK(reused.conformal);
+  // The reports are what it reads: a C2 report that failed makes the summary say so.
+  std::vector<check::Report> reports = checked.reports;
+  for (check::Report& r : reports)
+    if (r.claim == check::Claim::Conformal) r.fail("facet 3 of element 7 has no partner");
+  const Summary told = summarize(checked.result, z, Alternative::D, &reports);
+  CHECK_FALSE(told.conformal);
+  CHECK(told.conformal_first_violation == "facet 3 of element 7 has no partner");
 }
