@@ -51,7 +51,7 @@ struct PlacementCorners {
 /// PlacementCorners judges them, is at least kMinScaledCorner (placement's
 /// idea of a valid element).
 template <int D>
-bool all_corners_above_margin(const Mesh<D>& mesh, ElementId e) {
+bool valid_with_margin(const Mesh<D>& mesh, ElementId e) {
   const PlacementCorners<D> x(mesh, e);
   for (int c = 0; c < Cube<D>::corners; ++c)
     if (!(x.quality(c) >= kMinScaledCorner)) return false;
@@ -200,7 +200,7 @@ int place_duplicates(Mesh<D>& mesh, std::vector<Duplicate<D>>& dups, const std::
     std::vector<ElementId> next;
     Marks touched;
     for (ElementId e : bad) {
-      if (detail::all_corners_above_margin(mesh, e)) continue;
+      if (detail::valid_with_margin(mesh, e)) continue;
       next.push_back(e);
       for (NodeId n : mesh.element(e)) {
         const int i = index_of(n);
@@ -273,7 +273,7 @@ int place_duplicates(Mesh<D>& mesh, std::vector<Duplicate<D>>& dups, const std::
   if (!all_valid && !bad.empty()) {
     std::vector<char> stuck(dups.size(), 0);
     for (ElementId e : affected)
-      if (!detail::all_corners_above_margin(mesh, e))
+      if (!detail::valid_with_margin(mesh, e))
         for (NodeId n : mesh.element(e))
           if (const int i = index_of(n); i >= 0) stuck[static_cast<std::size_t>(i)] = 1;
     for (int sweep = 0; sweep < opt.search_sweeps; ++sweep)
@@ -338,7 +338,7 @@ int place_duplicates(Mesh<D>& mesh, std::vector<Duplicate<D>>& dups, const std::
     }
 
   int invalid = 0;
-  for (ElementId e : affected) invalid += !detail::all_corners_above_margin(mesh, e);
+  for (ElementId e : affected) invalid += !detail::valid_with_margin(mesh, e);
   return invalid;
 }
 
