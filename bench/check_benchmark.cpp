@@ -25,7 +25,7 @@ struct Case {
   StructuredGrid<3> grid;
   UniformRefinementZone<3> zone;
   io::ReadMesh read;
-  std::string vtu, vtu_binary, vtk_binary, msh;
+  std::string vtu, vtu_binary, vtu_zlib, vtk_binary, msh;
   std::vector<Point<3>> points;
   std::vector<std::array<NodeId, 8>> cells;
   io::CellFields fields;
@@ -42,11 +42,13 @@ struct Case {
                                  .string();
     vtu = stem + ".vtu";
     vtu_binary = stem + "-binary.vtu";
+    vtu_zlib = stem + "-zlib.vtu";
     vtk_binary = stem + ".vtk";
     msh = stem + ".msh";
     const io::CellFields f = io::cell_fields(r.mesh, zone);
     io::write_mesh<3>(vtu, r.mesh, f);
     io::write_mesh<3>(vtu_binary, r.mesh, f, io::Encoding::Binary);
+    io::write_mesh<3>(vtu_zlib, r.mesh, f, io::Encoding::Zlib);
     io::write_mesh<3>(vtk_binary, r.mesh, f, io::Encoding::Binary);
     io::write_mesh<3>(msh, r.mesh, f);
     read = io::read_mesh(vtu);
@@ -54,6 +56,11 @@ struct Case {
     cells = r.mesh.elements();
     fields = f;
   }
+  ~Case() {
+    for (const std::string* p : {&vtu, &vtu_binary, &vtu_zlib, &vtk_binary, &msh}) std::filesystem::remove(*p);
+  }
+  Case(const Case&) = delete;
+  Case& operator=(const Case&) = delete;
 };
 
 Case& case_of(int n) {
@@ -78,7 +85,8 @@ void BM_check(benchmark::State& state) {
 
 void BM_read(benchmark::State& state, int which) {
   Case& c = case_of(static_cast<int>(state.range(0)));
-  const std::string& path = which == 0 ? c.vtu : which == 1 ? c.vtk_binary : which == 2 ? c.msh : c.vtu_binary;
+  const std::string* paths[] = {&c.vtu, &c.vtk_binary, &c.msh, &c.vtu_binary, &c.vtu_zlib};
+  const std::string& path = *paths[which];
   for (auto _ : state) benchmark::DoNotOptimize(io::read_mesh(path).cells.size());
   state.counters["elements/s"] =
       benchmark::Counter(static_cast<double>(c.read.cells.size()), benchmark::Counter::kIsIterationInvariantRate);
@@ -93,8 +101,9 @@ void BM_write(benchmark::State& state, int which) {
     std::ostringstream o;
     if (which == 0) io::write_vtu<3>(o, mesh, c.fields, io::Encoding::Ascii);
     if (which == 1) io::write_vtu<3>(o, mesh, c.fields, io::Encoding::Binary);
-    if (which == 2) io::write_legacy_vtk<3>(o, mesh, c.fields, io::Encoding::Binary);
-    if (which == 3) io::write_gmsh<3>(o, mesh, c.fields);
+    if (which == 2) io::write_vtu<3>(o, mesh, c.fields, io::Encoding::Zlib);
+    if (which == 3) io::write_legacy_vtk<3>(o, mesh, c.fields, io::Encoding::Binary);
+    if (which == 4) io::write_gmsh<3>(o, mesh, c.fields);
     bytes = o.str().size();
     benchmark::DoNotOptimize(bytes);
   }
@@ -114,11 +123,11 @@ void register_all(bool smoke) {
     size(benchmark::RegisterBenchmark("BM_check", BM_check), n);
     if (smoke) break;
   }
-  const char* formats[] = {"vtu_ascii", "vtk_binary", "msh_ascii", "vtu_binary_zlib"};
-  for (int which = 0; which < 4; ++which)
+  const char* formats[] = {"vtu_ascii", "vtk_binary", "msh_ascii", "vtu_binary_raw", "vtu_binary_zlib"};
+  for (int which = 0; which < 5; ++which)
     size(benchmark::RegisterBenchmark((std::string("BM_read/") + formats[which]).c_str(), BM_read, which), 24);
-  const char* writers[] = {"vtu_ascii", "vtu_binary_zlib", "vtk_binary", "msh_ascii"};
-  for (int which = 0; which < 4; ++which)
+  const char* writers[] = {"vtu_ascii", "vtu_binary_raw", "vtu_binary_zlib", "vtk_binary", "msh_ascii"};
+  for (int which = 0; which < 5; ++which)
     size(benchmark::RegisterBenchmark((std::string("BM_write/") + writers[which]).c_str(), BM_write, which), 36);
 }
 

@@ -273,6 +273,8 @@ set_tests_properties(cli.check_broken_fixtures cli.check_oracles cli.check_expec
 # this sphere region to 1.8e-7, which check reported as coincident nodes.
 add_test(NAME cli.check_sphere_smoothed COMMAND bash -c "$<TARGET_FILE:pillowref> refine --grid 12x12x12 --select sphere:6,6,6,4 -q -o ${OUT}/sphere.vtu --binary && $<TARGET_FILE:pillowref> check ${OUT}/sphere.vtu --grid 12x12x12 --select sphere:6,6,6,4")
 set_tests_properties(cli.check_sphere_smoothed PROPERTIES PASS_REGULAR_EXPRESSION "280 cells, expect 8\\): 8: 280 cells.*every check passes" LABELS cli)
+add_test(NAME cli.error_zlib_format COMMAND ${PR} refine --shape stair --zlib -o ${OUT}/never-zlib.msh)
+set_tests_properties(cli.error_zlib_format PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION "^pillowref: error: --zlib compresses .vtu files only, not .*never-zlib.msh")
 # Issue 14: a selection so scattered (random 30 % of a 10^3 grid, seed 5)
 # that it gives more elements (8 033) than refining every cell (8 000): warned.
 add_test(NAME cli.refine_scattered_warning COMMAND bash -c "$<TARGET_FILE:pillowref> refine --grid 10x10x10 --select-file ${CMAKE_CURRENT_SOURCE_DIR}/data/scattered_30_percent_10x10x10.txt --smooth none --summary ${OUT}/scattered.json && grep '\"more_elements_than_whole_grid\": true' ${OUT}/scattered.json")

@@ -5,7 +5,7 @@ Usage (Debian's /usr/bin/python3, with python3-vtk9, python3-gmsh,
 python3-meshio, python3-netcdf4): oracles.py PILLOWREF OUTDIR
 
 1. pillowref refines a hex case and a quad case (--metrics) and writes each
-   in every format: .vtu and .vtk (ASCII and --binary), .msh, .inp, and
+   in every format: .vtu (ASCII, --binary, --zlib) and .vtk (ASCII and --binary), .msh, .inp, and
    .exo when built with Exodus II.
 2. meshio reads every file: node and element counts, and the connectivity,
    equal those of the ASCII .vtu (so every named vertex permutation agrees
@@ -116,9 +116,9 @@ def main():
         base = os.path.join(out, name)
         region = ["--grid", c["grid"], "--select", c["select"]]
         files = []
-        for ext, binary in [(".vtu", False), ("-binary.vtu", True), (".vtk", False), ("-binary.vtk", True), (".msh", False), (".inp", False), (".exo", False)]:
+        for ext, flags in [(".vtu", []), ("-binary.vtu", ["--binary"]), ("-zlib.vtu", ["--zlib"]), (".vtk", []), ("-binary.vtk", ["--binary"]), (".msh", []), (".inp", []), (".exo", [])]:
             path = base + ext
-            rc, so, se = run(pillowref, "refine", *region, "--metrics", "-q", "-o", path, *(["--binary"] if binary else []))
+            rc, so, se = run(pillowref, "refine", *region, "--metrics", "-q", "-o", path, *flags)
             if ext == ".exo" and "built without Exodus II" in se:
                 print("Exodus II: this pillowref was built without it; .exo skipped")
                 continue

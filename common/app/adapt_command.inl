@@ -62,6 +62,7 @@ int run_adapt(const AdaptRequest& q, std::ostream& out, std::ostream& err) {
                  std::max(nested_memory_floor<D>(grid->extents(), q.levels),
                           refinement_memory_estimate(*grid, zone1, sopt.method != SmoothMethod::None, 2)),
                  limit);
+  output_encoding(b);  // a bad --zlib fails before the work
   std::unique_ptr<io::OutputFile> mesh_file = b.output.empty() ? nullptr : io::open_mesh_output(b.output);
   std::unique_ptr<io::OutputFile> summary_file =
       b.summary.empty() ? nullptr : std::make_unique<io::OutputFile>(b.summary);

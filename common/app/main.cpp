@@ -116,7 +116,8 @@ void add_smoothing_options(CLI::App* cmd, RefineRequest& q) {
 void add_output_options(CLI::App* cmd, RefineRequest& q) {
   cmd->add_option("-o,--output", q.output,
                   "output mesh: .vtu, .vtk, .msh (Gmsh 4.1), .inp (Abaqus) or .exo (Exodus II)");
-  cmd->add_flag("--binary", q.binary, "binary VTK data (.vtk: big-endian blocks; .vtu: raw appended, zlib-compressed)");
+  cmd->add_flag("--binary", q.binary, "binary VTK data (.vtk: big-endian blocks; .vtu: raw appended data, 32-bit ids)");
+  cmd->add_flag("--zlib", q.zlib, "binary .vtu with each array zlib-compressed (smaller, slower to write)");
   cmd->add_option("--summary", q.summary, "write the summary as JSON");
   cmd->add_flag("-q,--quiet", q.quiet, "do not print the summary table");
   cmd->add_option("--max-memory", q.max_memory,

@@ -18,4 +18,11 @@ SmoothOptions smooth_options(const RefineRequest& q) {
   return o;
 }
 
+io::Encoding output_encoding(const RefineRequest& q) {
+  if (!q.zlib) return q.binary ? io::Encoding::Binary : io::Encoding::Ascii;
+  if (!q.output.empty() && io::output_format(q.output) != io::MeshFormat::Vtu)
+    throw std::invalid_argument("--zlib compresses .vtu files only, not " + q.output);
+  return io::Encoding::Zlib;
+}
+
 }  // namespace pillow::app

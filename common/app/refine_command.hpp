@@ -49,7 +49,8 @@ struct RefineRequest {
   double smooth_tolerance = 1e-3;
   bool metrics = false;
   std::string output;
-  bool binary = false;  ///< binary VTK (.vtk big-endian blocks, .vtu base64)
+  bool binary = false;  ///< --binary: .vtk big-endian blocks, .vtu raw appended data
+  bool zlib = false;    ///< --zlib: .vtu raw appended data, zlib-compressed (implies --binary)
   std::string summary;
   bool quiet = false;
   std::string max_memory;  ///< --max-memory; empty: the memory available
@@ -59,6 +60,10 @@ struct RefineRequest {
 /// names for each method: Laplace on the created nodes only, optimisation on
 /// every node the boundary rule lets move (README "Smoothing").
 SmoothOptions smooth_options(const RefineRequest& q);
+
+/// The encoding of a request's mesh output: text, binary or (.vtu) zlib.
+/// @throws std::invalid_argument when --zlib is given for a format other than .vtu.
+io::Encoding output_encoding(const RefineRequest& q);
 
 /// Build the grid and Ω_URZ of a request.
 /// @param require_selection  throw when no cell is selected (refine); `check` may run without a selection.

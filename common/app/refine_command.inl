@@ -122,6 +122,7 @@ int run_refine(const RefineRequest& q, std::ostream& out, std::ostream& err) {
   require_memory(
       "refine of " + std::to_string(grid->cell_count()) + " cells (" + std::to_string(zone.size()) + " selected)",
       refinement_memory_estimate(*grid, zone, sopt.method != SmoothMethod::None, q.refinement), limit);
+  output_encoding(q);  // a bad --zlib fails before the work
   // Open the outputs first: a path that cannot be written fails before the work.
   std::unique_ptr<io::OutputFile> mesh_file = q.output.empty() ? nullptr : io::open_mesh_output(q.output);
   std::unique_ptr<io::OutputFile> summary_file =
@@ -173,7 +174,7 @@ int commit_refinement(const RefineRequest& q, const io::MeshArrays<D>& mesh, con
   }
   if (mesh_file) {
     in_phase("writing " + q.output, [&] {
-      io::write_mesh<D>(*mesh_file, mesh, fields, q.binary ? io::Encoding::Binary : io::Encoding::Ascii);
+      io::write_mesh<D>(*mesh_file, mesh, fields, output_encoding(q));
     });
     outputs.push_back(mesh_file.get());
   }

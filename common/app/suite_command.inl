@@ -22,7 +22,9 @@ CaseRecord write_case(const ConformanceCase& c, const std::filesystem::path& cas
   auto [built, zone] = build_problem<D>(q);
   const auto grid = std::make_shared<const StructuredGrid<D>>(std::move(built));
   const RefinementOptions opt = refinement_options<D>(q);
-  const Refined<D> r = refine_problem<D>(grid, zone, opt, SmoothOptions{SmoothMethod::None}, false);
+  SmoothOptions none;
+  none.method = SmoothMethod::None;
+  const Refined<D> r = refine_problem<D>(grid, zone, opt, none, false);
   for (const check::Report& rep : r.summary.claims)
     if (!rep.ok)
       throw std::runtime_error("suite: case " + c.name + ": claim " + std::string(check::claim_name(rep.claim)) +

@@ -7,6 +7,7 @@
 
 #include <zlib.h>
 
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <cstdint>
@@ -106,8 +107,12 @@ class ZlibBlockWriter {
 
   template <class T>
   void put_little_endian(T value) {
-    for (unsigned char c : little_endian_bytes(value)) {
-      block_.push_back(c);
+    const auto b = little_endian_bytes(value);
+    std::size_t i = 0;
+    while (i < b.size()) {  // a value may straddle two blocks
+      const std::size_t n = std::min(b.size() - i, kBlockSize - block_.size());
+      block_.insert(block_.end(), b.begin() + static_cast<std::ptrdiff_t>(i), b.begin() + static_cast<std::ptrdiff_t>(i + n));
+      i += n;
       if (block_.size() == kBlockSize) flush();
     }
   }
@@ -119,6 +124,37 @@ class ZlibBlockWriter {
   Bytes block_;
   std::vector<Bytes> compressed_;
   std::uint64_t last_ = 0;  ///< uncompressed size of the last block flushed
+};
+
+/// One array of a `.vtu` file's raw (uncompressed) appended data, streamed
+/// to `out` as the values arrive (VTK file formats, "XML File Formats",
+/// appended data: a UInt64 byte count, then the bytes), through a buffer of
+/// kBufferSize bytes, so that the array is never held whole.
+/// @pre `bytes` is the number of bytes the values put will take.
+class RawArrayWriter {
+ public:
+  static constexpr std::size_t kBufferSize = std::size_t{1} << 16;
+  RawArrayWriter(std::ostream& out, std::uint64_t bytes) : out_(out), buffer_(kBufferSize) {
+    put_little_endian<std::uint64_t>(bytes);
+  }
+  template <class T>
+  void put_little_endian(T value) {
+    if (used_ + sizeof(T) > kBufferSize) flush();
+    const auto b = little_endian_bytes(value);
+    std::memcpy(buffer_.data() + used_, b.data(), sizeof(T));
+    used_ += sizeof(T);
+  }
+  /// Write what is buffered. @post the array is complete on the stream.
+  void finish() { flush(); }
+
+ private:
+  void flush() {
+    out_.write(reinterpret_cast<const char*>(buffer_.data()), static_cast<std::streamsize>(used_));
+    used_ = 0;
+  }
+  std::ostream& out_;
+  Bytes buffer_;
+  std::size_t used_ = 0;
 };
 
 /// Inflate a zlib stream whose uncompressed size is known.

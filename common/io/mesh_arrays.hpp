@@ -31,8 +31,11 @@ struct MeshArrays {
   const std::vector<std::array<NodeId, Cube<D>::corners>>& cells;
 };
 
-/// ASCII or binary data, for the formats that have both.
-enum class Encoding { Ascii, Binary };
+/// How a VTK file's data is written. Binary: legacy `.vtk` in big-endian
+/// blocks, `.vtu` as raw appended data; Zlib: `.vtu` as raw appended data,
+/// each array zlib-compressed in 32 KiB blocks (a legacy `.vtk` has no
+/// compression and is written as Binary). Other formats are text.
+enum class Encoding { Ascii, Binary, Zlib };
 
 /// Make `o` print doubles with enough digits to read back exactly.
 inline void use_exact_numbers(std::ostream& o) { o << std::setprecision(std::numeric_limits<double>::max_digits10); }

@@ -50,3 +50,42 @@ TEST_CASE("ZlibBlockWriter: VTK's block layout, 32 KiB blocks, each inflating to
   CHECK(e.size() == 24);
   CHECK(io::decode_unsigned(e.data(), 8, false) == 0);
 }
+
+TEST_CASE("ZlibBlockWriter: a value straddling two blocks is split between them, byte for byte") {
+  io::ZlibBlockWriter w;
+  io::Bytes expected;
+  auto put = [&](auto v) {
+    w.put_little_endian(v);
+    const auto b = io::little_endian_bytes(v);
+    expected.insert(expected.end(), b.begin(), b.end());
+  };
+  put(std::uint8_t{7});  // every double after it straddles a 32 KiB boundary
+  for (int k = 0; k < 5000; ++k) put(1.0 + k);
+  const io::Bytes out = w.finish();
+  auto u64 = [&](std::size_t at) { return io::decode_unsigned(out.data() + at, 8, false); };
+  REQUIRE(u64(0) == 2);
+  CHECK(u64(16) == expected.size() - 32768);
+  io::Bytes whole;
+  std::size_t at = 24 + 16;
+  for (std::size_t b = 0; b < 2; ++b) {
+    const std::size_t size = u64(24 + 8 * b), n = b == 0 ? 32768 : expected.size() - 32768;
+    const io::Bytes part = io::zlib_uncompress(out.data() + at, size, n);
+    whole.insert(whole.end(), part.begin(), part.end());
+    at += size;
+  }
+  CHECK(whole == expected);
+}
+
+TEST_CASE("RawArrayWriter: a UInt64 byte count, then the values, across several of its buffers") {
+  std::ostringstream o;
+  const std::size_t n = 3 * io::RawArrayWriter::kBufferSize / 8 + 5;  // more than three buffers of doubles
+  io::RawArrayWriter w(o, n * 8);
+  for (std::size_t k = 0; k < n; ++k) w.put_little_endian(0.25 * static_cast<double>(k));
+  w.finish();
+  const std::string s = o.str();
+  REQUIRE(s.size() == 8 + n * 8);
+  const auto* p = reinterpret_cast<const unsigned char*>(s.data());
+  CHECK(io::decode_unsigned(p, 8, false) == n * 8);
+  for (std::size_t k : {std::size_t{0}, std::size_t{1}, n / 2, n - 1})
+    CHECK(io::decode_number(p + 8 + 8 * k, {8, io::NumberType::Real}, false) == 0.25 * static_cast<double>(k));
+}

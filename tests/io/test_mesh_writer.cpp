@@ -11,9 +11,9 @@ using namespace pillow;
 using namespace pillow_test;
 
 
-TEST_CASE("round trips: VTK legacy and XML (ASCII and binary) and Gmsh 4.1 read back as the mesh written") {
-  for (const auto enc : {io::Encoding::Ascii, io::Encoding::Binary}) {
-    const std::string tag = enc == io::Encoding::Ascii ? "ascii" : "binary";
+TEST_CASE("round trips: VTK legacy and XML (ASCII, binary and zlib) and Gmsh 4.1 read back as the mesh written") {
+  for (const auto enc : {io::Encoding::Ascii, io::Encoding::Binary, io::Encoding::Zlib}) {
+    const std::string tag = enc == io::Encoding::Ascii ? "ascii" : enc == io::Encoding::Binary ? "binary" : "zlib";
     round_trip<3>("hex-" + tag + ".vtk", enc);
     round_trip<3>("hex-" + tag + ".vtu", enc);
     round_trip<2>("quad-" + tag + ".vtk", enc);

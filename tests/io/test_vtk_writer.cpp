@@ -57,6 +57,32 @@ TEST_CASE("VTU: header counts and the four cell-data arrays") {
     CHECK(text.find(std::string("Name=\"") + name + "\"") != std::string::npos);
 }
 
+TEST_CASE("binary VTU: raw appended data with 32-bit ids, smaller than ASCII; zlib smaller still") {
+  const auto r = refined();
+  UniformRefinementZone<3> z(r.mesh.grid().extents());
+  z.set_box({0, 0, 0}, {2, 2, 2}, true);
+  const auto f = io::cell_fields(r.mesh, z);
+  // Coordinates as a curved or smoothed mesh has them (17 significant digits in ASCII), not small halves.
+  std::vector<Point<3>> points = r.mesh.points();
+  for (Point<3>& x : points) x *= 0.1 * std::acos(-1.0);
+  const io::MeshArrays<3> m{points, r.mesh.elements()};
+  const std::string ascii = io::to_vtu(m, f), raw = io::to_vtu(m, f, io::Encoding::Binary),
+                    zlib = io::to_vtu(m, f, io::Encoding::Zlib);
+  CHECK(raw.find("compressor") == std::string::npos);
+  CHECK(raw.find("<DataArray type=\"Int32\" Name=\"connectivity\" format=\"appended\" offset=\"") != std::string::npos);
+  CHECK(raw.find("<DataArray type=\"Int32\" Name=\"original_cell\"") != std::string::npos);
+  CHECK(raw.find("<DataArray type=\"Float64\" Name=\"scaled_jacobian\"") != std::string::npos);
+  CHECK(zlib.find("compressor=\"vtkZLibDataCompressor\"") != std::string::npos);
+  CHECK(ascii.find("<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">") != std::string::npos);
+  // raw: 8 points' bytes of header and 24 per node, 32 + 4 + 1 per cell and 3 x 4 + 8 of cell data
+  const std::size_t np = r.mesh.node_count(), ne = r.mesh.element_count();
+  const std::size_t data = 8 * 8 + 24 * np + (32 + 4 + 1 + 3 * 4 + 8) * ne;
+  const std::size_t xml = raw.size() - data;
+  CHECK(xml < 2000);
+  CHECK(raw.size() < ascii.size());
+  CHECK(zlib.size() < raw.size());
+}
+
 TEST_CASE("an unknown extension is refused and nothing is written") {
   const auto r = refined();
   UniformRefinementZone<3> z(r.mesh.grid().extents());
