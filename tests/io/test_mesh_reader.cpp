@@ -14,11 +14,12 @@ using namespace pillow_test;
 TEST_CASE("corrupt files: one-line errors naming the file and where") {
   const auto d = scratch();
   const std::string good = (d / "good.vtk").string(), goodu = (d / "good.vtu").string(),
-                    goodb = (d / "good-b.vtk").string();
+                    goodb = (d / "good-b.vtk").string(), goodr = (d / "good-raw.vtu").string();
   const auto r = small_refinement<2>();
   UniformRefinementZone<2> z(r.mesh.grid().extents());
   io::write_mesh<2>(good, r.mesh, io::cell_fields(r.mesh, z));
-  io::write_mesh<2>(goodu, r.mesh, io::cell_fields(r.mesh, z), io::Encoding::Binary);
+  io::write_mesh<2>(goodu, r.mesh, io::cell_fields(r.mesh, z), io::Encoding::Zlib);
+  io::write_mesh<2>(goodr, r.mesh, io::cell_fields(r.mesh, z), io::Encoding::Binary);
   io::write_mesh<2>(goodb, r.mesh, io::cell_fields(r.mesh, z), io::Encoding::Binary);
   auto fails = [&](const std::string& name, const std::string& text, const std::string& expected) {
     const std::string p = (d / name).string();
@@ -36,7 +37,7 @@ TEST_CASE("corrupt files: one-line errors naming the file and where") {
   fails("badtype.vtk", t.substr(0, t.find("CELL_TYPES")) + "CELL_TYPES 1\n77\n", "cell types");
   std::string b = slurp(goodb);
   fails("cut-binary.vtk", b.substr(0, b.find("CELLS") + 40), "cells announced, the file is shorter");
-  // Binary .vtu: raw appended data, each array zlib-compressed; the points come first (a header of 4 UInt64 for
+  // Zlib .vtu: raw appended data, each array zlib-compressed; the points come first (a header of 4 UInt64 for
   // one block, then the block): a byte of that block broken, and the appended data cut short.
   std::string u = slurp(goodu);
   const auto appended = u.find("<AppendedData encoding=\"raw\">\n_") + 31;
@@ -44,6 +45,10 @@ TEST_CASE("corrupt files: one-line errors naming the file and where") {
   badz[appended + 32 + 2] = static_cast<char>(badz[appended + 32 + 2] ^ 0x5a);
   fails("badzlib.vtu", badz, "Points");
   fails("cut.vtu", u.substr(0, appended + 40), "cut.vtu: Points: compressed block 0 runs past the data");
+  // Raw (uncompressed) appended data cut inside the points: their UInt64 byte count says more than is left.
+  const std::string raw = slurp(goodr);
+  fails("cut-raw.vtu", raw.substr(0, raw.find("<AppendedData encoding=\"raw\">\n_") + 31 + 40),
+        "cut-raw.vtu: Points: " + std::to_string(24 * r.mesh.node_count()) + " bytes announced, 32 present");
   fails("huge.vtk",
         "# vtk DataFile Version 3.0\nt\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 2000000000 double\n0 0 0\n",
         "line 5: 2000000000 points announced");
