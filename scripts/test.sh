@@ -4,8 +4,9 @@
 # grids, about 10 more minutes on 2 cores). --sanitize: under
 # AddressSanitizer and UndefinedBehaviorSanitizer, in build-sanitize/, every
 # label but the exhaustive grids (a slice of them runs as the unit test
-# exhaustive.smoke), with fewer property cases and without cli.table (label
-# sanitize-long, 20 minutes under the sanitizers); --sanitize --long runs it too.
+# exhaustive.smoke), with fewer property cases and without the label
+# sanitize-long (the twelve slowest under the sanitizers, cli.table and
+# cli.demo among them: tests/CMakeLists.txt); --sanitize --long runs them too.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/install-deps.sh --test

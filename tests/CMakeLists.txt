@@ -205,9 +205,32 @@ set_tests_properties(cli.refine_box_3d cli.refine_2d_legacy cli.refine_corner_sp
   cli.deterministic_run1 cli.deterministic_run2 cli.deterministic_compare cli.deterministic_compare_summary cli.deterministic_clean
   PROPERTIES LABELS cli)
 if(PILLOW_SANITIZE)
+  # The unit and property cases that take 100-480 s each under the sanitizers (3-60 s in Release), label
+  # sanitize-long there (test.sh --sanitize leaves them out, --sanitize --long runs them); smaller cases run
+  # the same code. doctest's discovered tests exist only once ctest reads their file, so the labels go in a file
+  # ctest includes after it.
+  set(PILLOW_SANITIZE_LONG_CASES
+    "Table 3-1 quality targets of issue 4"
+    "nesting margin: the farthest transition zones measured, one cell inside it (3D)"
+    "adapt an STL cube: every level-2 cell at its faces holds 8 elements, conformal and positive"
+    "level_grid: placeholder cells at the zone's concave corners stay positive (a ball, three levels)"
+    "property: 3D three nested levels: every claim, C4 across levels, pillowref check")
+  set(PILLOW_SANITIZE_LONG_FILE "${CMAKE_CURRENT_BINARY_DIR}/sanitize_long_cases.cmake")
+  file(WRITE ${PILLOW_SANITIZE_LONG_FILE} "")
+  foreach(c ${PILLOW_SANITIZE_LONG_CASES})
+    string(FIND "${c}" "property:" is_property)
+    if(is_property EQUAL 0)
+      set(l property)
+    else()
+      set(l unit)
+    endif()
+    file(APPEND ${PILLOW_SANITIZE_LONG_FILE} "set_tests_properties([==[${c}]==] PROPERTIES LABELS \"${l};sanitize-long\")\n")
+  endforeach()
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${PILLOW_SANITIZE_LONG_FILE})
   # (after the LABELS above, which it extends) The whole Table 3-1 with optimisation runs 20 minutes under the sanitizers
-  # (54 s in Release); test.sh --sanitize leaves it out, --sanitize --long runs it.
-  set_tests_properties(cli.table PROPERTIES LABELS "cli;sanitize-long")
+  # (54 s in Release) and the demo (every shape with the default smoothing) more than 25 minutes; test.sh --sanitize
+  # leaves them out, --sanitize --long runs them (more at the end of this file).
+  set_tests_properties(cli.table cli.demo PROPERTIES LABELS "cli;sanitize-long")
 endif()
 
 # pillowref check (issue 5): our refine's meshes pass in every format, each
@@ -378,6 +401,9 @@ endif()
 add_test(NAME cli.regions_as_placed COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/regions_table.py $<TARGET_FILE:pillowref> --as-placed)
 set_tests_properties(cli.regions_as_placed PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION "36 of 36 regions pass every claim and pillowref check"
   FAIL_REGULAR_EXPRESSION "[|] no [(]")
+# Under the sanitizers, the command-line runs of 3-4 minutes there (the regions; comparisons, adapt and a sphere
+# with the default smoothing) join sanitize-long; the Release run has them all.
 if(PILLOW_SANITIZE)
-  set_tests_properties(cli.regions_as_placed PROPERTIES LABELS "cli;sanitize-long")
+  set_tests_properties(cli.regions_as_placed cli.compare cli.adapt_sphere cli.adapt_torus_inside cli.check_sphere_smoothed
+    PROPERTIES LABELS "cli;sanitize-long")
 endif()
