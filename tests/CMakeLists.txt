@@ -66,8 +66,15 @@ foreach(alt B D)
   endforeach()
   add_test(NAME proof.3x3x2.${alt}.eighth COMMAND exhaustive_regions --grid 3x3x2 --alternative ${alt} --shard 3/8)
   list(APPEND PILLOW_PROOF_TESTS proof.3x3x2.${alt}.eighth)
-  add_test(NAME proof.2x2x4.${alt} COMMAND exhaustive_regions --grid 2x2x4 --alternative ${alt})
-  list(APPEND PILLOW_PROOF_TESTS proof.2x2x4.${alt})
+endforeach()
+# The 2x2x4 grid: whole under D in the default run; under B (about 400 s of one core, the default run's longest
+# test) an eighth there and the whole in proof-long, in two shards.
+add_test(NAME proof.2x2x4.D COMMAND exhaustive_regions --grid 2x2x4 --alternative D)
+add_test(NAME proof.2x2x4.B.eighth COMMAND exhaustive_regions --grid 2x2x4 --alternative B --shard 5/8)
+list(APPEND PILLOW_PROOF_TESTS proof.2x2x4.D proof.2x2x4.B.eighth)
+foreach(shard RANGE 1)
+  add_test(NAME proof-long.2x2x4.B.shard${shard} COMMAND exhaustive_regions --grid 2x2x4 --alternative B --shard ${shard}/2)
+  list(APPEND PILLOW_PROOF_LONG_TESTS proof-long.2x2x4.B.shard${shard})
 endforeach()
 # Three-refinement (INTERPRETATIONS I24): every region of a 3x3 quad grid and of a
 # 2x2x2 hex grid under every Alternative, of the 4x4 grid under D; the
