@@ -67,14 +67,15 @@ foreach(alt B D)
   add_test(NAME proof.3x3x2.${alt}.eighth COMMAND exhaustive_regions --grid 3x3x2 --alternative ${alt} --shard 3/8)
   list(APPEND PILLOW_PROOF_TESTS proof.3x3x2.${alt}.eighth)
 endforeach()
-# The 2x2x4 grid: whole under D in the default run; under B (about 400 s of one core, the default run's longest
-# test) an eighth there and the whole in proof-long, in two shards.
-add_test(NAME proof.2x2x4.D COMMAND exhaustive_regions --grid 2x2x4 --alternative D)
-add_test(NAME proof.2x2x4.B.eighth COMMAND exhaustive_regions --grid 2x2x4 --alternative B --shard 5/8)
-list(APPEND PILLOW_PROOF_TESTS proof.2x2x4.D proof.2x2x4.B.eighth)
-foreach(shard RANGE 1)
-  add_test(NAME proof-long.2x2x4.B.shard${shard} COMMAND exhaustive_regions --grid 2x2x4 --alternative B --shard ${shard}/2)
-  list(APPEND PILLOW_PROOF_LONG_TESTS proof-long.2x2x4.B.shard${shard})
+# The 2x2x4 grid (about 340 s of one core under B, 200 s under D: the default run's longest tests): an eighth of
+# each in the default run, the whole in proof-long, in two shards each.
+foreach(alt B D)
+  add_test(NAME proof.2x2x4.${alt}.eighth COMMAND exhaustive_regions --grid 2x2x4 --alternative ${alt} --shard 5/8)
+  list(APPEND PILLOW_PROOF_TESTS proof.2x2x4.${alt}.eighth)
+  foreach(shard RANGE 1)
+    add_test(NAME proof-long.2x2x4.${alt}.shard${shard} COMMAND exhaustive_regions --grid 2x2x4 --alternative ${alt} --shard ${shard}/2)
+    list(APPEND PILLOW_PROOF_LONG_TESTS proof-long.2x2x4.${alt}.shard${shard})
+  endforeach()
 endforeach()
 # Three-refinement (INTERPRETATIONS I24): every region of a 3x3 quad grid and of a
 # 2x2x2 hex grid under every Alternative, of the 4x4 grid under D; the
@@ -234,6 +235,9 @@ if(PILLOW_SANITIZE)
     file(APPEND ${PILLOW_SANITIZE_LONG_FILE} "set_tests_properties([==[${c}]==] PROPERTIES LABELS \"${l};sanitize-long\")\n")
   endforeach()
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${PILLOW_SANITIZE_LONG_FILE})
+  # ctest ignores a name it does not know: a renamed case would rejoin the short run unnoticed; this fails instead.
+  add_test(NAME sanitize_long_labels COMMAND ${CMAKE_CTEST_COMMAND} -N -L sanitize-long WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
+  set_tests_properties(sanitize_long_labels PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "Total Tests: 12\n")
   # (after the LABELS above, which it extends) The whole Table 3-1 with optimisation runs 20 minutes under the sanitizers
   # (54 s in Release) and the demo (every shape with the default smoothing) more than 25 minutes; test.sh --sanitize
   # leaves them out, --sanitize --long runs them (more at the end of this file).
@@ -414,3 +418,10 @@ if(PILLOW_SANITIZE)
   set_tests_properties(cli.regions_as_placed cli.compare cli.adapt_sphere cli.adapt_torus_inside cli.check_sphere_smoothed
     PROPERTIES LABELS "cli;sanitize-long")
 endif()
+
+# ctest starts the costliest tests first; a fresh build directory has no record of their times, so the longest
+# (seconds of one core in Release) say theirs, or they start last and run alone at the end of a -j2 run.
+set_tests_properties(cli.regions_as_placed PROPERTIES COST 180)
+set_tests_properties(proof.3x3x2.B.eighth PROPERTIES COST 140)
+set_tests_properties(cli.demo PROPERTIES COST 120)
+set_tests_properties(cli.table proof.3x3x2.D.eighth PROPERTIES COST 110)

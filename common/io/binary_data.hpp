@@ -134,8 +134,9 @@ class ZlibBlockWriter {
 class RawArrayWriter {
  public:
   static constexpr std::size_t kBufferSize = std::size_t{1} << 16;
-  RawArrayWriter(std::ostream& out, std::uint64_t bytes) : out_(out), buffer_(kBufferSize) {
+  RawArrayWriter(std::ostream& out, std::uint64_t bytes) : out_(out), buffer_(kBufferSize), announced_(bytes) {
     put_little_endian<std::uint64_t>(bytes);
+    put_ = 0;  // the count itself is not the array's
   }
   template <class T>
   void put_little_endian(T value) {
@@ -143,9 +144,16 @@ class RawArrayWriter {
     const auto b = little_endian_bytes(value);
     std::memcpy(buffer_.data() + used_, b.data(), sizeof(T));
     used_ += sizeof(T);
+    put_ += sizeof(T);
   }
   /// Write what is buffered. @post the array is complete on the stream.
-  void finish() { flush(); }
+  /// @throws std::logic_error when the values put are not the bytes announced (a corrupt file otherwise).
+  void finish() {
+    flush();
+    if (put_ != announced_)
+      throw std::logic_error("raw .vtu array: " + std::to_string(put_) + " bytes written, " +
+                             std::to_string(announced_) + " announced");
+  }
 
  private:
   void flush() {
@@ -155,6 +163,7 @@ class RawArrayWriter {
   std::ostream& out_;
   Bytes buffer_;
   std::size_t used_ = 0;
+  std::uint64_t announced_ = 0, put_ = 0;
 };
 
 /// Inflate a zlib stream whose uncompressed size is known.

@@ -89,3 +89,13 @@ TEST_CASE("RawArrayWriter: a UInt64 byte count, then the values, across several 
   for (std::size_t k : {std::size_t{0}, std::size_t{1}, n / 2, n - 1})
     CHECK(io::decode_number(p + 8 + 8 * k, {8, io::NumberType::Real}, false) == 0.25 * static_cast<double>(k));
 }
+
+TEST_CASE("RawArrayWriter: fewer or more bytes than announced is an error, not a corrupt file") {
+  std::ostringstream o;
+  io::RawArrayWriter shorter(o, 16);
+  shorter.put_little_endian(1.0);
+  CHECK_THROWS_WITH_AS(shorter.finish(), "raw .vtu array: 8 bytes written, 16 announced", std::logic_error);
+  io::RawArrayWriter longer(o, 4);
+  longer.put_little_endian(1.0);
+  CHECK_THROWS_AS(longer.finish(), std::logic_error);
+}
