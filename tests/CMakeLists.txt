@@ -25,7 +25,10 @@ target_include_directories(unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(unit_tests PRIVATE PILLOW_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_link_libraries(unit_tests PRIVATE doctest::doctest)
 pillow_use_front_ends(unit_tests)
-doctest_discover_tests(unit_tests PROPERTIES LABELS unit)
+# A case whose name holds a ';' would become a CMake list: its ctest would select no case and pass having run
+# nothing; a run of no case fails instead.
+set(PILLOW_NO_CASE_RUN "test cases: +0 [|]")
+doctest_discover_tests(unit_tests PROPERTIES LABELS unit FAIL_REGULAR_EXPRESSION "${PILLOW_NO_CASE_RUN}")
 
 # Property tests (rapidcheck through tests/support/rapidcheck_doctest.hpp).
 # ctest pins the seed; run ./property_tests directly with RC_PARAMS to run
@@ -40,7 +43,7 @@ target_compile_definitions(property_tests PRIVATE PILLOW_TEST_DATA="${CMAKE_CURR
 target_link_libraries(property_tests PRIVATE pillow_check pillow_doctest_main doctest::doctest rapidcheck)
 target_compile_options(property_tests PRIVATE -O1)  # generators and properties; the code under test is in the libraries
 pillow_use_front_ends(property_tests)  # the nested levels' properties run the command line's layer
-doctest_discover_tests(property_tests PROPERTIES LABELS property ENVIRONMENT "RC_PARAMS=${PILLOW_RC_PARAMS}")
+doctest_discover_tests(property_tests PROPERTIES LABELS property ENVIRONMENT "RC_PARAMS=${PILLOW_RC_PARAMS}" FAIL_REGULAR_EXPRESSION "${PILLOW_NO_CASE_RUN}")
 
 # Exhaustive small-scope checks: every region of a 4x4 quad grid (all four
 # Alternatives) and of a 3x3x2 and a 2x2x4 hex grid (Alternatives B and D),

@@ -57,7 +57,7 @@ TEST_CASE("VTU: header counts and the four cell-data arrays") {
     CHECK(text.find(std::string("Name=\"") + name + "\"") != std::string::npos);
 }
 
-TEST_CASE("binary VTU: raw appended data with 32-bit ids, smaller than ASCII; zlib smaller still") {
+TEST_CASE("binary VTU: raw appended data with 32-bit ids, smaller than ASCII, and zlib smaller still") {
   const auto r = refined();
   UniformRefinementZone<3> z(r.mesh.grid().extents());
   z.set_box({0, 0, 0}, {2, 2, 2}, true);
