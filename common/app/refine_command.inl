@@ -173,9 +173,7 @@ int commit_refinement(const RefineRequest& q, const io::MeshArrays<D>& mesh, con
     mesh_file.reset();  // discarded: no file, no temporary
   }
   if (mesh_file) {
-    in_phase("writing " + q.output, [&] {
-      io::write_mesh<D>(*mesh_file, mesh, fields, output_encoding(q));
-    });
+    in_phase("writing " + q.output, [&] { io::write_mesh<D>(*mesh_file, mesh, fields, output_encoding(q)); });
     outputs.push_back(mesh_file.get());
   }
   if (summary_file) {

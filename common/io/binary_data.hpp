@@ -111,7 +111,8 @@ class ZlibBlockWriter {
     std::size_t i = 0;
     while (i < b.size()) {  // a value may straddle two blocks
       const std::size_t n = std::min(b.size() - i, kBlockSize - block_.size());
-      block_.insert(block_.end(), b.begin() + static_cast<std::ptrdiff_t>(i), b.begin() + static_cast<std::ptrdiff_t>(i + n));
+      block_.insert(block_.end(), b.begin() + static_cast<std::ptrdiff_t>(i),
+                    b.begin() + static_cast<std::ptrdiff_t>(i + n));
       i += n;
       if (block_.size() == kBlockSize) flush();
     }

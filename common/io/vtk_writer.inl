@@ -55,7 +55,8 @@ std::vector<VtuArray> vtu_binary_arrays(const MeshArrays<D>& mesh, const CellFie
   a[1].count = ne * corners;
   a[2].count = ne;
   for (const CellField& c : f) {
-    VtuArray v = c.integer ? integers(std::all_of(c.values.begin(), c.values.end(), fits_int32)) : VtuArray{"Float64", 8, 0};
+    VtuArray v =
+        c.integer ? integers(std::all_of(c.values.begin(), c.values.end(), fits_int32)) : VtuArray{"Float64", 8, 0};
     v.count = c.values.size();
     a.push_back(v);
   }
@@ -89,7 +90,8 @@ void put_vtu_array(Writer& w, std::size_t k, const std::vector<VtuArray>& arrays
       return;
     }
     case 2:
-      for (std::uint64_t e = 0; e < a.count; ++e) put_integer(w, a, static_cast<std::int64_t>(e + 1) * Cube<D>::corners);
+      for (std::uint64_t e = 0; e < a.count; ++e)
+        put_integer(w, a, static_cast<std::int64_t>(e + 1) * Cube<D>::corners);
       return;
     case 3:
       for (std::uint64_t e = 0; e < a.count; ++e) w.put_little_endian(static_cast<std::uint8_t>(vtk_cell_type<D>()));
@@ -126,7 +128,8 @@ void write_vtu(std::ostream& o, const MeshArrays<D>& mesh, const CellFields& f, 
   const auto np = static_cast<std::uint64_t>(mesh.points.size()), ne = static_cast<std::uint64_t>(mesh.cells.size());
   // Binary: each array's offset into the appended data goes into its DataArray element, so the sizes come
   // first: computed for raw data, by compressing every array first for zlib.
-  const std::vector<detail::VtuArray> arrays = bin ? detail::vtu_binary_arrays<D>(mesh, f) : std::vector<detail::VtuArray>{};
+  const std::vector<detail::VtuArray> arrays =
+      bin ? detail::vtu_binary_arrays<D>(mesh, f) : std::vector<detail::VtuArray>{};
   std::vector<Bytes> compressed;
   std::vector<std::uint64_t> at;
   std::uint64_t offset = 0;
@@ -155,8 +158,8 @@ void write_vtu(std::ostream& o, const MeshArrays<D>& mesh, const CellFields& f, 
   o << "<Points>\n<DataArray type=\"" << type("Float64") << "\" NumberOfComponents=\"3\" " << format() << ">\n";
   if (!bin)
     for (const Point<D>& x : mesh.points) write_point<D>(o, x);
-  o << "</DataArray>\n</Points>\n<Cells>\n<DataArray type=\"" << type("Int64") << "\" Name=\"connectivity\" " << format()
-    << ">\n";
+  o << "</DataArray>\n</Points>\n<Cells>\n<DataArray type=\"" << type("Int64") << "\" Name=\"connectivity\" "
+    << format() << ">\n";
   if (!bin)
     for (const auto& cell : mesh.cells) {
       for (int v = 0; v < Cube<D>::corners; ++v) o << (v ? " " : "") << cell[perm[v]];
@@ -181,7 +184,8 @@ void write_vtu(std::ostream& o, const MeshArrays<D>& mesh, const CellFields& f, 
     o << "<AppendedData encoding=\"raw\">\n_";
     for (std::size_t k = 0; k < arrays.size(); ++k)
       if (zlib) {
-        o.write(reinterpret_cast<const char*>(compressed[k].data()), static_cast<std::streamsize>(compressed[k].size()));
+        o.write(reinterpret_cast<const char*>(compressed[k].data()),
+                static_cast<std::streamsize>(compressed[k].size()));
       } else {
         RawArrayWriter w(o, arrays[k].bytes());
         detail::put_vtu_array<D>(w, k, arrays, mesh, f);

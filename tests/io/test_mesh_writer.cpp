@@ -10,7 +10,6 @@
 using namespace pillow;
 using namespace pillow_test;
 
-
 TEST_CASE("round trips: VTK legacy and XML (ASCII, binary and zlib) and Gmsh 4.1 read back as the mesh written") {
   for (const auto enc : {io::Encoding::Ascii, io::Encoding::Binary, io::Encoding::Zlib}) {
     const std::string tag = enc == io::Encoding::Ascii ? "ascii" : enc == io::Encoding::Binary ? "binary" : "zlib";
