@@ -100,11 +100,17 @@ std::string format_comparison(const std::vector<ComparisonRow>& rows, bool smoot
           << std::setw(10) << opt(t.three_after, 4) << "\n";
       }
   // The thesis's remarks (Ch. 4), checked on our rows.
-  bool fewer = true, better_before = true, better_after = true, thesis_before = true, thesis_after = true;
+  bool fewer = true, thesis_before = true, thesis_after = true;
+  // The rows where two-refinement's minimum is below three-refinement's, as "shape (two < three)".
+  std::string worse_before, worse_after;
+  auto note_worse = [&](std::string& list, const ComparisonRow& r, double two, double three) {
+    if (two >= three) return;
+    list += (list.empty() ? "" : ", ") + r.shape + " (" + fixed(two, 4) + " < " + fixed(three, 4) + ")";
+  };
   for (const ComparisonRow& r : rows) {
     fewer = fewer && r.ratio() > 2;
-    better_before = better_before && r.two.before >= r.three.before;
-    better_after = better_after && r.two.after >= r.three.after;
+    note_worse(worse_before, r, r.two.before, r.three.before);
+    note_worse(worse_after, r, r.two.after, r.three.after);
     for (const Table41Reference& t : table_4_1_reference())
       if (t.shape == r.shape) {
         thesis_before = thesis_before && (!t.two_before || r.two.before >= *t.two_before);
@@ -112,12 +118,13 @@ std::string format_comparison(const std::vector<ComparisonRow>& rows, bool smoot
       }
   }
   auto verdict = [](bool b) { return b ? "yes" : "NO"; };
+  auto rows_verdict = [](const std::string& worse) { return worse.empty() ? std::string("yes") : "NO on " + worse; };
   o << "\nThesis Ch. 4, on our rows:\n"
     << "  two-refinement yields fewer elements by more than a factor of 2 (ratio > 2):    " << verdict(fewer) << "\n"
-    << "  two-refinement quality at least three-refinement's, before smoothing:        " << verdict(better_before)
+    << "  two-refinement quality at least three-refinement's, before smoothing:        " << rows_verdict(worse_before)
     << "\n"
     << "  two-refinement quality at least three-refinement's, after smoothing:         "
-    << (smoothed ? verdict(better_after) : "not smoothed") << "\n"
+    << (smoothed ? rows_verdict(worse_after) : "not smoothed") << "\n"
     << "  our two-refinement at least the thesis's before smoothing:                   " << verdict(thesis_before)
     << "\n"
     << "  our two-refinement at least the thesis's after smoothing:                    "

@@ -265,9 +265,11 @@ foreach(fmt vtu msh)
   set_tests_properties(cli.refine3_stair_${fmt} PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION "every check passes")
 endforeach()
 add_test(NAME cli.compare COMMAND ${PR} compare --smooth none)
+# Since placement repairs its low elements (INTERPRETATIONS I28), three-refinement's cube as placed is above
+# two-refinement's (0.509 against 0.501); that row, and it alone, may say so (README "Three-refinement").
 set_tests_properties(cli.compare PROPERTIES LABELS cli
-  PASS_REGULAR_EXPRESSION "test-b +2632 .*hold.*factor of 2 \\(ratio > 2\\): +yes.*before smoothing: +yes.*thesis's before smoothing: +yes"
-  FAIL_REGULAR_EXPRESSION "FAIL|NO")
+  PASS_REGULAR_EXPRESSION "test-b +2632 .*hold.*factor of 2 \\(ratio > 2\\): +yes.*before smoothing: +(yes|NO on cube \\([0-9.]+ < [0-9.]+\\)[^,]).*thesis's before smoothing: +yes"
+  FAIL_REGULAR_EXPRESSION "FAIL")
 add_test(NAME proof-long.compare_smoothed COMMAND ${PR} compare)
 set_tests_properties(proof-long.compare_smoothed PROPERTIES LABELS proof-long
   PASS_REGULAR_EXPRESSION "factor of 2 \\(ratio > 2\\): +yes" FAIL_REGULAR_EXPRESSION "FAIL")
@@ -412,8 +414,13 @@ endif()
 # and spherical-shell grids, as placed: every one passes every claim and
 # `pillowref check` (refine exits 3 otherwise). About 80 s; under the
 # sanitizers it joins sanitize-long.
-add_test(NAME cli.regions_as_placed COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/regions_table.py $<TARGET_FILE:pillowref> --as-placed)
-set_tests_properties(cli.regions_as_placed PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION "36 of 36 regions pass every claim and pillowref check"
+# The regions on the uniform and warped grids; those on the cylindrical and spherical shells (about 250 s since
+# placement repairs its low elements) are proof-long, which CI runs too.
+add_test(NAME cli.regions_as_placed COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/regions_table.py $<TARGET_FILE:pillowref> --as-placed --except shell)
+set_tests_properties(cli.regions_as_placed PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION "22 of 22 regions pass every claim and pillowref check"
+  FAIL_REGULAR_EXPRESSION "[|] no [(]")
+add_test(NAME proof-long.regions_as_placed_shells COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/regions_table.py $<TARGET_FILE:pillowref> --as-placed --only shell)
+set_tests_properties(proof-long.regions_as_placed_shells PROPERTIES LABELS proof-long PASS_REGULAR_EXPRESSION "14 of 14 regions pass every claim and pillowref check"
   FAIL_REGULAR_EXPRESSION "[|] no [(]")
 # Under the sanitizers, the command-line runs of 3-4 minutes there (the regions; comparisons, adapt and a sphere
 # with the default smoothing) join sanitize-long; the Release run has them all.
@@ -424,7 +431,7 @@ endif()
 
 # ctest starts the costliest tests first; a fresh build directory has no record of their times, so the longest
 # (seconds of one core in Release) say theirs, or they start last and run alone at the end of a -j2 run.
-set_tests_properties(cli.regions_as_placed PROPERTIES COST 180)
+set_tests_properties(cli.regions_as_placed PROPERTIES COST 100)
 set_tests_properties(proof.3x3x2.B.eighth PROPERTIES COST 140)
 set_tests_properties(cli.demo PROPERTIES COST 120)
 set_tests_properties(cli.table proof.3x3x2.D.eighth PROPERTIES COST 110)

@@ -29,8 +29,13 @@
 ///     steps (smooth/local_minimizer.hpp) on a smooth stand-in for the
 ///     minimum scaled Jacobian of the corners it moves; every accepted move
 ///     keeps them valid and no moving hex's centre below the margin (or below
-///     its start, where it starts lower). Only this pillow's duplicates move: original
-///     nodes and earlier pillows' nodes stay where they are.
+///     its start, where it starts lower), and no edge at it shorter than
+///     kMinEdgeKept of its shortest. Only this pillow's duplicates move.
+///  4. Repair of the low elements. Where an affected element is still below
+///     kRepairBelow, its nodes other than the grid's (this pillow's
+///     duplicates, and the nodes earlier pillows placed, the original nodes
+///     of F among them) take more sweeps of the same search; an earlier node
+///     stays on the grid planes it lies on and inside its parametric cell.
 
 #include <algorithm>
 #include <cmath>
@@ -68,6 +73,15 @@ inline constexpr double kSearchEnough = 0.9;
 /// placed distance from its original (scaled Jacobians cannot see a pillow
 /// element squashed flat).
 inline constexpr double kMinStepKept = 0.5;
+
+/// The searches of steps 3 and 4 keep every edge at a moving node at least
+/// this fraction of its shortest edge where they found it (claim C1: scaled
+/// Jacobians cannot see two nodes closing on each other).
+inline constexpr double kMinEdgeKept = 0.5;
+
+/// Step 4 repairs the elements of a pillow whose lowest scaled corner
+/// Jacobian is below this, moving all their nodes but the grid's.
+inline constexpr double kRepairBelow = 0.5;
 
 /// Untangling (step 2b) pushes every moving corner's scaled Jacobian toward
 /// at least this.

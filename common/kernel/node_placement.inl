@@ -1,6 +1,7 @@
 #pragma once
 /// @file node_placement.inl
-/// Bodies of node_placement.hpp: the structured step, validity halvings and the local quality search.
+/// Bodies of node_placement.hpp: the structured step, validity halvings, the local quality search and the repair of
+/// the low elements.
 
 #include <algorithm>
 #include <cmath>
@@ -235,18 +236,18 @@ int place_duplicates(Mesh<D>& mesh, std::vector<Duplicate<D>>& dups, const std::
   // halvings and the untangling left there), so that a centre below the
   // margin bounds the search without blocking it.
   std::vector<double> centre_floor;
-  auto gather = [&](const Duplicate<D>& dp) {
+  auto gather = [&](NodeId node) {
     moving.clear();
     centre_floor.clear();
     scale = inf;
-    for (ElementId e : mesh.elements_of_node(dp.copy)) {
+    for (ElementId e : mesh.elements_of_node(node)) {
       const auto& v = mesh.element(e);
-      const int k = static_cast<int>(std::find(v.begin(), v.end(), dp.copy) - v.begin());
+      const int k = static_cast<int>(std::find(v.begin(), v.end(), node) - v.begin());
       moving.emplace_back(detail::PlacementCorners<D>(mesh, e), k);
       if constexpr (detail::PlacementCorners<D>::has_centre)
         centre_floor.push_back(detail::nan_low_min(kMinScaledCorner, moving.back().first.centre_quality()));
       for (int d = 0; d < D; ++d)
-        scale = std::min(scale, (mesh.param(v[Cube<D>::neighbour(k, d)]) - mesh.param(dp.copy)).norm());
+        scale = std::min(scale, (mesh.param(v[Cube<D>::neighbour(k, d)]) - mesh.param(node)).norm());
     }
   };
   // Calls f(q, false, kMinScaledCorner) on every moving corner's quality with
@@ -265,12 +266,102 @@ int place_duplicates(Mesh<D>& mesh, std::vector<Duplicate<D>>& dups, const std::
     }
   };
 
+  // The shortest physical edge at the node `gather` took, with the node at p:
+  // the scaled Jacobian normalises edges away, so the searches bound it
+  // from below themselves (claim C1).
+  auto shortest_edge = [&](const Point<D>& p) {
+    const Point<D> x = grid.map(p);
+    double m = inf;
+    for (const auto& [corners, k] : moving)
+      for (int d = 0; d < D; ++d) m = std::min(m, (x - corners.x[Cube<D>::neighbour(k, d)]).norm());
+    return m;
+  };
+  // Sum of (1/q)^8 over the moving corners with the node `gather` took at p,
+  // +inf where a corner falls below kMinScaledCorner, a moving hex's centre
+  // below centre_floor, or `admissible(p)` is false (steps 3 and 4).
+  auto inverse_power_sum = [&](const Point<D>& p, auto&& admissible) {
+    if (!admissible(p)) return inf;
+    double sum = 0;
+    bool valid = true;
+    for_each_moving(p, [&](double q, bool centre, double floor) {
+      if (!(q >= floor)) return valid = false;
+      if (!centre) sum += inverse_power(q);  // the centre bounds the search, the corners steer it
+      return true;
+    });
+    return valid ? sum : inf;
+  };
+
+  // A node steps 2b and 4 move beyond step 3's: an earlier pillow's node
+  // moves along the axes on whose grid planes it does not lie, inside its
+  // parametric cell (claim C6); any of them keeps every edge at it at least
+  // kMinEdgeKept of its shortest edge when it was taken.
+  struct MovableNode {
+    NodeId node = -1;
+    unsigned free = 0;
+    int dup = -1;      ///< index in dups, or -1 for an earlier pillow's node
+    Index<D> cell{};   ///< an earlier node's parametric cell (floor of its coordinates)
+    double edge_floor = 0;
+  };
+  auto movable = [&](NodeId n) {
+    MovableNode m;
+    m.node = n;
+    m.dup = index_of(n);
+    if (m.dup >= 0) {
+      m.free = dups[m.dup].free_axes;
+    } else {
+      const Point<D>& u = mesh.param(n);
+      for (int a = 0; a < D; ++a) {
+        m.cell[a] = static_cast<int>(std::floor(u[a]));
+        if (u[a] != m.cell[a]) m.free |= 1u << a;
+      }
+    }
+    gather(n);
+    m.edge_floor = kMinEdgeKept * shortest_edge(mesh.param(n));
+    return m;
+  };
+  auto admissible = [&](const MovableNode& m, const Point<D>& p) {
+    if (shortest_edge(p) < m.edge_floor) return false;
+    if (m.dup >= 0) {
+      const Duplicate<D>& dp = dups[m.dup];
+      return (p - mesh.param(dp.original)).norm() >= kMinStepKept * dp.rho * dp.step.norm();
+    }
+    for (int a = 0; a < D; ++a)
+      if (std::floor(p[a]) != m.cell[a]) return false;
+    return true;
+  };
+  // The nodes, other than the grid's, of the affected elements that
+  // `select` picks: this pillow's duplicates and earlier pillows' nodes.
+  auto movable_nodes = [&](auto&& select) {
+    std::vector<NodeId> nodes;
+    for (ElementId e : affected)
+      if (select(e))
+        for (NodeId n : mesh.element(e))
+          if (n >= grid.node_count()) nodes.push_back(n);
+    std::sort(nodes.begin(), nodes.end());
+    nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+    std::vector<MovableNode> out;
+    for (NodeId n : nodes) out.push_back(movable(n));
+    return out;
+  };
+
   // 2b. untangling: where the halvings ran out (a direction that is wrong
   //     in physical or parametric space stays wrong at any length), each
   //     duplicate of an element still below the margin minimises the sum of
   //     (kUntangleTarget - q)^2 over its moving corners and moving hex centres
-  //     below the target, a finite objective that an invalid start can descend.
+  //     below the target, a finite objective that an invalid start can descend;
+  //     then the earlier pillows' nodes of those elements do, where they still
+  //     are below the margin (a configuration this pillow's duplicates alone
+  //     cannot repair, e.g. one step 4 of an earlier pillow left).
   if (!all_valid && !bad.empty()) {
+    auto untangle_objective = [&](const Point<D>& p, double penalty) {
+      double sum = penalty;
+      for_each_moving(p, [&](double q, bool, double) {
+        const double gap = std::isnan(q) ? 2.0 : std::max(0.0, kUntangleTarget - q);
+        sum += gap * gap;
+        return true;
+      });
+      return sum;
+    };
     std::vector<char> stuck(dups.size(), 0);
     for (ElementId e : affected)
       if (!detail::valid_with_margin(mesh, e))
@@ -280,22 +371,29 @@ int place_duplicates(Mesh<D>& mesh, std::vector<Duplicate<D>>& dups, const std::
       for (std::size_t i = 0; i < dups.size(); ++i) {
         if (!stuck[i]) continue;
         Duplicate<D>& dp = dups[i];
-        gather(dp);
+        gather(dp.copy);
         const Point<D> origin = mesh.param(dp.original);
         auto objective = [&](const Point<D>& p) {
-          double sum = (p - origin).norm() < kMinStepKept * dp.rho * dp.step.norm() ? 1.0 : 0.0;
-          for_each_moving(p, [&](double q, bool, double) {
-            const double gap = std::isnan(q) ? 2.0 : std::max(0.0, kUntangleTarget - q);
-            sum += gap * gap;
-            return true;
-          });
-          return sum;
+          return untangle_objective(p, (p - origin).norm() < kMinStepKept * dp.rho * dp.step.norm() ? 1.0 : 0.0);
         };
         const Point<D> start = mesh.param(dp.copy);
         const double f0 = objective(start);
         if (f0 == 0) continue;
         const LocalMinimum<D> best = minimize_locally<D>(start, f0, dp.free_axes, scale, objective, opt.search);
         mesh.place(dp.copy, best.p);
+      }
+    std::vector<MovableNode> earlier =
+        movable_nodes([&](ElementId e) { return !detail::valid_with_margin(mesh, e); });
+    std::erase_if(earlier, [](const MovableNode& m) { return m.dup >= 0; });
+    for (int sweep = 0; sweep < opt.search_sweeps; ++sweep)
+      for (const MovableNode& m : earlier) {
+        gather(m.node);
+        auto objective = [&](const Point<D>& p) { return admissible(m, p) ? untangle_objective(p, 0.0) : inf; };
+        const Point<D> start = mesh.param(m.node);
+        const double f0 = objective(start);
+        if (f0 == 0 || !std::isfinite(f0)) continue;
+        const LocalMinimum<D> best = minimize_locally<D>(start, f0, m.free, scale, objective, opt.search);
+        mesh.place(m.node, best.p);
       }
   }
 
@@ -307,27 +405,25 @@ int place_duplicates(Mesh<D>& mesh, std::vector<Duplicate<D>>& dups, const std::
   //    placement. The high exponent makes the sum
   //    a smooth stand-in for the minimum that still improves every corner,
   //    which leaves later pillows better elements to cut (proofs/jacobian.md).
+  // Per duplicate, the shortest edge the searches may leave at it:
+  // kMinEdgeKept of its shortest edge where steps 1-2 put it.
+  std::vector<double> edge_floor(dups.size(), -1.0);
   for (int sweep = 0; sweep < opt.search_sweeps; ++sweep)
-    for (auto& dp : dups) {
-      gather(dp);
+    for (std::size_t i = 0; i < dups.size(); ++i) {
+      const Duplicate<D>& dp = dups[i];
+      gather(dp.copy);
+      const Point<D> start = mesh.param(dp.copy);
+      if (edge_floor[i] < 0) edge_floor[i] = kMinEdgeKept * shortest_edge(start);
       // The scaled Jacobian does not see thickness: a pillow element squashed
       // flat keeps perfect corners. The search may not bring the duplicate
       // closer to its original than kMinStepKept of where steps 1 and 2 put
-      // it (C1's shortest-edge bound, proofs/jacobian.md).
+      // it, nor shorten an edge at it below edge_floor (C1, proofs/jacobian.md).
       const Point<D> origin = mesh.param(dp.original);
       const double min_distance = kMinStepKept * dp.rho * dp.step.norm();
-      auto objective = [&](const Point<D>& p) {
-        if ((p - origin).norm() < min_distance) return inf;
-        double sum = 0;
-        bool valid = true;
-        for_each_moving(p, [&](double q, bool centre, double floor) {
-          if (!(q >= floor)) return valid = false;
-          if (!centre) sum += inverse_power(q);  // the centre bounds the search, the corners steer it
-          return true;
-        });
-        return valid ? sum : inf;
+      auto admissible = [&](const Point<D>& p) {
+        return (p - origin).norm() >= min_distance && shortest_edge(p) >= edge_floor[i];
       };
-      const Point<D> start = mesh.param(dp.copy);
+      auto objective = [&](const Point<D>& p) { return inverse_power_sum(p, admissible); };
       const double f0 = objective(start);
       // The objective no larger than if every moving corner had
       // kSearchEnough: nothing worth the search.
@@ -336,6 +432,44 @@ int place_duplicates(Mesh<D>& mesh, std::vector<Duplicate<D>>& dups, const std::
       const LocalMinimum<D> best = minimize_locally<D>(start, f0, dp.free_axes, scale, objective, opt.search);
       mesh.place(dp.copy, best.p);
     }
+
+  // 4. repair of the low elements: the duplicates of step 3 each moved with
+  //    the others fixed, and the nodes of earlier pillows (the original nodes
+  //    of F among them) not at all, which is what bounds the worst elements
+  //    (proofs/jacobian.md). Every node but the grid's of an affected element
+  //    whose lowest scaled corner Jacobian is below kRepairBelow takes
+  //    opt.repair_sweeps more sweeps of step 3's search (MovableNode: where
+  //    each may go).
+  if (opt.repair_sweeps > 0) {
+    const std::vector<MovableNode> low = movable_nodes([&](ElementId e) {
+      const detail::PlacementCorners<D> x(mesh, e);
+      double q = inf;
+      for (int c = 0; c < Cube<D>::corners; ++c) q = detail::nan_low_min(q, x.quality(c));
+      return q < kRepairBelow;
+    });
+    LocalMinimizerOptions repair_search = opt.search;
+    repair_search.iterations = opt.repair_iterations;
+    for (int sweep = 0; sweep < opt.repair_sweeps; ++sweep)
+      for (const MovableNode& m : low) {
+        gather(m.node);
+        auto objective = [&](const Point<D>& p) {
+          return inverse_power_sum(p, [&](const Point<D>& q) { return admissible(m, q); });
+        };
+        const Point<D> start = mesh.param(m.node);
+        // Nothing to repair where every corner moving with the node is
+        // already at kRepairBelow (a sweep before lifted them).
+        double lowest = inf;
+        for_each_moving(start, [&](double q, bool centre, double) {
+          if (!centre) lowest = detail::nan_low_min(lowest, q);
+          return true;
+        });
+        if (!(lowest < kRepairBelow)) continue;
+        const double f0 = objective(start);
+        if (!std::isfinite(f0)) continue;
+        const LocalMinimum<D> best = minimize_locally<D>(start, f0, m.free, scale, objective, repair_search);
+        mesh.place(m.node, best.p);
+      }
+  }
 
   int invalid = 0;
   for (ElementId e : affected) invalid += !detail::valid_with_margin(mesh, e);

@@ -17,6 +17,8 @@ struct PlacementOptions {
   int max_halvings = 6;          ///< validity loop bound (then untangling, node_placement.hpp step 2b)
   int search_sweeps = 3;         ///< quality-search sweeps over the duplicates (0: structured guess only)
   LocalMinimizerOptions search;  ///< per duplicate and sweep
+  int repair_sweeps = 5;         ///< sweeps of the low elements' repair (node_placement.hpp step 4; 0: none)
+  int repair_iterations = 10;    ///< Newton iterations per node and repair sweep
 };
 
 }  // namespace pillow

@@ -3,9 +3,11 @@
 // is shortened until every corner is valid; a grid plane the S cells share is kept.
 #include <doctest/doctest.h>
 
+#include "common/check/claims.hpp"
 #include "common/kernel/pillow.hpp"
 #include "common/kernel/shrink_set.hpp"
 #include "kernel_fixtures.hpp"
+#include "support/mesh_measures.hpp"
 
 using namespace pillow;
 using namespace pillow_test;
@@ -77,4 +79,32 @@ TEST_CASE("cell-fixed axes: a duplicate between S cells on both sides of a grid 
   CHECK(fixed[static_cast<std::size_t>(middle)] == 0b01u);  // x = 2 is shared by both cells
   const auto steps = structured_steps(m, s, f, cones, fixed);
   CHECK(steps[static_cast<std::size_t>(middle)].isApprox(Point<2>(0, 1)));  // straight up, along the plane
+}
+
+TEST_CASE("placement's repair of the low elements: a ball of radius 4 as placed reaches 0.2, every claim holding") {
+  // Issue 14's bound before smoothing. Before the repair (node_placement.hpp
+  // step 4) moved the nodes earlier pillows placed, the worst corners sat on
+  // such nodes and the ball of radius 4 stopped at 0.118 (24^3).
+  const StructuredGrid<3> grid({12, 12, 12});
+  UniformRefinementZone<3> z(grid.extents());
+  for (std::int64_t c = 0; c < grid.cell_count(); ++c) {
+    const Index<3> i = grid.cell_index(c);
+    double r2 = 0;
+    for (int d = 0; d < 3; ++d) r2 += (i[d] + 0.5 - 6) * (i[d] + 0.5 - 6);
+    if (r2 <= 16) z.set(i, true);
+  }
+  RefinementOptions with, without;
+  without.placement.repair_sweeps = 0;
+  const check::CheckedRefinement<3> repaired = check::refine_and_check(grid, z, with);
+  const check::CheckedRefinement<3> unrepaired = check::refine_and_check(grid, z, without);
+  for (const auto* r : {&repaired, &unrepaired}) {
+    const check::Report* failure = r->first_failure();
+    CHECK_MESSAGE(failure == nullptr, (failure ? failure->first : std::string()));
+    CHECK(r->result.mesh.element_count() == repaired.result.mesh.element_count());
+  }
+  const double q_with = min_sj(repaired.result.mesh), q_without = min_sj(unrepaired.result.mesh);
+  CAPTURE(q_with);
+  CAPTURE(q_without);
+  CHECK(q_with >= 0.4);
+  CHECK(q_without < 0.2);
 }
