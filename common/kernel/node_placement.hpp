@@ -138,7 +138,10 @@ struct Duplicate {
 /// @param dups      the duplicates, with `step` and `rho` set (step 1 above).
 /// @param affected  every element holding a duplicate node.
 /// @post each duplicate sits at original + rho * step (parametric), moved
-///       by the quality search of step 3 where that helped; returns the number
+///       by the quality search of step 3 and the repair of step 4 where that
+///       helped; nodes earlier pillows placed in the affected elements may have
+///       moved too (steps 2b and 4, inside their parametric cells; the grid's
+///       own nodes never move); returns the number
 ///       of affected elements left with a scaled corner (or hex centre)
 ///       Jacobian below kMinScaledCorner (0 unless neither the halvings nor the untangling
 ///       made them valid).
