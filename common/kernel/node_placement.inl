@@ -298,8 +298,8 @@ int place_duplicates(Mesh<D>& mesh, std::vector<Duplicate<D>>& dups, const std::
   struct MovableNode {
     NodeId node = -1;
     unsigned free = 0;
-    int dup = -1;      ///< index in dups, or -1 for an earlier pillow's node
-    Index<D> cell{};   ///< an earlier node's parametric cell (floor of its coordinates)
+    int dup = -1;     ///< index in dups, or -1 for an earlier pillow's node
+    Index<D> cell{};  ///< an earlier node's parametric cell (floor of its coordinates)
     double edge_floor = 0;
   };
   auto movable = [&](NodeId n) {
@@ -382,8 +382,7 @@ int place_duplicates(Mesh<D>& mesh, std::vector<Duplicate<D>>& dups, const std::
         const LocalMinimum<D> best = minimize_locally<D>(start, f0, dp.free_axes, scale, objective, opt.search);
         mesh.place(dp.copy, best.p);
       }
-    std::vector<MovableNode> earlier =
-        movable_nodes([&](ElementId e) { return !detail::valid_with_margin(mesh, e); });
+    std::vector<MovableNode> earlier = movable_nodes([&](ElementId e) { return !detail::valid_with_margin(mesh, e); });
     std::erase_if(earlier, [](const MovableNode& m) { return m.dup >= 0; });
     for (int sweep = 0; sweep < opt.search_sweeps; ++sweep)
       for (const MovableNode& m : earlier) {
