@@ -5,8 +5,10 @@
 # AddressSanitizer and UndefinedBehaviorSanitizer, in build-sanitize/, every
 # label but the exhaustive grids (a slice of them runs as the unit test
 # exhaustive.smoke), with fewer property cases and without the label
-# sanitize-long (the twelve slowest under the sanitizers, cli.table and
+# sanitize-long (the thirteen slowest under the sanitizers, cli.table and
 # cli.demo among them: tests/CMakeLists.txt); --sanitize --long runs them too.
+# The label regions-long (issue 14's regions on the curvilinear grids) runs
+# with --long only, in Release.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/install-deps.sh --test
@@ -16,8 +18,8 @@ dir=$(./scripts/build.sh "$([ "$mode" = "--sanitize" ] && echo --sanitize)" | ta
 cd "$dir"
 case "$mode" in
   --sanitize)
-    if [ "$long" = "--long" ]; then ctest --output-on-failure -j "$(nproc)" -LE proof
-    else ctest --output-on-failure -j "$(nproc)" -LE 'proof|sanitize-long'; fi ;;
+    if [ "$long" = "--long" ]; then ctest --output-on-failure -j "$(nproc)" -LE 'proof|regions-long'
+    else ctest --output-on-failure -j "$(nproc)" -LE 'proof|sanitize-long|regions-long'; fi ;;
   --long) ctest --output-on-failure -j "$(nproc)" ;;
-  *) ctest --output-on-failure -j "$(nproc)" -LE proof-long ;;
+  *) ctest --output-on-failure -j "$(nproc)" -LE 'proof-long|regions-long' ;;
 esac

@@ -225,7 +225,8 @@ if(PILLOW_SANITIZE)
     "nesting margin: the farthest transition zones measured, one cell inside it (3D)"
     "adapt an STL cube: every level-2 cell at its faces holds 8 elements, conformal and positive"
     "level_grid: placeholder cells at the zone's concave corners stay positive (a ball, three levels)"
-    "property: 3D three nested levels: every claim, C4 across levels, pillowref check")
+    "property: 3D three nested levels: every claim, C4 across levels, pillowref check"
+    "property: 3D two nested levels: every claim, C4 across levels, pillowref check")
   set(PILLOW_SANITIZE_LONG_FILE "${CMAKE_CURRENT_BINARY_DIR}/sanitize_long_cases.cmake")
   file(WRITE ${PILLOW_SANITIZE_LONG_FILE} "")
   foreach(c ${PILLOW_SANITIZE_LONG_CASES})
@@ -240,7 +241,7 @@ if(PILLOW_SANITIZE)
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${PILLOW_SANITIZE_LONG_FILE})
   # ctest ignores a name it does not know: a renamed case would rejoin the short run unnoticed; this fails instead.
   add_test(NAME sanitize_long_labels COMMAND ${CMAKE_CTEST_COMMAND} -N -L sanitize-long WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
-  set_tests_properties(sanitize_long_labels PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "Total Tests: 12\n")
+  set_tests_properties(sanitize_long_labels PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "Total Tests: 13\n")
   # (after the LABELS above, which it extends) The whole Table 3-1 with optimisation runs 20 minutes under the sanitizers
   # (54 s in Release) and the demo (every shape with the default smoothing) more than 25 minutes; test.sh --sanitize
   # leaves them out, --sanitize --long runs them (more at the end of this file).
@@ -415,12 +416,13 @@ endif()
 # `pillowref check` (refine exits 3 otherwise). About 80 s; under the
 # sanitizers it joins sanitize-long.
 # The regions on the uniform and warped grids; those on the cylindrical and spherical shells (about 250 s since
-# placement repairs its low elements) are proof-long, which CI runs too.
+# placement repairs its low elements) have the label regions-long: test.sh --long runs them (in Release); CI's 90
+# minutes do not allow them.
 add_test(NAME cli.regions_as_placed COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/regions_table.py $<TARGET_FILE:pillowref> --as-placed --except shell)
 set_tests_properties(cli.regions_as_placed PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION "22 of 22 regions pass every claim and pillowref check"
   FAIL_REGULAR_EXPRESSION "[|] no [(]")
-add_test(NAME proof-long.regions_as_placed_shells COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/regions_table.py $<TARGET_FILE:pillowref> --as-placed --only shell)
-set_tests_properties(proof-long.regions_as_placed_shells PROPERTIES LABELS proof-long PASS_REGULAR_EXPRESSION "14 of 14 regions pass every claim and pillowref check"
+add_test(NAME regions-long.as_placed_shells COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/regions_table.py $<TARGET_FILE:pillowref> --as-placed --only shell)
+set_tests_properties(regions-long.as_placed_shells PROPERTIES LABELS regions-long PASS_REGULAR_EXPRESSION "14 of 14 regions pass every claim and pillowref check"
   FAIL_REGULAR_EXPRESSION "[|] no [(]")
 # Under the sanitizers, the command-line runs of 3-4 minutes there (the regions; comparisons, adapt and a sphere
 # with the default smoothing) join sanitize-long; the Release run has them all.
