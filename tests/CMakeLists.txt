@@ -53,9 +53,10 @@ target_include_directories(exhaustive_regions PRIVATE ${CMAKE_CURRENT_SOURCE_DIR
 target_link_libraries(exhaustive_regions PRIVATE pillow_check CLI11::CLI11)
 target_compile_options(exhaustive_regions PRIVATE -O1)  # the enumeration; refining and checking are in the libraries
 pillow_use_front_ends(exhaustive_regions)  # --levels 2 runs the command line's nested refinement
-# The whole 3x3x2 grids (about 1 200 CPU-s) carry the label proof-long, run by
+# The whole 3x3x2 grids (about 2 000 CPU-s) carry the label proof-long, run by
 # `scripts/test.sh --long` and by CI after the default run; the default run
-# (label proof) has an eighth of each, besides the 4x4 and 2x2x4 grids whole.
+# (label proof) has a sixteenth of each (an eighth until placement's repair of
+# its low elements made them slower), besides the 4x4 grids whole.
 set(PILLOW_PROOF_TESTS "")
 set(PILLOW_PROOF_LONG_TESTS "")
 foreach(alt A B C D)
@@ -67,8 +68,8 @@ foreach(alt B D)
     add_test(NAME proof-long.3x3x2.${alt}.shard${shard} COMMAND exhaustive_regions --grid 3x3x2 --alternative ${alt} --shard ${shard}/4)
     list(APPEND PILLOW_PROOF_LONG_TESTS proof-long.3x3x2.${alt}.shard${shard})
   endforeach()
-  add_test(NAME proof.3x3x2.${alt}.eighth COMMAND exhaustive_regions --grid 3x3x2 --alternative ${alt} --shard 3/8)
-  list(APPEND PILLOW_PROOF_TESTS proof.3x3x2.${alt}.eighth)
+  add_test(NAME proof.3x3x2.${alt}.sixteenth COMMAND exhaustive_regions --grid 3x3x2 --alternative ${alt} --shard 3/16)
+  list(APPEND PILLOW_PROOF_TESTS proof.3x3x2.${alt}.sixteenth)
 endforeach()
 # The 2x2x4 grid (about 340 s of one core under B, 200 s under D: the default run's longest tests): an eighth of
 # each in the default run, the whole in proof-long, in two shards each.
@@ -215,6 +216,12 @@ set_tests_properties(cli.refine_box_3d cli.refine_2d_legacy cli.refine_corner_sp
   cli.refine_warped_grid cli.error_inverted_grid cli.no_output_on_error
   cli.deterministic_run1 cli.deterministic_run2 cli.deterministic_compare cli.deterministic_compare_summary cli.deterministic_clean
   PROPERTIES LABELS cli)
+# A doctest-discovered case gets a ctest COST through a file ctest includes after doctest's own (as the
+# sanitize-long labels below): the three-level 3D property (about 120 s) would otherwise start last and run alone.
+set(PILLOW_CASE_COST_FILE "${CMAKE_CURRENT_BINARY_DIR}/case_costs.cmake")
+file(WRITE ${PILLOW_CASE_COST_FILE}
+  "set_tests_properties([==[property: 3D three nested levels: every claim, C4 across levels, pillowref check]==] PROPERTIES COST 120)\n")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${PILLOW_CASE_COST_FILE})
 if(PILLOW_SANITIZE)
   # The unit and property cases that take 100-480 s each under the sanitizers (3-60 s in Release), label
   # sanitize-long there (test.sh --sanitize leaves them out, --sanitize --long runs them); smaller cases run
@@ -434,6 +441,7 @@ endif()
 # ctest starts the costliest tests first; a fresh build directory has no record of their times, so the longest
 # (seconds of one core in Release) say theirs, or they start last and run alone at the end of a -j2 run.
 set_tests_properties(cli.regions_as_placed PROPERTIES COST 100)
-set_tests_properties(proof.3x3x2.B.eighth PROPERTIES COST 140)
+set_tests_properties(proof.3x3x2.B.sixteenth PROPERTIES COST 75)
 set_tests_properties(cli.demo PROPERTIES COST 120)
-set_tests_properties(cli.table proof.3x3x2.D.eighth PROPERTIES COST 110)
+set_tests_properties(cli.table PROPERTIES COST 110)
+set_tests_properties(proof.3x3x2.D.sixteenth PROPERTIES COST 55)
