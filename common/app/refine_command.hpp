@@ -41,6 +41,7 @@ struct RefineRequest {
   int pair_offset = 0;
   bool whole_cell = false;
   bool saddle_repair = true;
+  bool final_repair = true;  ///< --final-repair: node placement's step 5 (node_placement.hpp)
   int refinement = 2;  ///< --refinement: 2 or 3
   SmoothMethod smooth = SmoothMethod::Optimize;
   std::optional<SmoothScope> smooth_scope;  ///< empty: the method's default

@@ -63,6 +63,7 @@ RefinementOptions refinement_options(const RefineRequest& q) {
   o.pair_offset = q.pair_offset;
   o.selection = q.whole_cell ? ShrinkSetSelection::WholeCell : ShrinkSetSelection::Element;
   o.saddle_repair = q.saddle_repair;
+  o.placement.final_repair = q.final_repair;
   o.refinement = q.refinement;
   pass_axes<D>(o);  // validates
   return o;

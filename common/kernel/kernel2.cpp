@@ -38,6 +38,7 @@ template std::vector<unsigned> cell_fixed_axes<2>(const Mesh<2>& mesh, const std
                                                   const SurfaceCones<2>& cones);
 template int place_duplicates<2>(Mesh<2>& mesh, std::vector<Duplicate<2>>& dups, const std::vector<ElementId>& affected,
                                  const PlacementOptions& opt);
+template int repair_low_elements<2>(Mesh<2>& mesh, const PlacementOptions& opt);
 template PillowResult pillow<2>(Mesh<2>& mesh, const ShrinkSet& s, int pass, const PlacementOptions& placement);
 template std::vector<int> pass_axes<2>(const RefinementOptions&);
 template RefinementResult<2> two_refine<2>(std::shared_ptr<const StructuredGrid<2>>, const UniformRefinementZone<2>&,

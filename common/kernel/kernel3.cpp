@@ -38,6 +38,7 @@ template std::vector<unsigned> cell_fixed_axes<3>(const Mesh<3>& mesh, const std
                                                   const SurfaceCones<3>& cones);
 template int place_duplicates<3>(Mesh<3>& mesh, std::vector<Duplicate<3>>& dups, const std::vector<ElementId>& affected,
                                  const PlacementOptions& opt);
+template int repair_low_elements<3>(Mesh<3>& mesh, const PlacementOptions& opt);
 template PillowResult pillow<3>(Mesh<3>& mesh, const ShrinkSet& s, int pass, const PlacementOptions& placement);
 template std::vector<int> pass_axes<3>(const RefinementOptions&);
 template RefinementResult<3> two_refine<3>(std::shared_ptr<const StructuredGrid<3>>, const UniformRefinementZone<3>&,

@@ -36,6 +36,11 @@
 ///     duplicates, and the nodes earlier pillows placed, the original nodes
 ///     of F among them) take more sweeps of the same search; an earlier node
 ///     stays on the grid planes it lies on and inside its parametric cell.
+///  5. Final repair (repair_low_elements, after the last pass). The elements of
+///     the whole mesh still below kRepairBelow take step 4 once more, with
+///     every node's lowest moving corner as a floor: a pillow's step 4 sees
+///     only its own affected elements, and the ones later pillows left
+///     alone keep whatever the search paths gave them.
 
 #include <algorithm>
 #include <cmath>
@@ -149,6 +154,16 @@ template <int D>
 int place_duplicates(Mesh<D>& mesh, std::vector<Duplicate<D>>& dups, const std::vector<ElementId>& affected,
                      const PlacementOptions& opt);
 
+/// Step 5: the repair of step 4 on every element of the mesh whose lowest
+/// scaled corner Jacobian (as placement judges it) is below kRepairBelow and
+/// that has a node other than the grid's, with opt.repair_keeps_lowest set.
+/// @post no element's lowest corner is lower than before; the grid's nodes
+///       have not moved, and every other node is inside its parametric cell
+///       and on the grid planes it lay on; returns the number of those
+///       elements below kMinScaledCorner.
+template <int D>
+int repair_low_elements(Mesh<D>& mesh, const PlacementOptions& opt);
+
 extern template std::vector<Point<2>> structured_steps<2>(const Mesh<2>& mesh, const std::vector<ElementId>& shrink_set,
                                                           const std::vector<Facet>& surface,
                                                           const SurfaceCones<2>& cones,
@@ -165,5 +180,7 @@ extern template int place_duplicates<2>(Mesh<2>& mesh, std::vector<Duplicate<2>>
                                         const std::vector<ElementId>& affected, const PlacementOptions& opt);
 extern template int place_duplicates<3>(Mesh<3>& mesh, std::vector<Duplicate<3>>& dups,
                                         const std::vector<ElementId>& affected, const PlacementOptions& opt);
+extern template int repair_low_elements<2>(Mesh<2>& mesh, const PlacementOptions& opt);
+extern template int repair_low_elements<3>(Mesh<3>& mesh, const PlacementOptions& opt);
 
 }  // namespace pillow

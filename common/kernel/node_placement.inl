@@ -59,6 +59,16 @@ bool valid_with_margin(const Mesh<D>& mesh, ElementId e) {
   if constexpr (PlacementCorners<D>::has_centre) return x.centre_quality() >= kMinScaledCorner;
   return true;
 }
+
+/// The lowest scaled corner Jacobian of element e as PlacementCorners judges
+/// it (not a number counts as -inf).
+template <int D>
+double lowest_corner(const Mesh<D>& mesh, ElementId e) {
+  const PlacementCorners<D> x(mesh, e);
+  double q = std::numeric_limits<double>::infinity();
+  for (int c = 0; c < Cube<D>::corners; ++c) q = nan_low_min(q, x.quality(c));
+  return q;
+}
 }  // namespace detail
 
 template <int D>
@@ -235,24 +245,29 @@ int place_duplicates(Mesh<D>& mesh, std::vector<Duplicate<D>>& dups, const std::
   // margin, or the start's where the start is below it (an element the
   // halvings and the untangling left there), so that a centre below the
   // margin bounds the search without blocking it.
-  std::vector<double> centre_floor;
+  std::vector<double> centre_floor, centre_start;
   auto gather = [&](NodeId node) {
     moving.clear();
     centre_floor.clear();
+    centre_start.clear();
     scale = inf;
     for (ElementId e : mesh.elements_of_node(node)) {
       const auto& v = mesh.element(e);
       const int k = static_cast<int>(std::find(v.begin(), v.end(), node) - v.begin());
       moving.emplace_back(detail::PlacementCorners<D>(mesh, e), k);
-      if constexpr (detail::PlacementCorners<D>::has_centre)
-        centre_floor.push_back(detail::nan_low_min(kMinScaledCorner, moving.back().first.centre_quality()));
+      if constexpr (detail::PlacementCorners<D>::has_centre) {
+        centre_start.push_back(moving.back().first.centre_quality());
+        centre_floor.push_back(detail::nan_low_min(kMinScaledCorner, centre_start.back()));
+      }
       for (int d = 0; d < D; ++d)
         scale = std::min(scale, (mesh.param(v[Cube<D>::neighbour(k, d)]) - mesh.param(node)).norm());
     }
   };
-  // Calls f(q, false, kMinScaledCorner) on every moving corner's quality with
+  // Calls f(q, false, corner_floor) on every moving corner's quality with
   // the duplicate at p, and f(q, true, floor) on a moving hex's centre (floor:
-  // centre_floor); stops when f returns false.
+  // centre_floor); stops when f returns false. corner_floor is
+  // kMinScaledCorner but in step 4 with opt.repair_keeps_lowest.
+  double corner_floor = kMinScaledCorner;
   auto for_each_moving = [&](const Point<D>& p, auto&& f) {
     const Point<D> x = grid.map(p);
     for (std::size_t j = 0; j < moving.size(); ++j) {
@@ -260,7 +275,7 @@ int place_duplicates(Mesh<D>& mesh, std::vector<Duplicate<D>>& dups, const std::
       corners.x[k] = x;
       if (corners.parametric_too) corners.u[k] = p;
       for (int d = -1; d < D; ++d)
-        if (!f(corners.quality(d < 0 ? k : Cube<D>::neighbour(k, d)), false, kMinScaledCorner)) return;
+        if (!f(corners.quality(d < 0 ? k : Cube<D>::neighbour(k, d)), false, corner_floor)) return;
       if constexpr (detail::PlacementCorners<D>::has_centre)
         if (!f(corners.centre_quality(), true, centre_floor[j])) return;
     }
@@ -440,12 +455,8 @@ int place_duplicates(Mesh<D>& mesh, std::vector<Duplicate<D>>& dups, const std::
   //    opt.repair_sweeps more sweeps of step 3's search (MovableNode: where
   //    each may go).
   if (opt.repair_sweeps > 0) {
-    const std::vector<MovableNode> low = movable_nodes([&](ElementId e) {
-      const detail::PlacementCorners<D> x(mesh, e);
-      double q = inf;
-      for (int c = 0; c < Cube<D>::corners; ++c) q = detail::nan_low_min(q, x.quality(c));
-      return q < kRepairBelow;
-    });
+    const std::vector<MovableNode> low =
+        movable_nodes([&](ElementId e) { return detail::lowest_corner(mesh, e) < kRepairBelow; });
     LocalMinimizerOptions repair_search = opt.search;
     repair_search.iterations = opt.repair_iterations;
     for (int sweep = 0; sweep < opt.repair_sweeps; ++sweep)
@@ -463,16 +474,44 @@ int place_duplicates(Mesh<D>& mesh, std::vector<Duplicate<D>>& dups, const std::
           return true;
         });
         if (!(lowest < kRepairBelow)) continue;
+        // With repair_keeps_lowest, no corner moving with the node may fall
+        // below the lowest of them at the start, nor a moving hex's centre
+        // below that or its own start (step 5: neither the mesh's lowest
+        // corner nor its lowest corner-or-centre value can fall).
+        if (opt.repair_keeps_lowest) {
+          corner_floor = std::max(kMinScaledCorner, lowest);
+          for (std::size_t j = 0; j < centre_floor.size(); ++j)
+            centre_floor[j] = std::max(centre_floor[j], detail::nan_low_min(corner_floor, centre_start[j]));
+        }
         const double f0 = objective(start);
-        if (!std::isfinite(f0)) continue;
-        const LocalMinimum<D> best = minimize_locally<D>(start, f0, m.free, scale, objective, repair_search);
-        mesh.place(m.node, best.p);
+        if (std::isfinite(f0)) {
+          const LocalMinimum<D> best = minimize_locally<D>(start, f0, m.free, scale, objective, repair_search);
+          mesh.place(m.node, best.p);
+        }
+        corner_floor = kMinScaledCorner;
       }
   }
 
   int invalid = 0;
   for (ElementId e : affected) invalid += !detail::valid_with_margin(mesh, e);
   return invalid;
+}
+
+template <int D>
+int repair_low_elements(Mesh<D>& mesh, const PlacementOptions& opt) {
+  const NodeId grid_nodes = static_cast<NodeId>(mesh.grid().node_count());
+  std::vector<ElementId> low;
+  for (ElementId e = 0; e < mesh.element_count(); ++e) {
+    const auto& v = mesh.element(e);
+    // An element of the grid's nodes only has nothing to move (and is an untouched cell).
+    if (std::all_of(v.begin(), v.end(), [&](NodeId n) { return n < grid_nodes; })) continue;
+    if (detail::lowest_corner(mesh, e) < kRepairBelow) low.push_back(e);
+  }
+  if (low.empty()) return 0;
+  PlacementOptions o = opt;
+  o.repair_keeps_lowest = true;
+  std::vector<Duplicate<D>> none;  // every node is an earlier pillow's: step 4 alone
+  return place_duplicates<D>(mesh, none, low, o);
 }
 
 }  // namespace pillow

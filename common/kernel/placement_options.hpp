@@ -19,6 +19,12 @@ struct PlacementOptions {
   LocalMinimizerOptions search;  ///< per duplicate and sweep
   int repair_sweeps = 5;         ///< sweeps of the low elements' repair (node_placement.hpp step 4; 0: none)
   int repair_iterations = 10;    ///< Newton iterations per node and repair sweep
+  /// Step 5 (node_placement.hpp): after the last pass, the elements of the whole mesh still below kRepairBelow take
+  /// one more repair (false: every node stays where its pillows left it).
+  bool final_repair = true;
+  /// Step 4 accepts no move that lowers the lowest corner moving with the node (step 5 sets it, so that the final
+  /// repair never lowers the mesh's minimum).
+  bool repair_keeps_lowest = false;
 };
 
 }  // namespace pillow

@@ -99,6 +99,8 @@ RefinementResult<D> two_refine(std::shared_ptr<const StructuredGrid<D>> shared_g
     history_cells.insert(history_cells.end(), new_history.begin(), new_history.end());
     out.passes.push_back(prec);
   }
+  // Step 5 of node placement: the elements the pillows' own repairs left low.
+  if (placement.final_repair) repair_low_elements<D>(mesh, placement);
   return out;
 }
 

@@ -108,3 +108,42 @@ TEST_CASE("placement's repair of the low elements: a ball of radius 4 as placed 
   CHECK(q_with >= 0.4);
   CHECK(q_without < 0.2);
 }
+
+TEST_CASE("placement's final repair (step 5) never lowers the minimum, and lifts scattered selections") {
+  // Scattered selections, 5-30 % of a 9^3 grid's cells from a fixed stream:
+  // with the final repair, neither the lowest scaled corner Jacobian nor
+  // Verdict's (a hex's centre too) is below what the pillows left
+  // (repair_keeps_lowest), every claim holds, and on some the minimum rises.
+  std::uint64_t state = 20261217;
+  auto next = [&state] {  // splitmix64
+    std::uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return z ^ (z >> 31);
+  };
+  const StructuredGrid<3> grid({9, 9, 9});
+  int lifted = 0;
+  for (int percent : {5, 10, 20, 30}) {
+    UniformRefinementZone<3> z(grid.extents());
+    for (std::int64_t c = 0; c < grid.cell_count(); ++c) z.set(c, next() % 100 < static_cast<std::uint64_t>(percent));
+    RefinementOptions on, off;
+    off.placement.final_repair = false;
+    const check::CheckedRefinement<3> with = check::refine_and_check(grid, z, on);
+    const check::CheckedRefinement<3> without = check::refine_and_check(grid, z, off);
+    for (const auto* r : {&with, &without}) {
+      const check::Report* failure = r->first_failure();
+      CHECK_MESSAGE(failure == nullptr, (failure ? failure->first : std::string()));
+    }
+    const double q_with = min_sj(with.result.mesh), q_without = min_sj(without.result.mesh);
+    const double v_with = min_verdict_sj(with.result.mesh), v_without = min_verdict_sj(without.result.mesh);
+    CAPTURE(percent);
+    CAPTURE(q_with);
+    CAPTURE(q_without);
+    CAPTURE(v_with);
+    CAPTURE(v_without);
+    CHECK(q_with >= q_without);
+    CHECK(v_with >= v_without);
+    lifted += q_with > q_without + 1e-3;
+  }
+  CHECK(lifted >= 2);
+}

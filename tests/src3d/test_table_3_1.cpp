@@ -97,3 +97,28 @@ TEST_CASE("Table 3-1 quality targets of issue 4") {
     }
   }
 }
+
+TEST_CASE("Table 3-1: placement's final repair (step 5) lowers no minimum on any shape or alternative") {
+  // repair_keeps_lowest: each move keeps every corner moving with the node at
+  // its start's lowest, so neither the mesh's lowest scaled corner Jacobian
+  // nor Verdict's (with the hex centre) can fall. Without that floor the
+  // even chopped corner under B fell from 0.4017 to 0.4000.
+  int lifted = 0;
+  for (const auto& shape : table_3_1_shapes()) {
+    const StructuredGrid<3> grid(shape.grid);
+    const auto zone = shape.zone();
+    for (int a = 0; a < 4; ++a) {
+      RefinementOptions on, off;
+      on.alternative = off.alternative = static_cast<Alternative>(a);
+      off.placement.final_repair = false;
+      const Mesh<3> with = two_refine(grid, zone, on).mesh, without = two_refine(grid, zone, off).mesh;
+      CAPTURE(shape.name);
+      const std::string alternative(1, to_char(on.alternative));
+      CAPTURE(alternative);
+      CHECK(min_sj(with) >= min_sj(without));
+      CHECK(min_verdict_sj(with) >= min_verdict_sj(without));
+      lifted += min_sj(with) > min_sj(without) + 1e-3;
+    }
+  }
+  CHECK(lifted >= 3);  // measured: 7 of 20 rise by more than 0.001 (the tripod's B 0.3951 -> 0.4108)
+}

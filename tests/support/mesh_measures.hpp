@@ -10,6 +10,7 @@
 #include "common/numerics/corner_jacobian.hpp"
 #include "common/numerics/cube.hpp"
 #include "common/quality/element_quality.hpp"
+#include "common/quality/metrics.hpp"
 
 namespace pillow_test {
 
@@ -18,6 +19,16 @@ template <int D>
 double min_sj(const pillow::Mesh<D>& m) {
   double q = 2;
   for (pillow::ElementId e = 0; e < m.element_count(); ++e) q = std::min(q, pillow::element_scaled_jacobian(m, e));
+  return q;
+}
+
+/// The smallest of Verdict's scaled Jacobian (a hex's centre beside its
+/// corners) over the elements of `m` (2 if it has none).
+template <int D>
+double min_verdict_sj(const pillow::Mesh<D>& m) {
+  double q = 2;
+  for (pillow::ElementId e = 0; e < m.element_count(); ++e)
+    q = std::min(q, pillow::element_metrics<D>(pillow::corner_points(m, e)).verdict_scaled_jacobian);
   return q;
 }
 
