@@ -38,9 +38,10 @@
 ///     stays on the grid planes it lies on and inside its parametric cell.
 ///  5. Final repair (repair_low_elements, after the last pass). The elements of
 ///     the whole mesh still below kRepairBelow take step 4 once more, with
-///     every node's lowest moving corner as a floor: a pillow's step 4 sees
-///     only its own affected elements, and the ones later pillows left
-///     alone keep whatever the search paths gave them.
+///     every node's lowest moving corner as a floor and no edge at it shorter
+///     than its shortest: a pillow's step 4 sees only its own affected
+///     elements, and the ones later pillows left alone keep whatever the
+///     search paths gave them.
 
 #include <algorithm>
 #include <cmath>
@@ -157,7 +158,9 @@ int place_duplicates(Mesh<D>& mesh, std::vector<Duplicate<D>>& dups, const std::
 /// Step 5: the repair of step 4 on every element of the mesh whose lowest
 /// scaled corner Jacobian (as placement judges it) is below kRepairBelow and
 /// that has a node other than the grid's, with opt.repair_keeps_lowest set.
-/// @post no element's lowest corner is lower than before; the grid's nodes
+/// @post neither the mesh's lowest scaled corner Jacobian, nor its lowest
+///       with the hex centres, nor its shortest edge is lower than before;
+///       no element's lowest corner is lower than before; the grid's nodes
 ///       have not moved, and every other node is inside its parametric cell
 ///       and on the grid planes it lay on; returns the number of those
 ///       elements below kMinScaledCorner.

@@ -331,7 +331,10 @@ int place_duplicates(Mesh<D>& mesh, std::vector<Duplicate<D>>& dups, const std::
       }
     }
     gather(n);
-    m.edge_floor = kMinEdgeKept * shortest_edge(mesh.param(n));
+    // Step 5 (repair_keeps_lowest) may not shorten the shortest edge at a node
+    // at all: it comes after every pillow, and what each of those halved
+    // stays halved (claim C1 bounds edges from below, proofs/jacobian.md).
+    m.edge_floor = (opt.repair_keeps_lowest ? 1.0 : kMinEdgeKept) * shortest_edge(mesh.param(n));
     return m;
   };
   auto admissible = [&](const MovableNode& m, const Point<D>& p) {

@@ -113,7 +113,8 @@ TEST_CASE("placement's final repair (step 5) never lowers the minimum, and lifts
   // Scattered selections, 5-30 % of a 9^3 grid's cells from a fixed stream:
   // with the final repair, neither the lowest scaled corner Jacobian nor
   // Verdict's (a hex's centre too) is below what the pillows left
-  // (repair_keeps_lowest), every claim holds, and on some the minimum rises.
+  // (repair_keeps_lowest), nor is any edge shorter, every claim holds, and on
+  // one the minimum rises.
   std::uint64_t state = 20261217;
   auto next = [&state] {  // splitmix64
     std::uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
@@ -143,7 +144,8 @@ TEST_CASE("placement's final repair (step 5) never lowers the minimum, and lifts
     CAPTURE(v_without);
     CHECK(q_with >= q_without);
     CHECK(v_with >= v_without);
+    CHECK(shortest_edge(with.result.mesh) >= shortest_edge(without.result.mesh));
     lifted += q_with > q_without + 1e-3;
   }
-  CHECK(lifted >= 2);
+  CHECK(lifted >= 1);  // measured: 30 % 0.187 -> 0.349; 5-20 % unchanged (their edges may not shorten)
 }

@@ -117,6 +117,7 @@ TEST_CASE("Table 3-1: placement's final repair (step 5) lowers no minimum on any
       CAPTURE(alternative);
       CHECK(min_sj(with) >= min_sj(without));
       CHECK(min_verdict_sj(with) >= min_verdict_sj(without));
+      CHECK(shortest_edge(with) >= shortest_edge(without));
       lifted += min_sj(with) > min_sj(without) + 1e-3;
     }
   }

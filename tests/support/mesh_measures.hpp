@@ -4,6 +4,7 @@
 /// the unit D-cube's corners, occurrences of a string.
 
 #include <algorithm>
+#include <limits>
 #include <string>
 
 #include "common/kernel/mesh.hpp"
@@ -30,6 +31,18 @@ double min_verdict_sj(const pillow::Mesh<D>& m) {
   for (pillow::ElementId e = 0; e < m.element_count(); ++e)
     q = std::min(q, pillow::element_metrics<D>(pillow::corner_points(m, e)).verdict_scaled_jacobian);
   return q;
+}
+
+/// The shortest edge over the elements of `m` (physical space; +inf if it has none).
+template <int D>
+double shortest_edge(const pillow::Mesh<D>& m) {
+  double l = std::numeric_limits<double>::infinity();
+  for (pillow::ElementId e = 0; e < m.element_count(); ++e) {
+    const pillow::CornerPoints<D> x = pillow::corner_points(m, e);
+    for (int c = 0; c < pillow::Cube<D>::corners; ++c)
+      for (int d = 0; d < D; ++d) l = std::min(l, (x[pillow::Cube<D>::neighbour(c, d)] - x[c]).norm());
+  }
+  return l;
 }
 
 /// The unit D-cube scaled by h, corners in Cube<D> order.
