@@ -3,7 +3,7 @@
 elements, minimum scaled Jacobian (corners; Verdict's, with the hex centre)
 before and after smoothing, whether `pillowref check` passed (refine runs it
 on what it writes), and the time. Prints a Markdown table.
-   scripts/regions_table.py PILLOWREF [--quick] [--as-placed] [--only SUBSTRING] [--except SUBSTRING]
+   scripts/regions_table.py PILLOWREF [--quick] [--as-placed] [--only SUBSTRING] [--except SUBSTRING ...]
 --quick: the balls of 24^3 with r = 4 and 8 and one of each other region on
 the uniform grid (random 10 % is drawn on the uniform grid only: its
 smoothing takes minutes). --as-placed: no smoothed runs, and exit status 1 when
@@ -17,7 +17,7 @@ pr = sys.argv[1]
 quick = '--quick' in sys.argv
 as_placed = '--as-placed' in sys.argv
 only = sys.argv[sys.argv.index('--only') + 1] if '--only' in sys.argv else None
-except_ = sys.argv[sys.argv.index('--except') + 1] if '--except' in sys.argv else None
+excepts = [sys.argv[i + 1] for i, a in enumerate(sys.argv[:-1]) if a == '--except']  # may be given more than once
 work = tempfile.mkdtemp(prefix='pillowref-regions-')
 
 
@@ -132,7 +132,7 @@ for gname, gargs in grids:
 rows = []
 for name, args in regions:
     if only and only not in name: continue
-    if except_ and except_ in name: continue
+    if any(e in name for e in excepts): continue
     code0, s0, t0, e0 = run(args + ['--smooth', 'none'])
     code1, s1, t1, e1 = (0, None, 0.0, '') if as_placed else run(args)
     def mins(s):
