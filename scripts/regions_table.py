@@ -4,9 +4,8 @@ elements, minimum scaled Jacobian (corners; Verdict's, with the hex centre)
 before and after smoothing, whether `pillowref check` passed (refine runs it
 on what it writes), and the time. Prints a Markdown table.
    scripts/regions_table.py PILLOWREF [--quick] [--as-placed] [--only SUBSTRING] [--except SUBSTRING ...]
---quick: the balls of 24^3 with r = 4 and 8 and one of each other region on
-the uniform grid (random 10 % is drawn on the uniform grid only: its
-smoothing takes minutes). --as-placed: no smoothed runs, and exit status 1 when
+--quick: the balls of 24^3 with r = 4 and 8 and one of each other region
+but the random ones on the uniform grid. --as-placed: no smoothed runs, and exit status 1 when
 any refine failed (the ctest cli.regions_as_placed: every region on every grid
 passes every claim and `pillowref check`). Regions other than balls are given as cell files (cells
 whose centre, in index space, lies in the shape), so that the same cells are
@@ -127,7 +126,6 @@ cell_files = [(sname, cells_file(sname.replace(' ', '_').replace('%', 'pc').repl
               for sname, inside in shapes(n) if not (quick and sname.startswith('random'))]
 for gname, gargs in grids:
     for sname, path in cell_files:
-        if gname and sname == 'random 10 %' and not as_placed: continue  # uniform grid only: its smoothing takes minutes
         regions.append((f'{sname} in {n}³{gname}', ['--grid', f'{n}x{n}x{n}', '--select-file', path] + gargs))
 rows = []
 for name, args in regions:

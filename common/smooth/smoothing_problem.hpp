@@ -40,15 +40,22 @@ struct SmoothingProblem {
   /// an edge collapse (a corner's unit edge vectors keep their angles), so
   /// without this floor the optimiser may shrink an edge to nothing.
   std::vector<double> edge_floor;
-  /// Per element: its centroid must stay inside its original cell (true
-  /// when it was inside at the start), so that smoothing keeps what the
-  /// refinement made of each cell: every Ω_URZ cell still holds its 2^D
-  /// elements, found by centroid (check/external/domain_checks.hpp).
-  std::vector<char> keep_in_cell;
+  /// Per element: the grid cell whose interior holds its centroid at the
+  /// start (its original cell, or, for a transition element that leans into
+  /// a neighbour, that neighbour of it), or -1 when no cell holds it by more
+  /// than kCellMargin. Smoothing keeps every centroid in its home cell, so
+  /// that it keeps what `pillowref check` counts in each cell (elements per
+  /// cell, found by centroid: check/external/domain_checks.hpp): every Ω_URZ
+  /// cell still holds its 2^D elements, and no element drifts into one.
+  std::vector<std::int64_t> home_cell;
 
-  /// The original cell of element e, as the grid places it.
-  CornerPoints<D> cell_corners(ElementId e) const;
-  /// True when element e's centroid (at positions x) lies strictly inside its original cell.
+  /// How deep point `m` lies inside grid cell `cell`: the least reference
+  /// coordinate distance to a face (negative outside, -inf when the map
+  /// cannot be inverted).
+  double depth_in_cell(const Point<D>& m, std::int64_t cell) const;
+  /// Element e's centroid at positions x.
+  Point<D> centroid(ElementId e) const;
+  /// True when element e's centroid (at positions x) lies inside its home cell by more than kCellMargin.
   bool centroid_in_cell(ElementId e) const;
   /// True when every element at node n that must keep its centroid in its cell does.
   bool centroids_kept(NodeId n) const;

@@ -2,33 +2,42 @@
 /// @file smoothing_problem.inl
 /// Bodies of smoothing_problem.hpp (instantiated in the layer's per-dimension .cpp).
 
+#include "../numerics/index_box.hpp"
 #include "smoothing_problem.hpp"
 
 namespace pillow {
 
 template <int D>
-CornerPoints<D> SmoothingProblem<D>::cell_corners(ElementId e) const {
-  return grid_cell_corners(mesh->grid(), mesh->info(e).cell);
+Point<D> SmoothingProblem<D>::centroid(ElementId e) const {
+  Point<D> m = Point<D>::Zero();
+  for (const auto& q : corners(e)) m += q / static_cast<double>(Cube<D>::corners);
+  return m;
+}
+
+template <int D>
+double SmoothingProblem<D>::depth_in_cell(const Point<D>& m, std::int64_t cell) const {
+  const CornerPoints<D> c = grid_cell_corners(mesh->grid(), cell);
+  std::optional<Point<D>> u;
+  if (mesh->grid().uniform()) {  // unit cells: the reference coordinates are the offset from corner 0
+    u = Point<D>(m - c[0]);
+  } else {
+    const double size = (c[Cube<D>::corners - 1] - c[0]).norm();
+    u = reference_coordinates<D>(c, m, 1e-12 * size);
+  }
+  if (!u) return -std::numeric_limits<double>::infinity();
+  return std::min(u->minCoeff(), 1 - u->maxCoeff());
 }
 
 template <int D>
 bool SmoothingProblem<D>::centroid_in_cell(ElementId e) const {
-  Point<D> m = Point<D>::Zero();
-  for (const auto& q : corners(e)) m += q / static_cast<double>(Cube<D>::corners);
-  const CornerPoints<D> cell = cell_corners(e);
-  if (mesh->grid().uniform()) {  // unit cells: the reference coordinates are the offset from corner 0
-    const Point<D> u = m - cell[0];
-    return u.minCoeff() > kCellMargin && u.maxCoeff() < 1 - kCellMargin;
-  }
-  const double size = (cell[Cube<D>::corners - 1] - cell[0]).norm();
-  const auto u = reference_coordinates<D>(cell, m, 1e-12 * size);
-  return u && u->minCoeff() > kCellMargin && u->maxCoeff() < 1 - kCellMargin;
+  const std::int64_t cell = home_cell[static_cast<std::size_t>(e)];
+  return cell >= 0 && depth_in_cell(centroid(e), cell) > kCellMargin;
 }
 
 template <int D>
 bool SmoothingProblem<D>::centroids_kept(NodeId n) const {
   for (ElementId e : elements_of(n))
-    if (keep_in_cell[static_cast<std::size_t>(e)] && !centroid_in_cell(e)) return false;
+    if (home_cell[static_cast<std::size_t>(e)] >= 0 && !centroid_in_cell(e)) return false;
   return true;
 }
 
@@ -128,9 +137,32 @@ SmoothingProblem<D> smoothing_problem(const Mesh<D>& mesh, SmoothScope scope, co
   p.edge_floor.resize(static_cast<std::size_t>(mesh.node_count()));
   for (NodeId n = 0; n < mesh.node_count(); ++n)
     p.edge_floor[static_cast<std::size_t>(n)] = kEdgeFloor * p.shortest_edge(n);
-  p.keep_in_cell.resize(static_cast<std::size_t>(mesh.element_count()));
-  for (ElementId e = 0; e < mesh.element_count(); ++e)
-    p.keep_in_cell[static_cast<std::size_t>(e)] = p.centroid_in_cell(e);
+  // Each element's home: its original cell when that holds the centroid,
+  // else the neighbour of it (sharing a face, an edge or a corner) that holds it deepest.
+  p.home_cell.assign(static_cast<std::size_t>(mesh.element_count()), -1);
+  for (ElementId e = 0; e < mesh.element_count(); ++e) {
+    const Point<D> m = p.centroid(e);
+    const std::int64_t origin = mesh.info(e).cell;
+    if (p.depth_in_cell(m, origin) > kCellMargin) {
+      p.home_cell[static_cast<std::size_t>(e)] = origin;
+      continue;
+    }
+    const Index<D> o = grid.cell_index(origin);
+    Index<D> lo, hi;  // the 3^D block of cells around the original one, half-open
+    for (int a = 0; a < D; ++a) {
+      lo[a] = o[a] - 1;
+      hi[a] = o[a] + 2;
+    }
+    double best = kCellMargin;
+    for_each_index(lo, hi, [&](const Index<D>& c) {
+      if (!grid.contains_cell(c)) return;
+      const double depth = p.depth_in_cell(m, grid.cell_id(c));
+      if (depth > best) {
+        best = depth;
+        p.home_cell[static_cast<std::size_t>(e)] = grid.cell_id(c);
+      }
+    });
+  }
   return p;
 }
 
