@@ -48,7 +48,7 @@ TEST_CASE("smoothing problem: a side that is not flat holds its nodes") {
 TEST_CASE("smoothing problem: an element that leans into a neighbour cell is kept there (its home cell)") {
   // 10 % of the cells of 8^3, scattered (a fixed stream): some transition
   // elements have their centroid in a neighbour of the cell they were made in
-  // (59 of 3 775 here). `pillowref check` counts elements per cell by
+  // (70 of 3 779 here). `pillowref check` counts elements per cell by
   // centroid, so smoothing must keep each centroid where it is: a free one
   // could drift into an Ω_URZ cell, a 9th element there (found on random 10 %
   // of a cylindrical shell with 40 sweeps).
