@@ -233,7 +233,8 @@ if(PILLOW_SANITIZE)
     "adapt an STL cube: every level-2 cell at its faces holds 8 elements, conformal and positive"
     "level_grid: placeholder cells at the zone's concave corners stay positive (a ball, three levels)"
     "property: 3D three nested levels: every claim, C4 across levels, pillowref check"
-    "property: 3D two nested levels: every claim, C4 across levels, pillowref check")
+    "property: 3D two nested levels: every claim, C4 across levels, pillowref check"
+    "smoothing problem: an element that leans into a neighbour cell is kept there (its home cell)")
   set(PILLOW_SANITIZE_LONG_FILE "${CMAKE_CURRENT_BINARY_DIR}/sanitize_long_cases.cmake")
   file(WRITE ${PILLOW_SANITIZE_LONG_FILE} "")
   foreach(c ${PILLOW_SANITIZE_LONG_CASES})

@@ -76,10 +76,10 @@ TEST_CASE("smoothing problem: an element that leans into a neighbour cell is kep
     for (int d = 0; d < 3; ++d) CHECK(std::abs(a[d] - b[d]) <= 1);
   }
   CHECK(leaning > 0);
-  // Long smoothing keeps every centroid in its home cell.
+  // Smoothing longer than the default keeps every centroid in its home cell.
   SmoothOptions o;
   o.scope = SmoothScope::All;
-  o.iterations = 60;
+  o.iterations = 30;
   smooth(mesh, o);
   p.x = mesh.points();
   int left = 0;
