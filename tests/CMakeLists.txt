@@ -248,12 +248,17 @@ if(PILLOW_SANITIZE)
   endforeach()
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${PILLOW_SANITIZE_LONG_FILE})
   # ctest ignores a name it does not know: a renamed case would rejoin the short run unnoticed; this fails instead.
+  # The command-line tests of that label (set below, where they are defined): the expected count comes from both lists.
+  set(PILLOW_SANITIZE_LONG_CLI cli.table cli.demo cli.regions_as_placed cli.compare cli.adapt_sphere
+    cli.adapt_torus_inside cli.check_sphere_smoothed)
+  list(LENGTH PILLOW_SANITIZE_LONG_CASES n_long_cases)
+  list(LENGTH PILLOW_SANITIZE_LONG_CLI n_long_cli)
+  math(EXPR n_long "${n_long_cases} + ${n_long_cli}")
   add_test(NAME sanitize_long_labels COMMAND ${CMAKE_CTEST_COMMAND} -N -L sanitize-long WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
-  set_tests_properties(sanitize_long_labels PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "Total Tests: 13\n")
-  # (after the LABELS above, which it extends) The whole Table 3-1 with optimisation runs 20 minutes under the sanitizers
-  # (54 s in Release) and the demo (every shape with the default smoothing) more than 25 minutes; test.sh --sanitize
-  # leaves them out, --sanitize --long runs them (more at the end of this file).
-  set_tests_properties(cli.table cli.demo PROPERTIES LABELS "cli;sanitize-long")
+  set_tests_properties(sanitize_long_labels PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "Total Tests: ${n_long}\n")
+  # The whole Table 3-1 with optimisation (cli.table) runs 20 minutes under the sanitizers (54 s in Release) and the
+  # demo (every shape with the default smoothing) more than 25 minutes; test.sh --sanitize leaves them out,
+  # --sanitize --long runs them (more at the end of this file).
 endif()
 
 # pillowref check (issue 5): our refine's meshes pass in every format, each
@@ -435,8 +440,7 @@ set_tests_properties(regions-long.as_placed_shells PROPERTIES LABELS regions-lon
 # Under the sanitizers, the command-line runs of 3-4 minutes there (the regions; comparisons, adapt and a sphere
 # with the default smoothing) join sanitize-long; the Release run has them all.
 if(PILLOW_SANITIZE)
-  set_tests_properties(cli.regions_as_placed cli.compare cli.adapt_sphere cli.adapt_torus_inside cli.check_sphere_smoothed
-    PROPERTIES LABELS "cli;sanitize-long")
+  set_tests_properties(${PILLOW_SANITIZE_LONG_CLI} PROPERTIES LABELS "cli;sanitize-long")
 endif()
 
 # ctest starts the costliest tests first; a fresh build directory has no record of their times, so the longest
