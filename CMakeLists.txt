@@ -133,7 +133,7 @@ if(PILLOW_FUZZ)
   return()
 endif()
 
-add_executable(pillowref common/app/main.cpp)
+add_executable(pillowref common/app/main.cpp common/app/large_page_allocation.cpp)
 # main.cpp is the command-line parsing (CLI11, 12 s of -O3); the work is in the layers.
 target_compile_options(pillowref PRIVATE -O1)
 set(PILLOW_BUILD_DESCRIPTION "${CMAKE_BUILD_TYPE}")
