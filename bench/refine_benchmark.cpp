@@ -118,7 +118,7 @@ void BM_phases_ball(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   const auto grid = std::make_shared<const StructuredGrid<3>>(cube_extents<3>(n));
   const UniformRefinementZone<3> z = ball<3>(*grid, n / 4.0);
-  double kernel = 0, claims = 0, external = 0, summary = 0, write = 0;
+  double kernel = 0, claims = 0, external = 0, summary = 0, write = 0, c1 = 0, c2 = 0, c4 = 0, c5 = 0, c6 = 0;
   for (auto _ : state) {
     double t = cpu_seconds();
     { benchmark::DoNotOptimize(two_refine<3>(grid, z, RefinementOptions{}).mesh.element_count()); }
@@ -126,6 +126,22 @@ void BM_phases_ball(benchmark::State& state) {
     t = cpu_seconds();
     const auto r = check::refine_and_check<3>(grid, z, RefinementOptions{}, {}, false);
     claims = cpu_seconds() - t - kernel;
+    // The claims that run after the passes, each again on its own; C3 (during the passes) is the rest.
+    t = cpu_seconds();
+    benchmark::DoNotOptimize(check::all_cubes<3>(r.result.mesh).ok);
+    c1 += cpu_seconds() - t;
+    t = cpu_seconds();
+    benchmark::DoNotOptimize(check::conformal<3>(r.result.mesh).ok);
+    c2 += cpu_seconds() - t;
+    t = cpu_seconds();
+    benchmark::DoNotOptimize(check::element_counts<3>(r.result, z).ok);
+    c4 += cpu_seconds() - t;
+    t = cpu_seconds();
+    benchmark::DoNotOptimize(check::positive_jacobians<3>(r.result.mesh).ok);
+    c5 += cpu_seconds() - t;
+    t = cpu_seconds();
+    benchmark::DoNotOptimize(check::geometry_preserved<3>(r.result.mesh, z).ok);
+    c6 += cpu_seconds() - t;
     t = cpu_seconds();
     const auto ext = check::check_refinement<3>(r.result.mesh, z);
     external = cpu_seconds() - t;
@@ -145,6 +161,12 @@ void BM_phases_ball(benchmark::State& state) {
   state.counters["kernel_pct"] = 100 * kernel / total;
   state.counters["claims_pct"] = 100 * claims / total;
   state.counters["external_pct"] = 100 * external / total;
+  state.counters["C1_pct"] = 100 * c1 / total;
+  state.counters["C2_pct"] = 100 * c2 / total;
+  state.counters["C3_pct"] = 100 * (claims - c1 - c2 - c4 - c5 - c6) / total;
+  state.counters["C4_pct"] = 100 * c4 / total;
+  state.counters["C5_pct"] = 100 * c5 / total;
+  state.counters["C6_pct"] = 100 * c6 / total;
   state.counters["summary_pct"] = 100 * summary / total;
   state.counters["write_pct"] = 100 * write / total;
 }

@@ -41,6 +41,8 @@ struct PairingCheck {
   const ShrinkSet& s;
   const PairingContext& ctx;
   std::vector<ElementId> pair_elements;  ///< every element of the pair's layers
+  std::vector<ElementId> r_elements;     ///< R within the pair (gather_r)
+  std::vector<NodeId> r_nodes;           ///< their nodes, sorted, each once
 
   const SlicePair& pair() const { return s.pair; }
   int axis() const { return s.pair.axis; }
@@ -89,16 +91,26 @@ struct PairingCheck {
     return "";
   }
 
+  /// R's elements within the pair, and their nodes (sorted, each once: R's elements share most of them).
+  void gather_r() {
+    for (ElementId e : pair_elements)
+      if (in_r(e)) {
+        r_elements.push_back(e);
+        const auto& v = mesh.element(e);
+        r_nodes.insert(r_nodes.end(), v.begin(), v.end());
+      }
+    std::sort(r_nodes.begin(), r_nodes.end());
+    r_nodes.erase(std::unique(r_nodes.begin(), r_nodes.end()), r_nodes.end());
+  }
+
   /// R and its node neighbourhood within the pair are in S.
   std::string holds_r_and_its_neighbours() const {
-    for (ElementId e : pair_elements) {
-      if (!in_r(e)) continue;
+    for (ElementId e : r_elements)
       if (!in_s(e)) return name(e) + " is in R but not in the shrink set";
-      for (NodeId n : mesh.element(e))
-        for (ElementId o : mesh.elements_of_node(n))
-          if (in_pair(o) && !in_s(o))
-            return name(o) + " shares node " + std::to_string(n) + " with R but is not in the shrink set";
-    }
+    for (NodeId n : r_nodes)
+      for (ElementId o : mesh.elements_of_node(n))
+        if (in_pair(o) && !in_s(o))
+          return name(o) + " shares node " + std::to_string(n) + " with R but is not in the shrink set";
     return "";
   }
 
@@ -125,13 +137,10 @@ struct PairingCheck {
           work.push_back(o);
         }
       };
-      for (ElementId e : pair_elements)
-        if (in_r(e)) {
-          add(e);
-          for (NodeId n : mesh.element(e))
-            for (ElementId o : mesh.elements_of_node(n))
-              if (in_pair(o)) add(o);
-        }
+      for (ElementId e : r_elements) add(e);
+      for (NodeId n : r_nodes)
+        for (ElementId o : mesh.elements_of_node(n))
+          if (in_pair(o)) add(o);
       std::vector<ElementId> closure = work;
       while (ctx.congruence && !work.empty()) {
         const ElementId e = work.back();
@@ -275,10 +284,11 @@ template <int D>
 void pairing_rule(const Mesh<D>& mesh, const UniformRefinementZone<D>& urz, const ShrinkSet& s,
                   const PairingContext& ctx, Report& r) {
   r.claim = Claim::PairingRule;
-  detail::PairingCheck<D> c{mesh, urz, s, ctx, {}};
+  detail::PairingCheck<D> c{mesh, urz, s, ctx, {}, {}, {}};
   std::vector<Facet> f;
   std::string failure = c.aligned_and_sorted();
   if (failure.empty()) failure = c.within_pair();
+  if (failure.empty()) c.gather_r();
   if (failure.empty()) failure = c.holds_r_and_its_neighbours();
   if (failure.empty()) failure = c.congruent();
   if (failure.empty()) failure = c.repairs_local();
