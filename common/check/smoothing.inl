@@ -11,14 +11,24 @@ Report smoothing_preserved(const std::vector<Point<D>>& before, const Mesh<D>& m
   Report r;
   r.claim = Claim::SmoothingKeptDomainAndQuality;
   const auto& grid = mesh.grid();
+  bool flat[2 * D];
+  for (int a = 0; a < D; ++a)
+    for (int side = 0; side < 2; ++side) flat[2 * a + side] = flat_side(grid, a, side);
   for (NodeId n = 0; n < mesh.node_count(); ++n) {
     int planes = 0;
     for (int a = 0; a < D; ++a)
       for (int side = 0; side < 2; ++side)
         if (grid.on_boundary(mesh.param(n), a, side)) {
           ++planes;
-          if (mesh.x(n)[a] != before[n][a])
-            r.fail("boundary node " + std::to_string(n) + " left its boundary plane on axis " + std::to_string(a + 1));
+          // On a flat side: its coordinate kept. On one that is not: on the original faceted side, i.e. the
+          // grid's map of its parametric position, which lies on the side.
+          const Point<D> on_side = grid.map(mesh.param(n));
+          const bool kept = flat[2 * a + side]
+                                ? mesh.x(n)[a] == before[n][a]
+                                : (mesh.x(n) == before[n] || (mesh.x(n) - on_side).norm() <= 1e-12 * on_side.norm());
+          if (!kept)
+            r.fail("boundary node " + std::to_string(n) + " left its boundary " +
+                   (flat[2 * a + side] ? "plane" : "side") + " on axis " + std::to_string(a + 1));
         }
     if (planes >= 2 && mesh.x(n) != before[n])
       r.fail("node " + std::to_string(n) + " on a boundary edge or corner moved");

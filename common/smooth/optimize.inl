@@ -34,11 +34,11 @@ int optimize_smooth(SmoothingProblem<D>& p, const SmoothOptions& opt) {
     tails.push_back(t0);
     int moved = 0;
     for (NodeId n = 0; n < p.node_count(); ++n) {
-      const unsigned free = p.free[static_cast<std::size_t>(n)];
-      if (!free) continue;
+      const unsigned free = p.free[static_cast<std::size_t>(n)], slide = p.slide[static_cast<std::size_t>(n)];
+      if (!free && !slide) continue;
       const NodeStar<D> star(p, n);
       const double before = star.local_min(p);
-      const double scale = p.shortest_edge(n);
+      const double scale = slide ? p.shortest_parametric_edge(n) : p.shortest_edge(n);
       if (before >= kOptimizeEnough || !(scale > 0)) continue;
       const double bound = std::min(before, m0);
       auto objective = [&](const Point<D>& x) {
@@ -64,6 +64,18 @@ int optimize_smooth(SmoothingProblem<D>& p, const SmoothOptions& opt) {
         return ok && low >= bound && p.edges_long_enough(n) && p.centroids_kept(n) ? sum : inf;
       };
       const Point<D> old = p.x[n];
+      if (slide) {  // in parametric space, within its facet of the original boundary (smoothing_problem.hpp)
+        const StructuredGrid<D>& grid = p.mesh->grid();
+        auto on_side = [&](const Point<D>& v) { return p.in_own_facet(n, v) ? objective(grid.map(v)) : inf; };
+        const Point<D> start = p.u[n];
+        const double f0 = on_side(start);
+        const LocalMinimum<D> best = std::isfinite(f0) ? minimize_locally<D>(start, f0, slide, scale, on_side, lm)
+                                                       : LocalMinimum<D>{start, f0, false};
+        p.u[n] = best.p;
+        p.x[n] = best.moved ? grid.map(best.p) : old;
+        moved += best.moved;
+        continue;
+      }
       const double f0 = objective(old);
       if (!std::isfinite(f0)) {
         p.x[n] = old;

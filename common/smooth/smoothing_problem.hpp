@@ -7,10 +7,20 @@
 /// Boundary rule (the domain stays exact): a node on one flat boundary plane
 /// of the grid (a side whose nodes all share their coordinate on the side's
 /// axis) slides within it, i.e. it keeps that coordinate; a node on two or
-/// more boundary planes (a boundary edge or corner), or on a side that is not
-/// flat, stays fixed.
+/// more boundary planes (a boundary edge or corner) stays fixed. A node on
+/// one side that is not flat (a curved grid's, e.g. a shell's r = 2) slides
+/// in parametric space within the facet of the original grid that holds it
+/// (its side coordinate kept, the others inside that facet's unit range,
+/// physical position the grid's map of it), so it stays on the original
+/// faceted boundary and no facet of the mesh comes to span one of its
+/// creases; along an axis where it lies on a grid line of the side (a
+/// crease) it stays, and where a facet holding it is not planar (a
+/// sphere's) or a facet of the mesh at it spans a crease, it stays fixed,
+/// since a move would change the volume the mesh's facets enclose (`slide`;
+/// only `optimize` moves these nodes).
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -35,6 +45,11 @@ struct SmoothingProblem {
   const Mesh<D>* mesh = nullptr;
   std::vector<Point<D>> x;     ///< current physical positions, per node
   std::vector<unsigned> free;  ///< per node: bit a set when it may move along axis a
+  /// Per node on one side that is not flat: bit a set when it slides along parametric axis a within its facet
+  /// (the rule above); 0 for every other node. A node has `free` or `slide` bits, never both.
+  std::vector<unsigned> slide;
+  /// Current parametric positions of the sliding nodes (x is the grid's map of them); the mesh's for the others.
+  std::vector<Point<D>> u;
   /// Per node: no edge at it may become shorter than this (kEdgeFloor times
   /// its shortest edge before smoothing). The scaled Jacobian does not see
   /// an edge collapse (a corner's unit edge vectors keep their angles), so
@@ -74,10 +89,25 @@ struct SmoothingProblem {
   bool edges_long_enough(NodeId n) const;
   /// Shortest edge at node n (a length scale for its moves).
   double shortest_edge(NodeId n) const;
+  /// True when parametric point v lies in sliding node n's facet: its slide axes within the unit range of the
+  /// facet that held the node before smoothing, its other coordinates those of the node.
+  bool in_own_facet(NodeId n, const Point<D>& v) const;
+  /// Shortest parametric edge at node n (the length scale of a sliding node's moves).
+  double shortest_parametric_edge(NodeId n) const;
 };
 
 /// Fraction of a node's shortest edge before smoothing below which no edge at it may shrink.
 inline constexpr double kEdgeFloor = 0.5;
+
+/// True when every facet of the grid's side normal to axis a that holds parametric point u (on that side) is
+/// planar (within 1e-12 of its size; always in 2D, where a facet is a segment).
+template <int D>
+bool planar_side_facets(const StructuredGrid<D>& grid, const Point<D>& u, int a);
+
+/// True when every facet of `mesh` at node n that lies on the side normal to axis a that holds n lies within
+/// one facet of the original grid holding n (none spans a crease of the side).
+template <int D>
+bool boundary_facets_in_original_facets(const Mesh<D>& mesh, NodeId n, int a);
 
 /// True when every grid node on side (a, side) has the same coordinate a.
 template <int D>
@@ -95,6 +125,10 @@ extern template struct SmoothingProblem<2>;
 extern template struct SmoothingProblem<3>;
 extern template bool flat_side<2>(const StructuredGrid<2>& grid, int a, int side);
 extern template bool flat_side<3>(const StructuredGrid<3>& grid, int a, int side);
+extern template bool planar_side_facets<2>(const StructuredGrid<2>& grid, const Point<2>& u, int a);
+extern template bool planar_side_facets<3>(const StructuredGrid<3>& grid, const Point<3>& u, int a);
+extern template bool boundary_facets_in_original_facets<2>(const Mesh<2>& mesh, NodeId n, int a);
+extern template bool boundary_facets_in_original_facets<3>(const Mesh<3>& mesh, NodeId n, int a);
 extern template SmoothingProblem<2> smoothing_problem<2>(const Mesh<2>& mesh, SmoothScope scope,
                                                            const std::vector<char>* fixed);
 extern template SmoothingProblem<3> smoothing_problem<3>(const Mesh<3>& mesh, SmoothScope scope,

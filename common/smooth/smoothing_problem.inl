@@ -97,6 +97,92 @@ double SmoothingProblem<D>::shortest_edge(NodeId n) const {
 }
 
 template <int D>
+bool SmoothingProblem<D>::in_own_facet(NodeId n, const Point<D>& v) const {
+  const Point<D>& start = mesh->param(n);
+  const unsigned axes = slide[static_cast<std::size_t>(n)];
+  for (int a = 0; a < D; ++a) {
+    if (!(axes >> a & 1)) {
+      if (v[a] != start[a]) return false;
+      continue;
+    }
+    const double lo = std::floor(start[a]);
+    if (!(v[a] >= lo && v[a] <= lo + 1)) return false;
+  }
+  return true;
+}
+
+template <int D>
+double SmoothingProblem<D>::shortest_parametric_edge(NodeId n) const {
+  double s = std::numeric_limits<double>::infinity();
+  for (ElementId e : elements_of(n)) {
+    const auto& v = mesh->element(e);
+    const int k = static_cast<int>(std::find(v.begin(), v.end(), n) - v.begin());
+    for (int d = 0; d < D; ++d) s = std::min(s, (u[v[Cube<D>::neighbour(k, d)]] - u[n]).norm());
+  }
+  return s;
+}
+
+template <int D>
+bool planar_side_facets(const StructuredGrid<D>& grid, const Point<D>& u, int a) {
+  if constexpr (D == 2) {
+    return true;  // a facet is a segment
+  } else {
+    // Each facet's lowest corner: per tangent axis b, floor(u_b), and u_b - 1 too where u_b is a whole number.
+    std::array<std::vector<double>, D> lows;
+    for (int b = 0; b < D; ++b) {
+      if (b == a) {
+        lows[b] = {u[b]};
+        continue;
+      }
+      const double f = std::floor(u[b]);
+      for (double l : {f - 1, f})
+        if ((l == f || f == u[b]) && l >= 0 && l <= grid.extent(b) - 1) lows[b].push_back(l);
+    }
+    const int b1 = (a + 1) % D, b2 = (a + 2) % D;
+    for (double l1 : lows[b1])
+      for (double l2 : lows[b2]) {
+        Point<D> base;
+        base[a] = u[a];
+        base[b1] = l1;
+        base[b2] = l2;
+        const Point<D> e1 = Point<D>::Unit(b1), e2 = Point<D>::Unit(b2);
+        const Point<D> x0 = grid.map(base), x1 = grid.map(Point<D>(base + e1)), x2 = grid.map(Point<D>(base + e2)),
+                       x3 = grid.map(Point<D>(base + e1 + e2));
+        const Point<D> d1 = x1 - x0, d2 = x2 - x0, d3 = x3 - x0;
+        const double size = std::max({d1.norm(), d2.norm(), d3.norm()});
+        if (!(std::abs(d1.cross(d2).dot(d3)) <= 1e-12 * size * size * size)) return false;
+      }
+    return true;
+  }
+}
+
+template <int D>
+bool boundary_facets_in_original_facets(const Mesh<D>& mesh, NodeId n, int a) {
+  const Point<D>& u = mesh.param(n);
+  for (ElementId e : mesh.elements_of_node(n))
+    for (int f = 0; f < Cube<D>::facets; ++f) {
+      const auto fn = mesh.facet_nodes(e, f);
+      if (std::find(fn.begin(), fn.end(), n) == fn.end() ||
+          !std::all_of(fn.begin(), fn.end(), [&](NodeId m) { return mesh.param(m)[a] == u[a]; }))
+        continue;  // not a boundary facet of the side at n
+      // The original facets holding n are, per tangent axis b, [floor(u_b), +1], and [u_b - 1, u_b] too where
+      // u_b is a whole number; one of them must hold the whole facet.
+      for (int b = 0; b < D; ++b) {
+        if (b == a) continue;
+        double lo = u[b], hi = u[b];
+        for (NodeId m : fn) {
+          lo = std::min(lo, mesh.param(m)[b]);
+          hi = std::max(hi, mesh.param(m)[b]);
+        }
+        const double l = std::floor(u[b]);
+        const bool held = (lo >= l && hi <= l + 1) || (l == u[b] && lo >= l - 1 && hi <= l);
+        if (!held) return false;
+      }
+    }
+  return true;
+}
+
+template <int D>
 bool flat_side(const StructuredGrid<D>& grid, int a, int side) {
   if (grid.uniform()) return true;
   double value = std::numeric_limits<double>::quiet_NaN();
@@ -121,18 +207,34 @@ SmoothingProblem<D> smoothing_problem(const Mesh<D>& mesh, SmoothScope scope, co
     for (int side = 0; side < 2; ++side) flat[2 * a + side] = flat_side(grid, a, side);
   const NodeId first_created = static_cast<NodeId>(grid.node_count());
   p.free.assign(static_cast<std::size_t>(mesh.node_count()), 0);
+  p.slide.assign(static_cast<std::size_t>(mesh.node_count()), 0);
+  p.u.resize(static_cast<std::size_t>(mesh.node_count()));
+  for (NodeId n = 0; n < mesh.node_count(); ++n) p.u[static_cast<std::size_t>(n)] = mesh.param(n);
   for (NodeId n = 0; n < mesh.node_count(); ++n) {
     if (scope == SmoothScope::Created && n < first_created) continue;
     if (fixed && !fixed->empty() && (*fixed)[static_cast<std::size_t>(n)]) continue;
+    const Point<D>& u = mesh.param(n);
     unsigned mask = (1u << D) - 1;
     int planes = 0;
+    int curved = -1;  // the axis of a side that is not flat
     for (int a = 0; a < D; ++a)
       for (int side = 0; side < 2; ++side)
-        if (grid.on_boundary(mesh.param(n), a, side)) {
+        if (grid.on_boundary(u, a, side)) {
           ++planes;
-          mask &= flat[2 * a + side] ? ~(1u << a) : 0u;
+          if (!flat[2 * a + side]) curved = a;
+          mask &= ~(1u << a);
         }
-    p.free[static_cast<std::size_t>(n)] = planes >= 2 ? 0u : mask;
+    if (planes >= 2) continue;
+    if (curved < 0) {
+      p.free[static_cast<std::size_t>(n)] = mask;
+      continue;
+    }
+    // A curved facet, or a facet of the mesh there that spans a crease of the side: a move would change the
+    // volume the mesh's facets enclose.
+    if (!planar_side_facets(grid, u, curved) || !boundary_facets_in_original_facets(mesh, n, curved)) continue;
+    for (int a = 0; a < D; ++a)  // on a crease of the side along a: stays there
+      if (std::floor(u[a]) == u[a]) mask &= ~(1u << a);
+    p.slide[static_cast<std::size_t>(n)] = mask;
   }
   p.edge_floor.resize(static_cast<std::size_t>(mesh.node_count()));
   for (NodeId n = 0; n < mesh.node_count(); ++n)

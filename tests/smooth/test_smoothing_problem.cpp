@@ -1,17 +1,23 @@
 // smooth/smoothing_problem.hpp: the boundary rule (a node on one flat
-// boundary plane slides in it; on an edge, a corner or a side that is not
-// flat it stays), the scopes, the edge floors and the centroid rule.
+// boundary plane slides in it; on a side that is not flat it slides within
+// its planar facet of the original boundary; on an edge, a corner, a crease
+// or a curved facet it stays), the scopes, the edge floors and the centroid rule.
 #include <doctest/doctest.h>
 
 #include <cstdint>
 #include <cstdlib>
 #include <memory>
 
+#include "common/check/external/check_refinement.hpp"
+#include "common/check/smoothing.hpp"
 #include "common/kernel/two_refinement.hpp"
 #include "common/smooth/smooth.hpp"
 #include "common/smooth/smoothing_problem.hpp"
+#include "support/region_case.hpp"
 
 using namespace pillow;
+using pillow_test::RegionCase;
+using pillow_test::Warp;
 
 TEST_CASE("smoothing problem: the boundary rule and the scopes on a uniform grid") {
   const auto grid = std::make_shared<const StructuredGrid<3>>(Index<3>{3, 3, 3});
@@ -31,7 +37,7 @@ TEST_CASE("smoothing problem: the boundary rule and the scopes on a uniform grid
   CHECK(all.shortest_edge(static_cast<NodeId>(grid->node_id({1, 1, 1}))) == doctest::Approx(1.0));
 }
 
-TEST_CASE("smoothing problem: a side that is not flat holds its nodes") {
+TEST_CASE("smoothing problem: a side that is not flat holds its grid nodes") {
   // Lift the node (1, 2) of the top side y = 2: that side is no longer a plane.
   std::vector<Point<2>> nodes;
   for (int j = 0; j <= 2; ++j)
@@ -85,4 +91,97 @@ TEST_CASE("smoothing problem: an element that leans into a neighbour cell is kep
   int left = 0;
   for (ElementId e = 0; e < mesh.element_count(); ++e) left += !p.centroid_in_cell(e);
   CHECK(left == 0);
+}
+
+TEST_CASE("smoothing problem: a node on a curved side slides within its planar facet of the original boundary") {
+  // Cells along the outer side r = 2 of a cylindrical shell, and a few inside: the transition elements at that
+  // side have nodes inside its facets (planar: each spans two straight lines of the cylinder).
+  RegionCase<3> rc;
+  rc.extents = {6, 6, 3};
+  rc.warp = Warp::CylindricalShell;
+  rc.selected.assign(static_cast<std::size_t>(rc.cell_count()), 0);
+  for (const Index<3>& c : {Index<3>{5, 2, 1}, Index<3>{5, 3, 1}, Index<3>{4, 1, 0}, Index<3>{2, 4, 2}})
+    rc.selected[static_cast<std::size_t>(c[0] + 6 * (c[1] + 6 * c[2]))] = 1;
+  const auto grid = std::make_shared<const StructuredGrid<3>>(rc.grid());
+  const UniformRefinementZone<3> z = rc.zone();
+  REQUIRE_FALSE(flat_side(*grid, 0, 1));
+  Mesh<3> mesh = two_refine(grid, z, RefinementOptions{}).mesh;
+  const SmoothingProblem<3> p = smoothing_problem(mesh, SmoothScope::All);
+  int sliding = 0;
+  for (NodeId n = 0; n < mesh.node_count(); ++n) {
+    const Point<3>& u = mesh.param(n);
+    const unsigned slide = p.slide[static_cast<std::size_t>(n)];
+    CAPTURE(n);
+    CHECK((slide == 0 || p.free[static_cast<std::size_t>(n)] == 0));
+    int sides = 0, curved = -1;  // r = 1, r = 2 and theta = pi/2 (x = 0) are not flat sides here
+    for (int a = 0; a < 3; ++a)
+      for (int side = 0; side < 2; ++side)
+        if (grid->on_boundary(u, a, side)) {
+          ++sides;
+          if (!flat_side(*grid, a, side)) curved = a;
+        }
+    if (sides != 1 || curved < 0) {
+      CHECK(slide == 0u);  // inside, on a flat side, an edge or a corner: the flat rule
+      continue;
+    }
+    CHECK(p.free[static_cast<std::size_t>(n)] == 0u);
+    for (int a = 0; a < 3; ++a)  // never off the side, nor across a crease it lies on
+      if (a == curved || std::floor(u[a]) == u[a]) CHECK(((slide >> a) & 1u) == 0u);
+    sliding += u[0] == 6 && slide != 0;
+  }
+  REQUIRE(sliding > 0);
+  // A facet that is not planar holds its nodes: lift grid node (3, 3, 2) of a uniform 6 x 6 x 2 grid's top side,
+  // so that the four facets around it are not planar and the others are.
+  std::vector<Point<3>> lifted;
+  for (int k = 0; k <= 2; ++k)
+    for (int j = 0; j <= 6; ++j)
+      for (int i = 0; i <= 6; ++i) lifted.emplace_back(i, j, k + (i == 3 && j == 3 && k == 2 ? 0.3 : 0.0));
+  const auto lgrid = std::make_shared<const StructuredGrid<3>>(Index<3>{6, 6, 2}, lifted);
+  REQUIRE_FALSE(flat_side(*lgrid, 2, 1));
+  UniformRefinementZone<3> lz(lgrid->extents());
+  for (const Index<3>& c : {Index<3>{0, 0, 1}, Index<3>{2, 2, 1}, Index<3>{5, 4, 1}}) lz.set(lgrid->cell_id(c), true);
+  const Mesh<3> lmesh = two_refine(lgrid, lz, RefinementOptions{}).mesh;
+  const SmoothingProblem<3> lp = smoothing_problem(lmesh, SmoothScope::All);
+  int near = 0, far = 0;
+  for (NodeId n = 0; n < lmesh.node_count(); ++n) {
+    const Point<3>& u = lmesh.param(n);
+    if (u[2] != 2 || u[0] == 0 || u[0] == 6 || u[1] == 0 || u[1] == 6) continue;
+    CAPTURE(u.transpose());
+    if (u[0] > 2 && u[0] < 4 && u[1] > 2 && u[1] < 4) {
+      CHECK(lp.slide[static_cast<std::size_t>(n)] == 0u);  // inside a facet at the lifted node
+      ++near;
+    } else if (std::floor(u[0]) != u[0] && std::floor(u[1]) != u[1] && (u[0] > 4 || u[0] < 2 || u[1] > 4 || u[1] < 2)) {
+      far += lp.slide[static_cast<std::size_t>(n)] != 0;  // inside a planar facet
+    }
+  }
+  CHECK(near > 0);
+  CHECK(far > 0);
+  // The default smoothing moves some of them, each within its facet and onto the map of its parameters, and
+  // the mesh passes S1 and `pillowref check`.
+  const std::vector<Point<3>> before = mesh.points();
+  std::vector<Point<3>> params_before;
+  for (NodeId n = 0; n < mesh.node_count(); ++n) params_before.push_back(mesh.param(n));
+  SmoothOptions o;
+  o.scope = SmoothScope::All;
+  smooth(mesh, o);
+  int moved = 0;
+  for (NodeId n = 0; n < mesh.node_count(); ++n) {
+    const unsigned slide = p.slide[static_cast<std::size_t>(n)];
+    if (!slide || mesh.x(n) == before[static_cast<std::size_t>(n)]) continue;
+    ++moved;
+    const Point<3>& u = mesh.param(n);
+    const Point<3>& u0 = params_before[static_cast<std::size_t>(n)];
+    CAPTURE(n);
+    CHECK((mesh.x(n) - grid->map(u)).norm() <= 1e-12);
+    for (int a = 0; a < 3; ++a) {
+      CHECK(u[a] >= std::floor(u0[a]));
+      CHECK(u[a] <= std::floor(u0[a]) + 1);
+      if (((slide >> a) & 1u) == 0u) CHECK(u[a] == u0[a]);
+    }
+  }
+  CHECK(moved > 0);
+  const check::Report s1 = check::smoothing_preserved(before, mesh);
+  CHECK_MESSAGE(s1.ok, s1.first);
+  const auto ext = check::check_refinement(mesh, z);
+  CHECK_MESSAGE(ext.ok(), check::to_text(ext));
 }
