@@ -3,7 +3,7 @@
 elements, minimum scaled Jacobian (corners; Verdict's, with the hex centre)
 before and after smoothing, whether `pillowref check` passed (refine runs it
 on what it writes), and the time. Prints a Markdown table.
-   scripts/regions_table.py PILLOWREF [--quick] [--as-placed] [--only SUBSTRING] [--except SUBSTRING ...]
+   scripts/regions_table.py PILLOWREF [--quick] [--as-placed | --smoothed-only] [--only SUBSTRING] [--except SUBSTRING ...]
 --quick: the balls of 24^3 with r = 4 and 8 and one of each other region
 but the random ones on the uniform grid. --as-placed: no smoothed runs, and exit status 1 when
 any refine failed (the ctest cli.regions_as_placed: every region on every grid
@@ -15,6 +15,7 @@ import json, math, os, random, subprocess, sys, tempfile, time
 pr = sys.argv[1]
 quick = '--quick' in sys.argv
 as_placed = '--as-placed' in sys.argv
+smoothed_only = '--smoothed-only' in sys.argv  # no as-placed runs (placement unchanged, smoothing measured again)
 only = sys.argv[sys.argv.index('--only') + 1] if '--only' in sys.argv else None
 excepts = [sys.argv[i + 1] for i, a in enumerate(sys.argv[:-1]) if a == '--except']  # may be given more than once
 work = tempfile.mkdtemp(prefix='pillowref-regions-')
@@ -131,7 +132,7 @@ rows = []
 for name, args in regions:
     if only and only not in name: continue
     if any(e in name for e in excepts): continue
-    code0, s0, t0, e0 = run(args + ['--smooth', 'none'])
+    code0, s0, t0, e0 = (0, None, 0.0, '') if smoothed_only else run(args + ['--smooth', 'none'])
     code1, s1, t1, e1 = (0, None, 0.0, '') if as_placed else run(args)
     def mins(s):
         m = s['metrics']
@@ -139,7 +140,7 @@ for name, args in regions:
     b, bv = mins(s0) if s0 else ('–', '–')
     a, av = mins(s1) if s1 else ('–', '–')
     ok = 'yes' if code0 == 0 and code1 == 0 else f'no (exit {code0}/{code1}: {e0 if code0 else e1})'
-    elements = s0['elements'] if s0 else '–'
+    elements = s0['elements'] if s0 else (s1['elements'] if s1 else '–')
     rows.append(f"| {name} | {elements} | {b} | {bv} | {a} | {av} | {ok} | {t0:.1f} s / {t1:.1f} s |")
     print(rows[-1], file=sys.stderr, flush=True)
 print('| region (Alternative D) | elements | min SJ as placed | Verdict as placed | min SJ smoothed | Verdict smoothed | passes `check` | time (placed / smoothed) |')

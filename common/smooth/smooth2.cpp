@@ -12,8 +12,7 @@ namespace pillow {
 
 template struct SmoothingProblem<2>;
 template bool flat_side<2>(const StructuredGrid<2>& grid, int a, int side);
-template bool planar_side_facets<2>(const StructuredGrid<2>& grid, const Point<2>& u, int a);
-template bool boundary_facets_in_original_facets<2>(const Mesh<2>& mesh, NodeId n, int a);
+template bool slides_on_side<2>(const Mesh<2>& mesh, NodeId n, int a, int side);
 template SmoothingProblem<2> smoothing_problem<2>(const Mesh<2>& mesh, SmoothScope scope,
                                                     const std::vector<char>* fixed);
 template struct NodeStar<2>;

@@ -14,10 +14,11 @@
 /// physical position the grid's map of it), so it stays on the original
 /// faceted boundary and no facet of the mesh comes to span one of its
 /// creases; along an axis where it lies on a grid line of the side (a
-/// crease) it stays, and where a facet holding it is not planar (a
-/// sphere's) or a facet of the mesh at it spans a crease, it stays fixed,
-/// since a move would change the volume the mesh's facets enclose (`slide`;
-/// only `optimize` moves these nodes).
+/// crease) it stays, and where a facet holding it is not planar, or a facet
+/// of the mesh at it bends across a crease between facets that are not
+/// coplanar, it stays fixed, since a move would change the volume the
+/// mesh's facets enclose (slides_on_side; `slide`; only `optimize` moves
+/// these nodes).
 
 #include <algorithm>
 #include <array>
@@ -99,15 +100,12 @@ struct SmoothingProblem {
 /// Fraction of a node's shortest edge before smoothing below which no edge at it may shrink.
 inline constexpr double kEdgeFloor = 0.5;
 
-/// True when every facet of the grid's side normal to axis a that holds parametric point u (on that side) is
-/// planar (within 1e-12 of its size; always in 2D, where a facet is a segment).
+/// True when node n, on side (a, side) of the grid and on no other, may slide within the facet of that side
+/// that holds it: every facet of the side holding it (two along a crease) is planar (within 1e-12 of its size),
+/// and every facet of the mesh at n on that side lies in the plane of one of them (none bends across a crease
+/// between facets that are not coplanar). A move of n within its facet then keeps the volume the mesh encloses.
 template <int D>
-bool planar_side_facets(const StructuredGrid<D>& grid, const Point<D>& u, int a);
-
-/// True when every facet of `mesh` at node n that lies on the side normal to axis a that holds n lies within
-/// one facet of the original grid holding n (none spans a crease of the side).
-template <int D>
-bool boundary_facets_in_original_facets(const Mesh<D>& mesh, NodeId n, int a);
+bool slides_on_side(const Mesh<D>& mesh, NodeId n, int a, int side);
 
 /// True when every grid node on side (a, side) has the same coordinate a.
 template <int D>
@@ -125,10 +123,8 @@ extern template struct SmoothingProblem<2>;
 extern template struct SmoothingProblem<3>;
 extern template bool flat_side<2>(const StructuredGrid<2>& grid, int a, int side);
 extern template bool flat_side<3>(const StructuredGrid<3>& grid, int a, int side);
-extern template bool planar_side_facets<2>(const StructuredGrid<2>& grid, const Point<2>& u, int a);
-extern template bool planar_side_facets<3>(const StructuredGrid<3>& grid, const Point<3>& u, int a);
-extern template bool boundary_facets_in_original_facets<2>(const Mesh<2>& mesh, NodeId n, int a);
-extern template bool boundary_facets_in_original_facets<3>(const Mesh<3>& mesh, NodeId n, int a);
+extern template bool slides_on_side<2>(const Mesh<2>& mesh, NodeId n, int a, int side);
+extern template bool slides_on_side<3>(const Mesh<3>& mesh, NodeId n, int a, int side);
 extern template SmoothingProblem<2> smoothing_problem<2>(const Mesh<2>& mesh, SmoothScope scope,
                                                            const std::vector<char>* fixed);
 extern template SmoothingProblem<3> smoothing_problem<3>(const Mesh<3>& mesh, SmoothScope scope,

@@ -2,6 +2,7 @@
 /// @file smoothing_problem.inl
 /// Bodies of smoothing_problem.hpp (instantiated in the layer's per-dimension .cpp).
 
+#include "../numerics/facet_normal.hpp"
 #include "../numerics/index_box.hpp"
 #include "smoothing_problem.hpp"
 
@@ -123,61 +124,46 @@ double SmoothingProblem<D>::shortest_parametric_edge(NodeId n) const {
 }
 
 template <int D>
-bool planar_side_facets(const StructuredGrid<D>& grid, const Point<D>& u, int a) {
-  if constexpr (D == 2) {
-    return true;  // a facet is a segment
-  } else {
-    // Each facet's lowest corner: per tangent axis b, floor(u_b), and u_b - 1 too where u_b is a whole number.
-    std::array<std::vector<double>, D> lows;
-    for (int b = 0; b < D; ++b) {
-      if (b == a) {
-        lows[b] = {u[b]};
-        continue;
-      }
-      const double f = std::floor(u[b]);
-      for (double l : {f - 1, f})
-        if ((l == f || f == u[b]) && l >= 0 && l <= grid.extent(b) - 1) lows[b].push_back(l);
-    }
-    const int b1 = (a + 1) % D, b2 = (a + 2) % D;
-    for (double l1 : lows[b1])
-      for (double l2 : lows[b2]) {
-        Point<D> base;
-        base[a] = u[a];
-        base[b1] = l1;
-        base[b2] = l2;
-        const Point<D> e1 = Point<D>::Unit(b1), e2 = Point<D>::Unit(b2);
-        const Point<D> x0 = grid.map(base), x1 = grid.map(Point<D>(base + e1)), x2 = grid.map(Point<D>(base + e2)),
-                       x3 = grid.map(Point<D>(base + e1 + e2));
-        const Point<D> d1 = x1 - x0, d2 = x2 - x0, d3 = x3 - x0;
-        const double size = std::max({d1.norm(), d2.norm(), d3.norm()});
-        if (!(std::abs(d1.cross(d2).dot(d3)) <= 1e-12 * size * size * size)) return false;
-      }
-    return true;
-  }
-}
-
-template <int D>
-bool boundary_facets_in_original_facets(const Mesh<D>& mesh, NodeId n, int a) {
+bool slides_on_side(const Mesh<D>& mesh, NodeId n, int a, int side) {
+  const StructuredGrid<D>& grid = mesh.grid();
   const Point<D>& u = mesh.param(n);
+  // The facets of the side holding n: per tangent axis b the cell layer floor(u_b), and u_b - 1 too where u_b is
+  // a whole number; along a the cell layer at the side. Each must be planar; its plane (unit normal, a point).
+  Index<D> lo, hi;
+  for (int b = 0; b < D; ++b) {
+    const int f = static_cast<int>(std::floor(u[b]));
+    lo[b] = b == a ? (side ? grid.extent(a) - 1 : 0) : std::max(0, f == u[b] ? f - 1 : f);
+    hi[b] = b == a ? lo[b] + 1 : std::min(grid.extent(b), f + 1);
+  }
+  std::vector<std::pair<Point<D>, Point<D>>> planes;
+  bool planar = true;
+  for_each_index(lo, hi, [&](const Index<D>& c) {
+    const CornerPoints<D> x = grid_cell_corners(grid, grid.cell_id(c));
+    FacetPoints<D> q;
+    for (int k = 0; k < Cube<D>::corners_per_facet; ++k) q[k] = x[Cube<D>::facet_corner(2 * a + side, k)];
+    Point<D> normal = facet_mean_normal<D>(q);
+    double size = 0;
+    for (const auto& y : q) size = std::max(size, (y - q[0]).norm());
+    if (!(normal.norm() > 0)) return void(planar = false);
+    normal /= normal.norm();
+    for (const auto& y : q) planar = planar && std::abs(normal.dot(y - q[0])) <= 1e-12 * size;
+    planes.emplace_back(normal, q[0]);
+  });
+  if (!planar || planes.empty()) return false;
+  // Every facet of the mesh at n on the side lies in one of those planes (a facet spanning a crease does not).
+  const double size = (grid_cell_corners(grid, grid.cell_id(lo))[Cube<D>::corners - 1] -
+                       grid_cell_corners(grid, grid.cell_id(lo))[0]).norm();
   for (ElementId e : mesh.elements_of_node(n))
     for (int f = 0; f < Cube<D>::facets; ++f) {
       const auto fn = mesh.facet_nodes(e, f);
       if (std::find(fn.begin(), fn.end(), n) == fn.end() ||
-          !std::all_of(fn.begin(), fn.end(), [&](NodeId m) { return mesh.param(m)[a] == u[a]; }))
-        continue;  // not a boundary facet of the side at n
-      // The original facets holding n are, per tangent axis b, [floor(u_b), +1], and [u_b - 1, u_b] too where
-      // u_b is a whole number; one of them must hold the whole facet.
-      for (int b = 0; b < D; ++b) {
-        if (b == a) continue;
-        double lo = u[b], hi = u[b];
-        for (NodeId m : fn) {
-          lo = std::min(lo, mesh.param(m)[b]);
-          hi = std::max(hi, mesh.param(m)[b]);
-        }
-        const double l = std::floor(u[b]);
-        const bool held = (lo >= l && hi <= l + 1) || (l == u[b] && lo >= l - 1 && hi <= l);
-        if (!held) return false;
-      }
+          !std::all_of(fn.begin(), fn.end(), [&](NodeId m) { return grid.on_boundary(mesh.param(m), a, side); }))
+        continue;
+      const bool in_one = std::any_of(planes.begin(), planes.end(), [&](const auto& pl) {
+        return std::all_of(fn.begin(), fn.end(),
+                           [&](NodeId m) { return std::abs(pl.first.dot(mesh.x(m) - pl.second)) <= 1e-12 * size; });
+      });
+      if (!in_one) return false;
     }
   return true;
 }
@@ -216,12 +202,15 @@ SmoothingProblem<D> smoothing_problem(const Mesh<D>& mesh, SmoothScope scope, co
     const Point<D>& u = mesh.param(n);
     unsigned mask = (1u << D) - 1;
     int planes = 0;
-    int curved = -1;  // the axis of a side that is not flat
+    int curved = -1, curved_side = 0;  // a side that is not flat
     for (int a = 0; a < D; ++a)
       for (int side = 0; side < 2; ++side)
         if (grid.on_boundary(u, a, side)) {
           ++planes;
-          if (!flat[2 * a + side]) curved = a;
+          if (!flat[2 * a + side]) {
+            curved = a;
+            curved_side = side;
+          }
           mask &= ~(1u << a);
         }
     if (planes >= 2) continue;
@@ -229,9 +218,7 @@ SmoothingProblem<D> smoothing_problem(const Mesh<D>& mesh, SmoothScope scope, co
       p.free[static_cast<std::size_t>(n)] = mask;
       continue;
     }
-    // A curved facet, or a facet of the mesh there that spans a crease of the side: a move would change the
-    // volume the mesh's facets enclose.
-    if (!planar_side_facets(grid, u, curved) || !boundary_facets_in_original_facets(mesh, n, curved)) continue;
+    if (!slides_on_side(mesh, n, curved, curved_side)) continue;
     for (int a = 0; a < D; ++a)  // on a crease of the side along a: stays there
       if (std::floor(u[a]) == u[a]) mask &= ~(1u << a);
     p.slide[static_cast<std::size_t>(n)] = mask;
