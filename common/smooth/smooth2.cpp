@@ -12,6 +12,7 @@ namespace pillow {
 
 template struct SmoothingProblem<2>;
 template bool flat_side<2>(const StructuredGrid<2>& grid, int a, int side);
+template bool planar_side<2>(const StructuredGrid<2>& grid, int a, int side);
 template bool slides_on_side<2>(const Mesh<2>& mesh, NodeId n, int a, int side);
 template SmoothingProblem<2> smoothing_problem<2>(const Mesh<2>& mesh, SmoothScope scope,
                                                     const std::vector<char>* fixed);

@@ -12,6 +12,7 @@ namespace pillow {
 
 template struct SmoothingProblem<3>;
 template bool flat_side<3>(const StructuredGrid<3>& grid, int a, int side);
+template bool planar_side<3>(const StructuredGrid<3>& grid, int a, int side);
 template bool slides_on_side<3>(const Mesh<3>& mesh, NodeId n, int a, int side);
 template SmoothingProblem<3> smoothing_problem<3>(const Mesh<3>& mesh, SmoothScope scope,
                                                     const std::vector<char>* fixed);

@@ -11,7 +11,8 @@
 /// one side that is not flat (a curved grid's, e.g. a shell's r = 2) slides
 /// in parametric space within the facet of the original grid that holds it
 /// (its side coordinate kept, the others inside that facet's unit range,
-/// physical position the grid's map of it), so it stays on the original
+/// physical position the grid's map of it; anywhere on the side when the
+/// side is one plane, e.g. a shell's x = 0), so it stays on the original
 /// faceted boundary and no facet of the mesh comes to span one of its
 /// creases; along an axis where it lies on a grid line of the side (a
 /// crease) it stays, and where a facet holding it is not planar, or a facet
@@ -49,6 +50,9 @@ struct SmoothingProblem {
   /// Per node on one side that is not flat: bit a set when it slides along parametric axis a within its facet
   /// (the rule above); 0 for every other node. A node has `free` or `slide` bits, never both.
   std::vector<unsigned> slide;
+  /// Per sliding node: 1 when its side is one plane (not one of constant coordinate, e.g. a shell's x = 0): it may
+  /// then move anywhere on the side, across its facets; 0: within its facet.
+  std::vector<char> whole_side;
   /// Current parametric positions of the sliding nodes (x is the grid's map of them); the mesh's for the others.
   std::vector<Point<D>> u;
   /// Per node: no edge at it may become shorter than this (kEdgeFloor times
@@ -107,6 +111,10 @@ inline constexpr double kEdgeFloor = 0.5;
 template <int D>
 bool slides_on_side(const Mesh<D>& mesh, NodeId n, int a, int side);
 
+/// True when every grid node of side (a, side) lies in one plane (within 1e-12 of the side's size).
+template <int D>
+bool planar_side(const StructuredGrid<D>& grid, int a, int side);
+
 /// True when every grid node on side (a, side) has the same coordinate a.
 template <int D>
 bool flat_side(const StructuredGrid<D>& grid, int a, int side);
@@ -123,6 +131,8 @@ extern template struct SmoothingProblem<2>;
 extern template struct SmoothingProblem<3>;
 extern template bool flat_side<2>(const StructuredGrid<2>& grid, int a, int side);
 extern template bool flat_side<3>(const StructuredGrid<3>& grid, int a, int side);
+extern template bool planar_side<2>(const StructuredGrid<2>& grid, int a, int side);
+extern template bool planar_side<3>(const StructuredGrid<3>& grid, int a, int side);
 extern template bool slides_on_side<2>(const Mesh<2>& mesh, NodeId n, int a, int side);
 extern template bool slides_on_side<3>(const Mesh<3>& mesh, NodeId n, int a, int side);
 extern template SmoothingProblem<2> smoothing_problem<2>(const Mesh<2>& mesh, SmoothScope scope,

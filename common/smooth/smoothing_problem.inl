@@ -106,8 +106,9 @@ bool SmoothingProblem<D>::in_own_facet(NodeId n, const Point<D>& v) const {
       if (v[a] != start[a]) return false;
       continue;
     }
-    const double lo = std::floor(start[a]);
-    if (!(v[a] >= lo && v[a] <= lo + 1)) return false;
+    const double lo = whole_side[static_cast<std::size_t>(n)] ? 0.0 : std::floor(start[a]);
+    const double hi = whole_side[static_cast<std::size_t>(n)] ? mesh->grid().extent(a) : lo + 1;
+    if (!(v[a] >= lo && v[a] <= hi)) return false;
   }
   return true;
 }
@@ -169,6 +170,28 @@ bool slides_on_side(const Mesh<D>& mesh, NodeId n, int a, int side) {
 }
 
 template <int D>
+bool planar_side(const StructuredGrid<D>& grid, int a, int side) {
+  // The plane of the side's first facet; every grid node of the side within 1e-12 of the side's size of it.
+  Index<D> first{};
+  first[a] = side ? grid.extent(a) - 1 : 0;
+  const CornerPoints<D> x = grid_cell_corners(grid, grid.cell_id(first));
+  FacetPoints<D> q;
+  for (int k = 0; k < Cube<D>::corners_per_facet; ++k) q[k] = x[Cube<D>::facet_corner(2 * a + side, k)];
+  Point<D> normal = facet_mean_normal<D>(q);
+  if (!(normal.norm() > 0)) return false;
+  normal /= normal.norm();
+  std::vector<Point<D>> on_side;
+  for (std::int64_t k = 0; k < grid.node_count(); ++k) {
+    const Point<D> p = grid.node_index_to_param(k);
+    if (grid.on_boundary(p, a, side)) on_side.push_back(grid.map(p));
+  }
+  double size = 0;
+  for (const auto& y : on_side) size = std::max(size, (y - q[0]).norm());
+  return std::all_of(on_side.begin(), on_side.end(),
+                     [&](const Point<D>& y) { return std::abs(normal.dot(y - q[0])) <= 1e-12 * size; });
+}
+
+template <int D>
 bool flat_side(const StructuredGrid<D>& grid, int a, int side) {
   if (grid.uniform()) return true;
   double value = std::numeric_limits<double>::quiet_NaN();
@@ -188,12 +211,16 @@ SmoothingProblem<D> smoothing_problem(const Mesh<D>& mesh, SmoothScope scope, co
   p.mesh = &mesh;
   p.x = mesh.points();
   const auto& grid = mesh.grid();
-  bool flat[2 * D];
+  bool flat[2 * D], planar[2 * D];
   for (int a = 0; a < D; ++a)
-    for (int side = 0; side < 2; ++side) flat[2 * a + side] = flat_side(grid, a, side);
+    for (int side = 0; side < 2; ++side) {
+      flat[2 * a + side] = flat_side(grid, a, side);
+      planar[2 * a + side] = flat[2 * a + side] || planar_side(grid, a, side);
+    }
   const NodeId first_created = static_cast<NodeId>(grid.node_count());
   p.free.assign(static_cast<std::size_t>(mesh.node_count()), 0);
   p.slide.assign(static_cast<std::size_t>(mesh.node_count()), 0);
+  p.whole_side.assign(static_cast<std::size_t>(mesh.node_count()), 0);
   p.u.resize(static_cast<std::size_t>(mesh.node_count()));
   for (NodeId n = 0; n < mesh.node_count(); ++n) p.u[static_cast<std::size_t>(n)] = mesh.param(n);
   for (NodeId n = 0; n < mesh.node_count(); ++n) {
@@ -216,6 +243,11 @@ SmoothingProblem<D> smoothing_problem(const Mesh<D>& mesh, SmoothScope scope, co
     if (planes >= 2) continue;
     if (curved < 0) {
       p.free[static_cast<std::size_t>(n)] = mask;
+      continue;
+    }
+    if (planar[2 * curved + curved_side]) {  // one plane, though not one of constant coordinate: anywhere on it
+      p.slide[static_cast<std::size_t>(n)] = mask;
+      p.whole_side[static_cast<std::size_t>(n)] = 1;
       continue;
     }
     if (!slides_on_side(mesh, n, curved, curved_side)) continue;

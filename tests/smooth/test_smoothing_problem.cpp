@@ -105,6 +105,8 @@ TEST_CASE("smoothing problem: a node on a curved side slides within its planar f
   const auto grid = std::make_shared<const StructuredGrid<3>>(rc.grid());
   const UniformRefinementZone<3> z = rc.zone();
   REQUIRE_FALSE(flat_side(*grid, 0, 1));
+  REQUIRE(planar_side(*grid, 1, 1));  // theta = pi/2: x = 0
+  REQUIRE_FALSE(planar_side(*grid, 0, 1));
   Mesh<3> mesh = two_refine(grid, z, RefinementOptions{}).mesh;
   const SmoothingProblem<3> p = smoothing_problem(mesh, SmoothScope::All);
   int sliding = 0;
@@ -125,8 +127,13 @@ TEST_CASE("smoothing problem: a node on a curved side slides within its planar f
       continue;
     }
     CHECK(p.free[static_cast<std::size_t>(n)] == 0u);
-    for (int a = 0; a < 3; ++a)  // never off the side, nor across a crease it lies on
-      if (a == curved || std::floor(u[a]) == u[a]) CHECK(((slide >> a) & 1u) == 0u);
+    // The side theta = pi/2 is the plane x = 0: its nodes slide anywhere on it (every tangent axis, its grid
+    // nodes too); r = 1 and r = 2 are not planes: never across a crease of theirs.
+    const bool plane = curved == 1;
+    CHECK(p.whole_side[static_cast<std::size_t>(n)] == (plane ? 1 : 0));
+    for (int a = 0; a < 3; ++a)
+      if (a == curved || (!plane && std::floor(u[a]) == u[a])) CHECK(((slide >> a) & 1u) == 0u);
+    if (plane) CHECK(slide == 0b101u);
     sliding += u[0] == 6 && slide != 0;
   }
   REQUIRE(sliding > 0);
@@ -156,7 +163,7 @@ TEST_CASE("smoothing problem: a node on a curved side slides within its planar f
   }
   CHECK(near > 0);
   CHECK(far > 0);
-  // The default smoothing moves some of them, each within its facet and onto the map of its parameters, and
+  // The default smoothing moves some of them, each within its facet (or side) and onto the map of its parameters, and
   // the mesh passes S1 and `pillowref check`.
   const std::vector<Point<3>> before = mesh.points();
   std::vector<Point<3>> params_before;
@@ -174,8 +181,9 @@ TEST_CASE("smoothing problem: a node on a curved side slides within its planar f
     CAPTURE(n);
     CHECK((mesh.x(n) - grid->map(u)).norm() <= 1e-12);
     for (int a = 0; a < 3; ++a) {
-      CHECK(u[a] >= std::floor(u0[a]));
-      CHECK(u[a] <= std::floor(u0[a]) + 1);
+      const bool plane = p.whole_side[static_cast<std::size_t>(n)] != 0;
+      CHECK(u[a] >= (plane ? 0.0 : std::floor(u0[a])));
+      CHECK(u[a] <= (plane ? rc.extents[a] : std::floor(u0[a]) + 1));
       if (((slide >> a) & 1u) == 0u) CHECK(u[a] == u0[a]);
     }
   }
