@@ -95,7 +95,8 @@ struct SmoothingProblem {
   /// Shortest edge at node n (a length scale for its moves).
   double shortest_edge(NodeId n) const;
   /// True when parametric point v lies in sliding node n's facet: its slide axes within the unit range of the
-  /// facet that held the node before smoothing, its other coordinates those of the node.
+  /// facet that held the node before smoothing (inside the side, off its edges, for a node of whole_side), its
+  /// other coordinates those of the node.
   bool in_own_facet(NodeId n, const Point<D>& v) const;
   /// Shortest parametric edge at node n (the length scale of a sliding node's moves).
   double shortest_parametric_edge(NodeId n) const;

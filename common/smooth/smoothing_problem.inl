@@ -106,9 +106,12 @@ bool SmoothingProblem<D>::in_own_facet(NodeId n, const Point<D>& v) const {
       if (v[a] != start[a]) return false;
       continue;
     }
-    const double lo = whole_side[static_cast<std::size_t>(n)] ? 0.0 : std::floor(start[a]);
-    const double hi = whole_side[static_cast<std::size_t>(n)] ? mesh->grid().extent(a) : lo + 1;
-    if (!(v[a] >= lo && v[a] <= hi)) return false;
+    if (whole_side[static_cast<std::size_t>(n)]) {  // anywhere on the side but its edges (another side)
+      if (!(v[a] > 0 && v[a] < mesh->grid().extent(a))) return false;
+      continue;
+    }
+    const double lo = std::floor(start[a]);
+    if (!(v[a] >= lo && v[a] <= lo + 1)) return false;
   }
   return true;
 }
