@@ -22,10 +22,11 @@ Report smoothing_preserved(const std::vector<Point<D>>& before, const Mesh<D>& m
           ++planes;
           // On a flat side: its coordinate kept. On one that is not: on the original faceted side, i.e. the
           // grid's map of its parametric position, which lies on the side.
-          const Point<D> on_side = grid.map(mesh.param(n));
-          const bool kept = flat[2 * a + side]
-                                ? mesh.x(n)[a] == before[n][a]
-                                : (mesh.x(n) == before[n] || (mesh.x(n) - on_side).norm() <= 1e-12 * on_side.norm());
+          auto on_its_side = [&] {
+            const Point<D> on_side = grid.map(mesh.param(n));
+            return (mesh.x(n) - on_side).norm() <= 1e-12 * on_side.norm();
+          };
+          const bool kept = flat[2 * a + side] ? mesh.x(n)[a] == before[n][a] : mesh.x(n) == before[n] || on_its_side();
           if (!kept)
             r.fail("boundary node " + std::to_string(n) + " left its boundary " +
                    (flat[2 * a + side] ? "plane" : "side") + " on axis " + std::to_string(a + 1));

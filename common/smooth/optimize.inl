@@ -63,26 +63,23 @@ int optimize_smooth(SmoothingProblem<D>& p, const SmoothOptions& opt) {
         });
         return ok && low >= bound && p.edges_long_enough(n) && p.centroids_kept(n) ? sum : inf;
       };
+      // A sliding node moves in parametric space within its facet of the original boundary, its position the
+      // grid's map of its parameters (smoothing_problem.hpp); every other node in physical space.
       const Point<D> old = p.x[n];
-      if (slide) {  // in parametric space, within its facet of the original boundary (smoothing_problem.hpp)
-        const StructuredGrid<D>& grid = p.mesh->grid();
-        auto on_side = [&](const Point<D>& v) { return p.in_own_facet(n, v) ? objective(grid.map(v)) : inf; };
-        const Point<D> start = p.u[n];
-        const double f0 = on_side(start);
-        const LocalMinimum<D> best = std::isfinite(f0) ? minimize_locally<D>(start, f0, slide, scale, on_side, lm)
-                                                       : LocalMinimum<D>{start, f0, false};
-        p.u[n] = best.p;
-        p.x[n] = best.moved ? grid.map(best.p) : old;
-        moved += best.moved;
-        continue;
-      }
-      const double f0 = objective(old);
+      const StructuredGrid<D>& grid = p.mesh->grid();
+      auto at = [&](const Point<D>& v) {
+        if (!slide) return objective(v);
+        return p.in_own_facet(n, v) ? objective(grid.map(v)) : inf;
+      };
+      const Point<D> start = slide ? p.u[n] : old;
+      const double f0 = at(start);
       if (!std::isfinite(f0)) {
         p.x[n] = old;
         continue;
       }
-      const LocalMinimum<D> best = minimize_locally<D>(old, f0, free, scale, objective, lm);
-      p.x[n] = best.p;
+      const LocalMinimum<D> best = minimize_locally<D>(start, f0, slide ? slide : free, scale, at, lm);
+      if (slide) p.u[n] = best.p;
+      p.x[n] = !slide ? best.p : best.moved ? grid.map(best.p) : old;
       moved += best.moved;
     }
     if (moved == 0) {

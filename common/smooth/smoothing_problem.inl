@@ -127,6 +127,26 @@ double SmoothingProblem<D>::shortest_parametric_edge(NodeId n) const {
   return s;
 }
 
+namespace detail {
+/// The plane of the facet on side (a, side) of grid cell `cell`: its unit normal and its first corner, or nullopt
+/// when the facet is degenerate or (3D) not planar within 1e-12 of its size.
+template <int D>
+std::optional<std::pair<Point<D>, Point<D>>> side_facet_plane(const StructuredGrid<D>& grid, const Index<D>& cell,
+                                                              int a, int side) {
+  const CornerPoints<D> x = grid_cell_corners(grid, grid.cell_id(cell));
+  FacetPoints<D> q;
+  for (int k = 0; k < Cube<D>::corners_per_facet; ++k) q[k] = x[Cube<D>::facet_corner(2 * a + side, k)];
+  Point<D> normal = facet_mean_normal<D>(q);
+  double size = 0;
+  for (const auto& y : q) size = std::max(size, (y - q[0]).norm());
+  if (!(normal.norm() > 0)) return std::nullopt;
+  normal /= normal.norm();
+  for (const auto& y : q)
+    if (!(std::abs(normal.dot(y - q[0])) <= 1e-12 * size)) return std::nullopt;
+  return std::make_pair(normal, q[0]);
+}
+}  // namespace detail
+
 template <int D>
 bool slides_on_side(const Mesh<D>& mesh, NodeId n, int a, int side) {
   const StructuredGrid<D>& grid = mesh.grid();
@@ -142,21 +162,14 @@ bool slides_on_side(const Mesh<D>& mesh, NodeId n, int a, int side) {
   std::vector<std::pair<Point<D>, Point<D>>> planes;
   bool planar = true;
   for_each_index(lo, hi, [&](const Index<D>& c) {
-    const CornerPoints<D> x = grid_cell_corners(grid, grid.cell_id(c));
-    FacetPoints<D> q;
-    for (int k = 0; k < Cube<D>::corners_per_facet; ++k) q[k] = x[Cube<D>::facet_corner(2 * a + side, k)];
-    Point<D> normal = facet_mean_normal<D>(q);
-    double size = 0;
-    for (const auto& y : q) size = std::max(size, (y - q[0]).norm());
-    if (!(normal.norm() > 0)) return void(planar = false);
-    normal /= normal.norm();
-    for (const auto& y : q) planar = planar && std::abs(normal.dot(y - q[0])) <= 1e-12 * size;
-    planes.emplace_back(normal, q[0]);
+    const auto plane = detail::side_facet_plane<D>(grid, c, a, side);
+    planar = planar && plane.has_value();
+    if (plane) planes.push_back(*plane);
   });
   if (!planar || planes.empty()) return false;
   // Every facet of the mesh at n on the side lies in one of those planes (a facet spanning a crease does not).
-  const double size = (grid_cell_corners(grid, grid.cell_id(lo))[Cube<D>::corners - 1] -
-                       grid_cell_corners(grid, grid.cell_id(lo))[0]).norm();
+  const CornerPoints<D> cell = grid_cell_corners(grid, grid.cell_id(lo));
+  const double size = (cell[Cube<D>::corners - 1] - cell[0]).norm();
   for (ElementId e : mesh.elements_of_node(n))
     for (int f = 0; f < Cube<D>::facets; ++f) {
       const auto fn = mesh.facet_nodes(e, f);
@@ -177,21 +190,17 @@ bool planar_side(const StructuredGrid<D>& grid, int a, int side) {
   // The plane of the side's first facet; every grid node of the side within 1e-12 of the side's size of it.
   Index<D> first{};
   first[a] = side ? grid.extent(a) - 1 : 0;
-  const CornerPoints<D> x = grid_cell_corners(grid, grid.cell_id(first));
-  FacetPoints<D> q;
-  for (int k = 0; k < Cube<D>::corners_per_facet; ++k) q[k] = x[Cube<D>::facet_corner(2 * a + side, k)];
-  Point<D> normal = facet_mean_normal<D>(q);
-  if (!(normal.norm() > 0)) return false;
-  normal /= normal.norm();
+  const auto plane = detail::side_facet_plane<D>(grid, first, a, side);
+  if (!plane) return false;
   std::vector<Point<D>> on_side;
   for (std::int64_t k = 0; k < grid.node_count(); ++k) {
     const Point<D> p = grid.node_index_to_param(k);
     if (grid.on_boundary(p, a, side)) on_side.push_back(grid.map(p));
   }
   double size = 0;
-  for (const auto& y : on_side) size = std::max(size, (y - q[0]).norm());
+  for (const auto& y : on_side) size = std::max(size, (y - plane->second).norm());
   return std::all_of(on_side.begin(), on_side.end(),
-                     [&](const Point<D>& y) { return std::abs(normal.dot(y - q[0])) <= 1e-12 * size; });
+                     [&](const Point<D>& y) { return std::abs(plane->first.dot(y - plane->second)) <= 1e-12 * size; });
 }
 
 template <int D>
