@@ -36,6 +36,17 @@ inline constexpr std::size_t kOptimizePatience = 3;
 /// The low tail whose mean also counts as progress: the worst 1 % of the elements.
 inline constexpr double kOptimizeTail = 0.01;
 
+/// One corner's (or hex centre's) term of the objective: A its Jacobian matrix, q = scaled_determinant(A) > 0.
+template <int D>
+double smoothing_term(SmoothObjective objective, const Eigen::Matrix<double, D, D>& a, double q) {
+  if (objective == SmoothObjective::MinScaledJacobian) {
+    const double r = 1 / q, r2 = r * r, r4 = r2 * r2, r8 = r4 * r4;
+    return r8 * r8;
+  }
+  return objective == SmoothObjective::InverseMeanRatio ? 1 / corner_mean_ratio<D>(a) : corner_condition<D>(a);
+}
+
+/// Node by node, then around the worst elements (worst_patch.hpp).
 /// @return sweeps done.
 template <int D>
 int optimize_smooth(SmoothingProblem<D>& p, const SmoothOptions& opt);

@@ -3,6 +3,7 @@
 /// Body of optimize_smooth() (optimize.hpp).
 
 #include "optimize.hpp"
+#include "worst_patch.hpp"
 
 namespace pillow {
 
@@ -12,14 +13,7 @@ int optimize_smooth(SmoothingProblem<D>& p, const SmoothOptions& opt) {
   int sweep = 0;
   LocalMinimizerOptions lm;
   lm.iterations = 2;
-  // One corner's (or centre's) term of the objective, q its scaled Jacobian.
-  auto term = [&opt](const Eigen::Matrix<double, D, D>& a, double q) {
-    if (opt.objective == SmoothObjective::MinScaledJacobian) {
-      const double r = 1 / q, r2 = r * r, r4 = r2 * r2, r8 = r4 * r4;
-      return r8 * r8;
-    }
-    return opt.objective == SmoothObjective::InverseMeanRatio ? 1 / corner_mean_ratio<D>(a) : corner_condition<D>(a);
-  };
+  auto term = [&opt](const Eigen::Matrix<double, D, D>& a, double q) { return smoothing_term<D>(opt.objective, a, q); };
   std::vector<double> minima, tails;  // mesh minimum and low-tail mean at the start of each sweep
   for (; sweep < opt.iterations; ++sweep) {
     const std::pair<double, double> quality = p.min_and_low_tail(kOptimizeTail);
@@ -87,6 +81,7 @@ int optimize_smooth(SmoothingProblem<D>& p, const SmoothOptions& opt) {
       break;
     }
   }
+  optimize_worst_patches(p, opt);
   return sweep;
 }
 

@@ -7,6 +7,7 @@
 #include "smooth.inl"
 #include "smoothing_problem.inl"
 #include "untangle.inl"
+#include "worst_patch.inl"
 
 namespace pillow {
 
@@ -19,6 +20,7 @@ template SmoothingProblem<2> smoothing_problem<2>(const Mesh<2>& mesh, SmoothSco
 template struct NodeStar<2>;
 template int laplace_smooth<2>(SmoothingProblem<2>& p, const SmoothOptions& opt);
 template int optimize_smooth<2>(SmoothingProblem<2>& p, const SmoothOptions& opt);
+template int optimize_worst_patches<2>(SmoothingProblem<2>& p, const SmoothOptions& opt);
 template int untangle<2>(SmoothingProblem<2>& p, const SmoothOptions& opt);
 template SmoothReport smooth<2>(Mesh<2>& mesh, const SmoothOptions& opt);
 

@@ -7,6 +7,7 @@
 #include "smooth.inl"
 #include "smoothing_problem.inl"
 #include "untangle.inl"
+#include "worst_patch.inl"
 
 namespace pillow {
 
@@ -19,6 +20,7 @@ template SmoothingProblem<3> smoothing_problem<3>(const Mesh<3>& mesh, SmoothSco
 template struct NodeStar<3>;
 template int laplace_smooth<3>(SmoothingProblem<3>& p, const SmoothOptions& opt);
 template int optimize_smooth<3>(SmoothingProblem<3>& p, const SmoothOptions& opt);
+template int optimize_worst_patches<3>(SmoothingProblem<3>& p, const SmoothOptions& opt);
 template int untangle<3>(SmoothingProblem<3>& p, const SmoothOptions& opt);
 template SmoothReport smooth<3>(Mesh<3>& mesh, const SmoothOptions& opt);
 
