@@ -16,7 +16,8 @@
 /// minimum at the start of the sweep); unacceptable positions are +inf to the
 /// minimiser, so no accepted move inverts an element or lowers the mesh
 /// minimum. Boundary nodes move only along the axes smoothing_problem.hpp
-/// leaves them.
+/// leaves them. When the sweeps stop, the patch step (worst_patch.hpp) moves
+/// the nodes around the worst elements together, under the same rules.
 
 #include <cmath>
 #include <limits>
