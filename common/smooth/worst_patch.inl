@@ -89,13 +89,14 @@ int optimize_worst_patches(SmoothingProblem<D>& p, const SmoothOptions& opt) {
     return barrier * t * t;
   };
   // The centroid's depth in e's home cell (inf without one). Inverting the cell's map is most of the patch's
-  // cost, so away from the cell's faces (at least twice kCellBarrier deep by the map's linearisation at the
-  // start) the linearisation gives it; the patch's result is checked exactly (centroids_kept) at the end.
-  auto depth = [&](ElementId e, const Start* s) {
+  // cost, so for the gradient (not `exact`), away from the cell's faces (at least twice kCellBarrier deep by the
+  // map's linearisation at the start, where the barrier is 0), the linearisation gives it; the objective, which
+  // accepts or refuses each step, always inverts the map.
+  auto depth = [&](ElementId e, const Start* s, bool exact) {
     const std::int64_t home = p.home_cell[static_cast<std::size_t>(e)];
     if (home < 0) return inf;
     const Point<D> m = p.centroid(e);
-    if (s) {
+    if (s && !exact) {
       const Point<D> u = s->reference + s->inverse * (m - s->centroid);
       const double linear = std::min(u.minCoeff(), 1 - u.maxCoeff());
       if (linear >= 2 * kCellBarrier) return linear;
@@ -103,7 +104,7 @@ int optimize_worst_patches(SmoothingProblem<D>& p, const SmoothOptions& opt) {
     return p.depth_in_cell(m, home);
   };
   // Visits (edge index, r) of element e's edges, each once (from its corner with x_d = 0), then (kEdges, depth).
-  auto for_each_ratio = [&](ElementId e, const CornerPoints<D>& x, const Start* s, auto&& visit) {
+  auto for_each_ratio = [&](ElementId e, const CornerPoints<D>& x, const Start* s, bool exact, auto&& visit) {
     const auto& v = mesh.element(e);
     int i = 0;
     for (int c = 0; c < Cube<D>::corners; ++c)
@@ -113,10 +114,10 @@ int optimize_worst_patches(SmoothingProblem<D>& p, const SmoothOptions& opt) {
           const double floor = std::max(p.edge_floor[v[c]], p.edge_floor[v[k]]);
           visit(i++, floor > 0 ? (x[k] - x[c]).norm() / floor : inf);
         }
-    visit(kEdges, depth(e, s));
+    visit(kEdges, depth(e, s, exact));
   };
   // `low`: the least scaled corner Jacobian of e (the centre's is not part of the bound), when the sum is finite.
-  auto element_sum = [&](ElementId e, double& low) {
+  auto element_sum = [&](ElementId e, double& low, bool exact) {
     const CornerPoints<D> x = p.corners(e);
     double sum = 0;
     low = inf;
@@ -129,7 +130,8 @@ int optimize_worst_patches(SmoothingProblem<D>& p, const SmoothOptions& opt) {
       sum += smoothing_term<D>(opt.objective, a, q);
     }
     const Start& s = start[static_cast<std::size_t>(slot[static_cast<std::size_t>(e)])];
-    for_each_ratio(e, x, &s, [&](int i, double r) { sum += barrier_term(r, i < kEdges ? 1 : kCellMargin, s.b[i]); });
+    for_each_ratio(e, x, &s, exact,
+                   [&](int i, double r) { sum += barrier_term(r, i < kEdges ? 1 : kCellMargin, s.b[i]); });
     return sum;
   };
   int improved = 0;
@@ -156,7 +158,7 @@ int optimize_worst_patches(SmoothingProblem<D>& p, const SmoothOptions& opt) {
     for (std::size_t i = 0; i < elements.size(); ++i) {
       const ElementId e = elements[i];
       Start& s = start[i];
-      for_each_ratio(e, p.corners(e), nullptr, [&](int k, double r) {
+      for_each_ratio(e, p.corners(e), nullptr, true, [&](int k, double r) {
         s.b[static_cast<std::size_t>(k)] = std::min(r, k < kEdges ? 2.0 : kCellBarrier);
       });
       if (const std::int64_t home = p.home_cell[static_cast<std::size_t>(e)]; home >= 0) {
@@ -195,16 +197,18 @@ int optimize_worst_patches(SmoothingProblem<D>& p, const SmoothOptions& opt) {
         if (p.slide[static_cast<std::size_t>(n)] && !p.in_own_facet(n, p.u[n])) return inf;
       double sum = 0, low = inf;
       for (ElementId e : elements) {
-        sum += element_sum(e, low);
+        sum += element_sum(e, low, true);
         if (!(low >= bound)) return inf;
       }
       return sum;
     };
-    // Finite differences, each over the elements at the variable's node only (no other term depends on it), 0
-    // where a side is not finite (a constraint is active). A sliding node's are one-sided (the descending side's
-    // slope, 0 where neither side descends): its position is the grid's map of its parameters, which bends where
-    // the node crosses a grid line of its side, and a central difference there averages two slopes and may point
-    // uphill on both sides. The variables of one node are consecutive.
+    // One-sided finite differences, each over the elements at the variable's node only (no other term depends on
+    // it): the descending side's slope, 0 where neither side descends or a side is not finite (a constraint is
+    // active). One-sided, since the objective bends: a sliding node's position is the grid's map of its
+    // parameters, which bends where the node crosses a grid line of its side, and a barrier starts where its
+    // ratio reaches b; a central difference at a bend averages two slopes and may point uphill on both sides (on
+    // random 10 % of the spherical shell, central differences for the nodes that do not slide stopped the first
+    // patch at once: 0.332, against 0.379 one-sided). The variables of one node are consecutive.
     auto gradient = [&](const Eigen::VectorXd& z) {
       constexpr double h = 1e-7;
       put(z);
@@ -216,10 +220,10 @@ int optimize_worst_patches(SmoothingProblem<D>& p, const SmoothOptions& opt) {
         auto local = [&]() {
           if (slide) p.x[n] = grid.map(p.u[n]);
           double sum = 0, low = 0;
-          for (ElementId e : p.elements_of(n)) sum += element_sum(e, low);
+          for (ElementId e : p.elements_of(n)) sum += element_sum(e, low, false);
           return sum;
         };
-        const double here = slide ? local() : 0;
+        const double here = local();
         for (; v < vars.size() && vars[v].node == n; ++v) {
           double& value = (slide ? p.u[n] : p.x[n])[vars[v].axis];
           const double at = value, step = h * vars[v].scale;
@@ -230,12 +234,8 @@ int optimize_worst_patches(SmoothingProblem<D>& p, const SmoothOptions& opt) {
           value = at;
           double slope = 0;
           if (std::isfinite(plus) && std::isfinite(minus)) {
-            if (!slide) {
-              slope = (plus - minus) / (2 * h);
-            } else {
-              const double up = (plus - here) / h, down = (here - minus) / h;
-              slope = up < 0 ? up : down > 0 ? down : 0;
-            }
+            const double up = (plus - here) / h, down = (here - minus) / h;
+            slope = up < 0 ? up : down > 0 ? down : 0;
           }
           g[static_cast<Eigen::Index>(v)] = slope;
         }
@@ -250,7 +250,7 @@ int optimize_worst_patches(SmoothingProblem<D>& p, const SmoothOptions& opt) {
     if (std::isfinite(f0)) minimize_limited_memory_bfgs(z, f0, objective, gradient, lo);
     put(z);  // the last accepted iterate (z = 0, where the patch was, when none)
     for (NodeId n : nodes)
-      if (!p.centroids_kept(n) || !p.edges_long_enough(n)) {  // the linearised depth misled it: no move
+      if (!p.centroids_kept(n) || !p.edges_long_enough(n)) {  // cannot happen (the objective is +inf there): no move
         z.setZero();
         put(z);
         break;
