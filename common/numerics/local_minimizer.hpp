@@ -3,9 +3,10 @@
 /// Minimise a function of one node's position: damped Newton steps on
 /// finite-difference derivatives (Eigen), with a backtracking line search
 /// and a compass-search fallback where the function is infinite nearby. The
-/// one local optimiser of the project: node placement (node_placement.hpp,
-/// parametric space) and the smoothers (optimize.hpp, untangle.hpp, physical
-/// space) differ only in the function they hand it.
+/// one node-at-a-time optimiser of the project: node placement
+/// (node_placement.hpp, parametric space) and the smoothers (optimize.hpp,
+/// untangle.hpp, physical space) differ only in the function they hand it.
+/// Many nodes at once: limited_memory_bfgs.hpp.
 ///
 /// The caller encodes every constraint in f: f(p) = +inf wherever p is not
 /// acceptable (an inverted corner, a quality floor crossed). A returned
