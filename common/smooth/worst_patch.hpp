@@ -3,7 +3,7 @@
 /// The patch step of `--smooth optimize` (issue 14): after the node-by-node
 /// sweeps (optimize.hpp) stop, the movable nodes within kPatchRings rings of
 /// the worst element move together, by limited-memory BFGS
-/// (numerics/limited_memory_bfgs.hpp) on the sum of the same objective
+/// (numerics/worst_patch_descent.hpp, the step placement shares) on the sum of the same objective
 /// terms over every corner and hex centre of the elements at them. Moving
 /// one node at a time stops where lifting the worst corner needs two
 /// neighbours to move at once (a thin transition element whose two long
@@ -18,7 +18,7 @@
 
 #include <vector>
 
-#include "../numerics/limited_memory_bfgs.hpp"
+#include "../numerics/worst_patch_descent.hpp"
 #include "optimize.hpp"
 
 namespace pillow {
