@@ -9,6 +9,7 @@
 #include "node_placement.inl"
 #include "pillow.inl"
 #include "pillow_surface.inl"
+#include "placement_patch.inl"
 #include "shrink_set.inl"
 #include "structured_grid.inl"
 #include "surface_cones.inl"
@@ -19,6 +20,8 @@ namespace pillow {
 
 template class StructuredGrid<2>;
 template CornerPoints<2> grid_cell_corners<2>(const StructuredGrid<2>&, std::int64_t);
+template struct LinearisedCellDepth<2>;
+template double depth_in_grid_cell<2>(const StructuredGrid<2>&, const Point<2>&, std::int64_t);
 template class UniformRefinementZone<2>;
 template class Mesh<2>;
 template BoundaryPlane boundary_plane_of_facet<2>(const Mesh<2>&, ElementId, int);
@@ -39,6 +42,7 @@ template std::vector<unsigned> cell_fixed_axes<2>(const Mesh<2>& mesh, const std
 template int place_duplicates<2>(Mesh<2>& mesh, std::vector<Duplicate<2>>& dups, const std::vector<ElementId>& affected,
                                  const PlacementOptions& opt);
 template int repair_low_elements<2>(Mesh<2>& mesh, const PlacementOptions& opt);
+template int place_worst_patches<2>(Mesh<2>& mesh);
 template PillowResult pillow<2>(Mesh<2>& mesh, const ShrinkSet& s, int pass, const PlacementOptions& placement);
 template std::vector<int> pass_axes<2>(const RefinementOptions&);
 template RefinementResult<2> two_refine<2>(std::shared_ptr<const StructuredGrid<2>>, const UniformRefinementZone<2>&,

@@ -9,6 +9,7 @@
 #include "node_placement.inl"
 #include "pillow.inl"
 #include "pillow_surface.inl"
+#include "placement_patch.inl"
 #include "shrink_set.inl"
 #include "structured_grid.inl"
 #include "surface_cones.inl"
@@ -19,6 +20,8 @@ namespace pillow {
 
 template class StructuredGrid<3>;
 template CornerPoints<3> grid_cell_corners<3>(const StructuredGrid<3>&, std::int64_t);
+template struct LinearisedCellDepth<3>;
+template double depth_in_grid_cell<3>(const StructuredGrid<3>&, const Point<3>&, std::int64_t);
 template class UniformRefinementZone<3>;
 template class Mesh<3>;
 template BoundaryPlane boundary_plane_of_facet<3>(const Mesh<3>&, ElementId, int);
@@ -39,6 +42,7 @@ template std::vector<unsigned> cell_fixed_axes<3>(const Mesh<3>& mesh, const std
 template int place_duplicates<3>(Mesh<3>& mesh, std::vector<Duplicate<3>>& dups, const std::vector<ElementId>& affected,
                                  const PlacementOptions& opt);
 template int repair_low_elements<3>(Mesh<3>& mesh, const PlacementOptions& opt);
+template int place_worst_patches<3>(Mesh<3>& mesh);
 template PillowResult pillow<3>(Mesh<3>& mesh, const ShrinkSet& s, int pass, const PlacementOptions& placement);
 template std::vector<int> pass_axes<3>(const RefinementOptions&);
 template RefinementResult<3> two_refine<3>(std::shared_ptr<const StructuredGrid<3>>, const UniformRefinementZone<3>&,

@@ -22,6 +22,9 @@ struct PlacementOptions {
   /// Step 5 (node_placement.hpp): after the last pass, the elements of the whole mesh still below kRepairBelow take
   /// one more repair (false: every node stays where its pillows left it).
   bool final_repair = true;
+  /// Step 6 (placement_patch.hpp), after step 5: the created nodes around the worst elements move together
+  /// (false: step 5 is the last).
+  bool final_patches = true;
   /// Step 4 accepts no move that lowers the lowest corner moving with the node, nor shortens its shortest edge (step 5
   /// sets it, so that the final repair never lowers the mesh's minimum or its shortest edge).
   bool repair_keeps_lowest = false;

@@ -81,9 +81,34 @@ class StructuredGrid {
 template <int D>
 CornerPoints<D> grid_cell_corners(const StructuredGrid<D>& grid, std::int64_t id);
 
+/// How deep physical point m lies inside grid cell `cell`: the least distance of its reference coordinates in
+/// the cell to a face (negative outside; -inf when the cell's map cannot be inverted there).
+template <int D>
+double depth_in_grid_cell(const StructuredGrid<D>& grid, const Point<D>& m, std::int64_t cell);
+
+/// A point's depth in a grid cell by the linearisation of the cell map's inverse about a start point:
+/// inverting the map (depth_in_grid_cell) is the cost of a descent that keeps centroids in their cells, and
+/// away from the cell's faces the linearisation is as good a guide.
+template <int D>
+struct LinearisedCellDepth {
+  Point<D> start = Point<D>::Zero();                                          ///< the start point
+  Point<D> reference = Point<D>::Zero();                                      ///< its reference coordinates in the cell
+  Eigen::Matrix<double, D, D> inverse = Eigen::Matrix<double, D, D>::Zero();  ///< the cell map's Jacobian's, there
+  bool valid = false;  ///< false where the map could not be inverted at the start
+  /// @param cell  the cell's id; @param at  the start point.
+  LinearisedCellDepth(const StructuredGrid<D>& grid, std::int64_t cell, const Point<D>& at);
+  LinearisedCellDepth() = default;
+  /// The linearised depth of m (-inf when not valid).
+  double operator()(const Point<D>& m) const;
+};
+
 extern template class StructuredGrid<2>;
 extern template class StructuredGrid<3>;
 extern template CornerPoints<2> grid_cell_corners<2>(const StructuredGrid<2>&, std::int64_t);
 extern template CornerPoints<3> grid_cell_corners<3>(const StructuredGrid<3>&, std::int64_t);
+extern template struct LinearisedCellDepth<2>;
+extern template struct LinearisedCellDepth<3>;
+extern template double depth_in_grid_cell<2>(const StructuredGrid<2>&, const Point<2>&, std::int64_t);
+extern template double depth_in_grid_cell<3>(const StructuredGrid<3>&, const Point<3>&, std::int64_t);
 
 }  // namespace pillow

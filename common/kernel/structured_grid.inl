@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -87,6 +89,37 @@ CornerPoints<D> grid_cell_corners(const StructuredGrid<D>& grid, std::int64_t id
     x[k] = grid.node(grid.node_id(n));
   }
   return x;
+}
+
+template <int D>
+LinearisedCellDepth<D>::LinearisedCellDepth(const StructuredGrid<D>& grid, std::int64_t cell, const Point<D>& at)
+    : start(at) {
+  const CornerPoints<D> c = grid_cell_corners(grid, cell);
+  const std::optional<Point<D>> u = reference_coordinates<D>(c, at, 1e-12 * (c[Cube<D>::corners - 1] - c[0]).norm());
+  reference = u ? *u : Point<D>::Zero();
+  inverse = multilinear_jacobian<D>(c, reference).inverse();
+  valid = u && inverse.allFinite();
+}
+
+template <int D>
+double LinearisedCellDepth<D>::operator()(const Point<D>& m) const {
+  if (!valid) return -std::numeric_limits<double>::infinity();
+  const Point<D> u = reference + inverse * (m - start);
+  return std::min(u.minCoeff(), 1 - u.maxCoeff());
+}
+
+template <int D>
+double depth_in_grid_cell(const StructuredGrid<D>& grid, const Point<D>& m, std::int64_t cell) {
+  const CornerPoints<D> c = grid_cell_corners(grid, cell);
+  std::optional<Point<D>> u;
+  if (grid.uniform()) {  // unit cells: the reference coordinates are the offset from corner 0
+    u = Point<D>(m - c[0]);
+  } else {
+    const double size = (c[Cube<D>::corners - 1] - c[0]).norm();
+    u = reference_coordinates<D>(c, m, 1e-12 * size);
+  }
+  if (!u) return -std::numeric_limits<double>::infinity();
+  return std::min(u->minCoeff(), 1 - u->maxCoeff());
 }
 
 }  // namespace pillow

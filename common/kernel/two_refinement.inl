@@ -5,6 +5,7 @@
 #include "two_refinement.hpp"
 
 #include "pillow.hpp"
+#include "placement_patch.hpp"
 
 namespace pillow {
 
@@ -101,6 +102,8 @@ RefinementResult<D> two_refine(std::shared_ptr<const StructuredGrid<D>> shared_g
   }
   // Step 5 of node placement: the elements the pillows' own repairs left low.
   if (placement.final_repair) repair_low_elements<D>(mesh, placement);
+  // Step 6: the worst elements' patches, their created nodes moved together.
+  if (placement.final_repair && placement.final_patches) place_worst_patches<D>(mesh);
   return out;
 }
 

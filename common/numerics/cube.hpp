@@ -25,6 +25,18 @@ struct Cube {
   static constexpr int corners = 1 << D;
   static constexpr int facets = 2 * D;
   static constexpr int corners_per_facet = 1 << (D - 1);
+  /// Edges: one per corner with x_d = 0 and axis d.
+  static constexpr int edges = D * corners / 2;
+
+  /// Calls f(i, c, k) for every edge i (0 <= i < edges) from corner c (x_d = 0) to k = neighbour(c, d), each
+  /// edge once, in increasing order of c, then d.
+  template <class F>
+  static constexpr void for_each_edge(F&& f) {
+    int i = 0;
+    for (int c = 0; c < corners; ++c)
+      for (int d = 0; d < D; ++d)
+        if (!coordinate(c, d)) f(i++, c, neighbour(c, d));
+  }
 
   /// Coordinate x_d (0 or 1) of corner c.
   static constexpr int coordinate(int c, int d) { return (c >> d) & 1; }
@@ -80,6 +92,12 @@ static_assert(Cube<3>::opposite_facet(Cube<3>::facet(2, 0)) == Cube<3>::facet(2,
 static_assert(Cube<3>::position_in_facet(3, Cube<3>::facet_corner(3, 2)) == 2);
 static_assert(Cube<2>::facet_orientation(Cube<2>::facet(1, 0)) == 1);
 static_assert(Cube<2>::facet_orientation(Cube<2>::facet(0, 0)) == -1);
+static_assert(Cube<3>::edges == 12 && Cube<2>::edges == 4 && Cube<1>::edges == 1);
+static_assert([] {
+  int n = 0;
+  Cube<3>::for_each_edge([&](int i, int c, int k) { n += i == n && c < k && __builtin_popcount(c ^ k) == 1; });
+  return n;
+}() == Cube<3>::edges);
 static_assert(gray(2) == 3 && gray(3) == 2);
 static_assert(Cube<3>::facet_mask(Cube<3>::facet(2, 1)) == 0xf0 && Cube<2>::facet_mask(Cube<2>::facet(0, 0)) == 0x5);
 

@@ -17,16 +17,7 @@ Point<D> SmoothingProblem<D>::centroid(ElementId e) const {
 
 template <int D>
 double SmoothingProblem<D>::depth_in_cell(const Point<D>& m, std::int64_t cell) const {
-  const CornerPoints<D> c = grid_cell_corners(mesh->grid(), cell);
-  std::optional<Point<D>> u;
-  if (mesh->grid().uniform()) {  // unit cells: the reference coordinates are the offset from corner 0
-    u = Point<D>(m - c[0]);
-  } else {
-    const double size = (c[Cube<D>::corners - 1] - c[0]).norm();
-    u = reference_coordinates<D>(c, m, 1e-12 * size);
-  }
-  if (!u) return -std::numeric_limits<double>::infinity();
-  return std::min(u->minCoeff(), 1 - u->maxCoeff());
+  return depth_in_grid_cell(mesh->grid(), m, cell);
 }
 
 template <int D>

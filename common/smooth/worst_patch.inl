@@ -25,17 +25,15 @@ namespace detail {
 /// objective alone leads it and every step would then be refused.
 template <int D>
 struct SmoothingPatchProblem {
-  static constexpr int kEdges = D * Cube<D>::corners / 2;
+  static constexpr int kEdges = Cube<D>::edges;
   SmoothingProblem<D>& p;
   SmoothObjective objective;
   double barrier = 0;  // set per patch: the worst element's largest corner term at its start
   // Per element of the current patch, at the patch's start: b of each edge, then of its centroid; and for an
-  // element with a home cell, the centroid, its reference coordinates in the cell, and the inverse of the
-  // cell map's Jacobian there.
+  // element with a home cell, the linearised depth in it about the centroid.
   struct Start {
     std::array<double, kEdges + 1> b;
-    Point<D> centroid, reference;
-    Eigen::Matrix<double, D, D> inverse;
+    LinearisedCellDepth<D> linear;
   };
   std::vector<Start> start;
 
@@ -65,11 +63,8 @@ struct SmoothingPatchProblem {
     const std::int64_t home = p.home_cell[static_cast<std::size_t>(e)];
     if (home < 0) return std::numeric_limits<double>::infinity();
     const Point<D> m = p.centroid(e);
-    if (s && !exact) {
-      const Point<D> u = s->reference + s->inverse * (m - s->centroid);
-      const double linear = std::min(u.minCoeff(), 1 - u.maxCoeff());
-      if (linear >= 2 * kCellBarrier) return linear;
-    }
+    if (s && !exact)
+      if (const double linear = s->linear(m); linear >= 2 * kCellBarrier) return linear;
     return p.depth_in_cell(m, home);
   }
   // Visits (edge index, r) of element e's edges, each once (from its corner with x_d = 0), then (kEdges, depth).
@@ -77,19 +72,14 @@ struct SmoothingPatchProblem {
   void for_each_ratio(ElementId e, const CornerPoints<D>& x, const Start* s, bool exact, Visit&& visit) const {
     const auto& v = p.mesh->element(e);
     const double inf = std::numeric_limits<double>::infinity();
-    int i = 0;
-    for (int c = 0; c < Cube<D>::corners; ++c)
-      for (int d = 0; d < D; ++d)
-        if (!Cube<D>::coordinate(c, d)) {
-          const int k = Cube<D>::neighbour(c, d);
-          const double floor = std::max(p.edge_floor[v[c]], p.edge_floor[v[k]]);
-          visit(i++, floor > 0 ? (x[k] - x[c]).norm() / floor : inf);
-        }
+    Cube<D>::for_each_edge([&](int i, int c, int k) {
+      const double floor = std::max(p.edge_floor[v[c]], p.edge_floor[v[k]]);
+      visit(i, floor > 0 ? (x[k] - x[c]).norm() / floor : inf);
+    });
     visit(kEdges, depth(e, s, exact));
   }
   void begin(const std::vector<ElementId>& elements, ElementId worst) {
     const StructuredGrid<D>& grid = p.mesh->grid();
-    const double inf = std::numeric_limits<double>::infinity();
     start.resize(elements.size());
     for (std::size_t i = 0; i < elements.size(); ++i) {
       const ElementId e = elements[i];
@@ -97,15 +87,8 @@ struct SmoothingPatchProblem {
       for_each_ratio(e, p.corners(e), nullptr, true, [&](int k, double r) {
         s.b[static_cast<std::size_t>(k)] = std::min(r, k < kEdges ? 2.0 : kCellBarrier);
       });
-      if (const std::int64_t home = p.home_cell[static_cast<std::size_t>(e)]; home >= 0) {
-        const CornerPoints<D> cell = grid_cell_corners(grid, home);
-        s.centroid = p.centroid(e);
-        const std::optional<Point<D>> u =
-            reference_coordinates<D>(cell, s.centroid, 1e-12 * (cell[Cube<D>::corners - 1] - cell[0]).norm());
-        s.reference = u ? *u : Point<D>::Constant(-inf);  // no inverse: the linearisation never decides
-        s.inverse = multilinear_jacobian<D>(cell, s.reference).inverse();
-        if (!u || !s.inverse.allFinite()) s.reference = Point<D>::Constant(-inf);
-      }
+      const std::int64_t home = p.home_cell[static_cast<std::size_t>(e)];
+      s.linear = home >= 0 ? LinearisedCellDepth<D>(grid, home, p.centroid(e)) : LinearisedCellDepth<D>();
     }
     barrier = 0;
     const CornerPoints<D> xw = p.corners(worst);

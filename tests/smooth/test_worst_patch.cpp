@@ -20,24 +20,12 @@ using pillow_test::Warp;
 
 namespace {
 
-/// Scattered cells of a 6 x 6 (x 4) grid: single cells, diagonal neighbours, one on the outer side r = 2.
-template <int D>
-RegionCase<D> scattered(Warp warp) {
-  RegionCase<D> rc;
-  rc.warp = warp;
-  for (int d = 0; d < D; ++d) rc.extents[d] = d < 2 ? 6 : 4;
-  rc.selected.assign(static_cast<std::size_t>(rc.cell_count()), 0);
-  for (const std::array<int, 3>& c : {std::array<int, 3>{1, 1, 1}, {2, 2, 1}, {5, 3, 2}, {3, 4, 2}, {2, 3, 3}})
-    rc.selected[static_cast<std::size_t>(c[0] + 6 * (c[1] + (D == 3 ? 6 * c[2] : 0)))] = 1;
-  return rc;
-}
-
 /// The patch step on the scattered cells as placed: it lifts the minimum, and every constraint holds.
 template <int D>
 void check_patch_step(Warp warp) {
   CAPTURE(D);
   CAPTURE(std::string(pillow_test::to_string(warp)));
-  const RegionCase<D> rc = scattered<D>(warp);
+  const RegionCase<D> rc = pillow_test::scattered_cells<D>(warp);
   const auto grid = std::make_shared<const StructuredGrid<D>>(rc.grid());
   const UniformRefinementZone<D> z = rc.zone();
   Mesh<D> mesh = two_refine(grid, z, RefinementOptions{}).mesh;

@@ -7,6 +7,7 @@
 /// small-scope checks (tests/exhaustive_regions.cpp).
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <ostream>
@@ -118,6 +119,19 @@ struct RegionCase {
   std::int64_t cell_id(const Index<D>& c) const { return pillow::linear_index(extents, c); }
   bool at(const Index<D>& c) const { return selected[static_cast<std::size_t>(cell_id(c))] != 0; }
 };
+
+/// Scattered cells of a 6 x 6 (x 4) grid: single cells, diagonal neighbours (sharing an edge or a node), one on
+/// the outer side (r = 2 on a shell): the worst transition elements of a scattered selection, small.
+template <int D>
+RegionCase<D> scattered_cells(Warp warp) {
+  RegionCase<D> rc;
+  rc.warp = warp;
+  for (int d = 0; d < D; ++d) rc.extents[d] = d < 2 ? 6 : 4;
+  rc.selected.assign(static_cast<std::size_t>(rc.cell_count()), 0);
+  for (const std::array<int, 3>& c : {std::array<int, 3>{1, 1, 1}, {2, 2, 1}, {5, 3, 2}, {3, 4, 2}, {2, 3, 3}})
+    rc.selected[static_cast<std::size_t>(c[0] + 6 * (c[1] + (D == 3 ? 6 * c[2] : 0)))] = 1;
+  return rc;
+}
 
 /// The region as text: '#' selected, '.' not; the y axis upward; a 3D
 /// region as one picture per z-slice, side by side.
