@@ -6,8 +6,9 @@ on what it writes), and the time. Prints a Markdown table.
    scripts/regions_table.py PILLOWREF [--quick] [--as-placed | --smoothed-only] [--only SUBSTRING] [--except SUBSTRING ...]
 --quick: the balls of 24^3 with r = 4 and 8 and one of each other region
 but the random ones on the uniform grid. --as-placed: no smoothed runs, and exit status 1 when
-any refine failed (the ctest cli.regions_as_placed: every region on every grid
-passes every claim and `pillowref check`). Regions other than balls are given as cell files (cells
+any refine failed or any region is below issue 14's placement bounds, 0.2 at the
+corners and 0.15 with the hex centre (the ctest cli.regions_as_placed: every region
+on every grid passes every claim and `pillowref check`, and meets the bounds). Regions other than balls are given as cell files (cells
 whose centre, in index space, lies in the shape), so that the same cells are
 selected on the warped, cylindrical-shell and spherical-shell grids (node files)."""
 import json, math, os, random, subprocess, sys, tempfile, time
@@ -129,6 +130,7 @@ for gname, gargs in grids:
     for sname, path in cell_files:
         regions.append((f'{sname} in {n}³{gname}', ['--grid', f'{n}x{n}x{n}', '--select-file', path] + gargs))
 rows = []
+below = []  # as placed: the regions below issue 14's placement bounds (corners 0.2, Verdict's 0.15)
 for name, args in regions:
     if only and only not in name: continue
     if any(e in name for e in excepts): continue
@@ -138,6 +140,8 @@ for name, args in regions:
         m = s['metrics']
         return '%.3f' % m['scaled_jacobian']['min'], '%.3f' % m['verdict_scaled_jacobian']['min']
     b, bv = mins(s0) if s0 else ('–', '–')
+    if s0 and (s0['metrics']['scaled_jacobian']['min'] < 0.2 or s0['metrics']['verdict_scaled_jacobian']['min'] < 0.15):
+        below.append(f'{name} ({b}, Verdict {bv})')
     a, av = mins(s1) if s1 else ('–', '–')
     ok = 'yes' if code0 == 0 and code1 == 0 else f'no (exit {code0}/{code1}: {e0 if code0 else e1})'
     elements = s0['elements'] if s0 else (s1['elements'] if s1 else '–')
@@ -149,4 +153,7 @@ print('\n'.join(rows))
 failed = [r for r in rows if '| no (' in r]
 if as_placed:
     print(f'{len(rows) - len(failed)} of {len(rows)} regions pass every claim and pillowref check', file=sys.stderr)
-    sys.exit(1 if failed or not rows else 0)
+    for b in below: print(f'below the placement bounds: {b}', file=sys.stderr)
+    print(f'{len(rows) - len(below)} of {len(rows)} regions meet the placement bounds (0.2 at the corners, 0.15 with the centre)',
+          file=sys.stderr)
+    sys.exit(1 if failed or below or not rows else 0)

@@ -432,10 +432,10 @@ endif()
 # placement repairs its low elements) have the label regions-long: test.sh --long runs them (in Release); CI's 90
 # minutes do not allow them.
 add_test(NAME cli.regions_as_placed COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/regions_table.py $<TARGET_FILE:pillowref> --as-placed --except shell)
-set_tests_properties(cli.regions_as_placed PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION "22 of 22 regions pass every claim and pillowref check"
+set_tests_properties(cli.regions_as_placed PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION "22 of 22 regions pass every claim and pillowref check.*22 of 22 regions meet the placement bounds"
   FAIL_REGULAR_EXPRESSION "[|] no [(]")
 add_test(NAME regions-long.as_placed_shells COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/regions_table.py $<TARGET_FILE:pillowref> --as-placed --only shell)
-set_tests_properties(regions-long.as_placed_shells PROPERTIES LABELS regions-long PASS_REGULAR_EXPRESSION "14 of 14 regions pass every claim and pillowref check"
+set_tests_properties(regions-long.as_placed_shells PROPERTIES LABELS regions-long PASS_REGULAR_EXPRESSION "14 of 14 regions pass every claim and pillowref check.*14 of 14 regions meet the placement bounds"
   FAIL_REGULAR_EXPRESSION "[|] no [(]")
 # Under the sanitizers, the command-line runs of 3-4 minutes there (the regions; comparisons, adapt and a sphere
 # with the default smoothing) join sanitize-long; the Release run has them all.

@@ -42,6 +42,11 @@
 ///     than its shortest: a pillow's step 4 sees only its own affected
 ///     elements, and the ones later pillows left alone keep whatever the
 ///     search paths gave them.
+///  6. Patches (place_worst_patches, placement_patch.hpp, after step 5). The
+///     created nodes within one ring of the worst element move together,
+///     under step 5's rules, then around the next worst: steps 3 to 5 move
+///     one node at a time, and stop where lifting the worst corner needs two
+///     neighbours to move at once.
 
 #include <algorithm>
 #include <cmath>

@@ -93,7 +93,10 @@ TEST_CASE("placement's repair of the low elements: a ball of radius 4 as placed 
     for (int d = 0; d < 3; ++d) r2 += (i[d] + 0.5 - 6) * (i[d] + 0.5 - 6);
     if (r2 <= 16) z.set(i, true);
   }
+  // Step 6 (the patches) is left out of both: from the unrepaired placement it reaches 0.525 on its own, from the
+  // repaired one 0.5005 (the worst elements differ, and each patch step stops at its own).
   RefinementOptions with, without;
+  with.placement.final_patches = without.placement.final_patches = false;
   without.placement.repair_sweeps = 0;
   const check::CheckedRefinement<3> repaired = check::refine_and_check(grid, z, with);
   const check::CheckedRefinement<3> unrepaired = check::refine_and_check(grid, z, without);

@@ -68,7 +68,7 @@ TEST_CASE("Table 3-1: with the saddle repair on, every alternative is valid on e
 // Table 3-1): Alternative D after the default smoothing beats the thesis's
 // after-smoothing value and Cubit's 3-refinement on every shape, and reaches
 // 0.5 on the cube and the stair; before smoothing B and D beat the thesis's
-// before-smoothing value, except B on the tripod (a known miss, README).
+// before-smoothing value.
 TEST_CASE("Table 3-1 quality targets of issue 4") {
   const auto& ref = table_3_1_reference();
   const auto shapes = table_3_1_shapes();
@@ -82,10 +82,7 @@ TEST_CASE("Table 3-1 quality targets of issue 4") {
       auto r = two_refine(grid, zone, opt);
       const int a = static_cast<int>(alt);
       const double before = min_sj(r.mesh);
-      if (alt == Alternative::B && shapes[k].name == "tripod")
-        CHECK(before > 0.32);  // below the thesis's 0.3919; 0.3266 since the search may not squash a pillow layer (issue 14)
-      else
-        CHECK(before > ref[k].thesis_min_sj_before[a]);
+      CHECK(before > ref[k].thesis_min_sj_before[a]);  // B on the tripod: 0.4596 against 0.3919 since step 6
       if (alt != Alternative::D) continue;
       SmoothOptions o;  // the default: optimize
       o.scope = SmoothScope::All;
@@ -98,28 +95,37 @@ TEST_CASE("Table 3-1 quality targets of issue 4") {
   }
 }
 
-TEST_CASE("Table 3-1: placement's final repair (step 5) lowers no minimum on any shape or alternative") {
-  // repair_keeps_lowest: each move keeps every corner moving with the node at
-  // its start's lowest, so neither the mesh's lowest scaled corner Jacobian
-  // nor Verdict's (with the hex centre) can fall. Without that floor the
-  // even chopped corner under B fell from 0.4017 to 0.4000.
-  int lifted = 0;
+TEST_CASE(
+    "Table 3-1: placement's final repair (step 5) and patches (step 6) lower no minimum on any shape or alternative") {
+  // repair_keeps_lowest: each move of step 5 keeps every corner moving with the
+  // node at its start's lowest, so neither the mesh's lowest scaled corner
+  // Jacobian nor Verdict's (with the hex centre) can fall. Without that floor
+  // the even chopped corner under B fell from 0.4017 to 0.4000. Step 6 keeps
+  // each patch's lowest (placement_patch.hpp).
+  int lifted = 0, patched = 0;
   for (const auto& shape : table_3_1_shapes()) {
     const StructuredGrid<3> grid(shape.grid);
     const auto zone = shape.zone();
     for (int a = 0; a < 4; ++a) {
-      RefinementOptions on, off;
-      on.alternative = off.alternative = static_cast<Alternative>(a);
+      RefinementOptions on, repaired, off;
+      on.alternative = repaired.alternative = off.alternative = static_cast<Alternative>(a);
+      repaired.placement.final_patches = false;
       off.placement.final_repair = false;
-      const Mesh<3> with = two_refine(grid, zone, on).mesh, without = two_refine(grid, zone, off).mesh;
+      const Mesh<3> with = two_refine(grid, zone, on).mesh, step5 = two_refine(grid, zone, repaired).mesh,
+                    without = two_refine(grid, zone, off).mesh;
       CAPTURE(shape.name);
       const std::string alternative(1, to_char(on.alternative));
       CAPTURE(alternative);
-      CHECK(min_sj(with) >= min_sj(without));
-      CHECK(min_verdict_sj(with) >= min_verdict_sj(without));
-      CHECK(shortest_edge(with) >= shortest_edge(without));
-      lifted += min_sj(with) > min_sj(without) + 1e-3;
+      CHECK(min_sj(step5) >= min_sj(without));
+      CHECK(min_verdict_sj(step5) >= min_verdict_sj(without));
+      CHECK(shortest_edge(step5) >= shortest_edge(without));
+      CHECK(min_sj(with) >= min_sj(step5));
+      CHECK(min_verdict_sj(with) >= min_verdict_sj(step5));
+      CHECK(shortest_edge(with) >= shortest_edge(step5));
+      lifted += min_sj(step5) > min_sj(without) + 1e-3;
+      patched += min_sj(with) > min_sj(step5) + 1e-3;
     }
   }
-  CHECK(lifted >= 3);  // measured: 7 of 20 rise by more than 0.001 (the tripod's B 0.3951 -> 0.4108)
+  CHECK(lifted >= 3);   // measured: 3 of 20 rise by more than 0.001 (even chopped D 0.4649 -> 0.4918)
+  CHECK(patched >= 3);  // measured: 8 of 20 (the tripod's B 0.3951 -> 0.4596)
 }
