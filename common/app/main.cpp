@@ -156,8 +156,9 @@ Command refine_command(CLI::App& app, Requests& r) {
   add_choice(
       cmd, "--final-repair", q.final_repair, [](const std::string& s) { return std::optional<bool>(s == "on"); },
       {"on", "off"},
-      "on: after the last pass, one more repair of the elements still below a scaled Jacobian of 0.5 (README "
-      "\"Regions away from the thesis's shapes\"); off: as the pillows left them",
+      "on: after the last pass, one more repair of the elements still below a scaled Jacobian of 0.5, then the "
+      "created nodes around the worst elements moved together (README \"Regions away from the thesis's shapes\"); "
+      "off: as the pillows left them",
       "on");
   add_smoothing_options(cmd, q);
   cmd->add_flag("--metrics", q.metrics,
