@@ -13,6 +13,8 @@
 #include "common/check/claims.hpp"
 #include "common/kernel/placement_patch.hpp"
 #include "common/kernel/two_refinement.hpp"
+#include "support/mesh_measures.hpp"
+#include "support/placement_rules.hpp"
 #include "support/region_case.hpp"
 
 using namespace pillow;
@@ -20,31 +22,6 @@ using pillow_test::RegionCase;
 using pillow_test::Warp;
 
 namespace {
-
-/// What the step may not lower, over a whole mesh.
-template <int D>
-struct Lows {
-  double corner = std::numeric_limits<double>::infinity();      ///< physical scaled corner Jacobian
-  double with_centre = std::numeric_limits<double>::infinity(); ///< the same with hex centres (Verdict's)
-  double parametric = std::numeric_limits<double>::infinity();  ///< scaled corner Jacobian in parametric space
-  double edge = std::numeric_limits<double>::infinity();        ///< shortest physical edge
-};
-
-template <int D>
-Lows<D> lows(const Mesh<D>& mesh) {
-  Lows<D> l;
-  for (ElementId e = 0; e < mesh.element_count(); ++e) {
-    const CornerPoints<D> x = corner_points(mesh, e);
-    CornerPoints<D> u;
-    for (int c = 0; c < Cube<D>::corners; ++c) u[c] = mesh.param(mesh.element(e)[c]);
-    l.corner = std::min(l.corner, scaled_jacobian<D>(x));
-    l.with_centre = std::min(l.with_centre, scaled_jacobian<D>(x));
-    if constexpr (D == 3) l.with_centre = std::min(l.with_centre, scaled_determinant<D>(centre_jacobian<D>(x)));
-    l.parametric = std::min(l.parametric, scaled_jacobian<D>(u));
-    Cube<D>::for_each_edge([&](int, int c, int k) { l.edge = std::min(l.edge, (x[k] - x[c]).norm()); });
-  }
-  return l;
-}
 
 template <int D>
 void check_step(Warp warp) {
@@ -57,36 +34,21 @@ void check_step(Warp warp) {
   without.placement.final_patches = false;
   const Mesh<D> before = two_refine(grid, z, without).mesh;
   Mesh<D> mesh = before;
-  const Lows<D> l0 = lows(before);
-  REQUIRE(l0.corner > 0);
-  REQUIRE(l0.corner < kPlacementPatchEnough);
+  const double q0 = pillow_test::min_sj(before);
+  REQUIRE(q0 > 0);
+  REQUIRE(q0 < kPlacementPatchEnough);
   const int improved = place_worst_patches(mesh);
-  const Lows<D> l1 = lows(mesh);
-  INFO("minimum ", l0.corner, " -> ", l1.corner, ", with centres ", l0.with_centre, " -> ", l1.with_centre,
-       ", parametric ", l0.parametric, " -> ", l1.parametric, ", shortest edge ", l0.edge, " -> ", l1.edge,
-       ", patches that rose: ", improved);
+  const double q1 = pillow_test::min_sj(mesh);
+  INFO("minimum ", q0, " -> ", q1, ", with centres ", pillow_test::min_verdict_sj(before), " -> ",
+       pillow_test::min_verdict_sj(mesh), ", parametric ", pillow_test::min_parametric_sj(before), " -> ",
+       pillow_test::min_parametric_sj(mesh), ", shortest edge ", pillow_test::shortest_edge(before), " -> ",
+       pillow_test::shortest_edge(mesh), ", patches that rose: ", improved);
   CHECK(improved >= 1);
-  CHECK(l1.corner >= l0.corner + kPlacementPatchGain);
-  CHECK(l1.with_centre >= l0.with_centre);
-  CHECK(l1.edge >= l0.edge);
-  CHECK(l1.parametric >= std::min(l0.parametric, kParametricFloor));
+  CHECK(q1 >= q0 + kPlacementPatchGain);
+  const std::string broken = pillow_test::placement_patch_violation(before, mesh);
+  CHECK_MESSAGE(broken.empty(), broken);
   int moved = 0;
-  const NodeId grid_nodes = static_cast<NodeId>(grid->node_count());
-  for (NodeId n = 0; n < mesh.node_count(); ++n) {
-    CAPTURE(n);
-    const Point<D>& u0 = before.param(n);
-    const Point<D>& u1 = mesh.param(n);
-    if (n < grid_nodes) {
-      CHECK(u1 == u0);
-      continue;
-    }
-    for (int a = 0; a < D; ++a) {
-      CHECK(std::floor(u1[a]) == std::floor(u0[a]));  // its parametric cell
-      if (u0[a] == std::floor(u0[a])) CHECK(u1[a] == u0[a]);  // its grid planes
-    }
-    CHECK((mesh.x(n) - grid->map(u1)).norm() <= 1e-12);
-    moved += u1 != u0;
-  }
+  for (NodeId n = 0; n < mesh.node_count(); ++n) moved += mesh.param(n) != before.param(n);
   CHECK(moved > 0);
   // two_refine runs the step after the final repair: the same mesh, and every claim and `pillowref check` pass.
   const check::CheckedRefinement<D> r = check::refine_and_check(grid, z, RefinementOptions{});
@@ -110,7 +72,7 @@ TEST_CASE("placement patches: a mesh whose elements are all good enough is left 
   RefinementOptions without;
   without.placement.final_patches = false;
   Mesh<2> mesh = two_refine(grid, z, without).mesh;  // one cell of a uniform grid: every corner at 0.5 or more
-  REQUIRE(lows(mesh).corner >= kPlacementPatchEnough);
+  REQUIRE(pillow_test::min_sj(mesh) >= kPlacementPatchEnough);
   const Mesh<2> before = mesh;
   CHECK(place_worst_patches(mesh) == 0);
   for (NodeId n = 0; n < mesh.node_count(); ++n) CHECK(mesh.param(n) == before.param(n));

@@ -33,6 +33,19 @@ double min_verdict_sj(const pillow::Mesh<D>& m) {
   return q;
 }
 
+/// The smallest scaled corner Jacobian in parametric space (the elements' corners at their nodes' parameters; 2 if
+/// it has none).
+template <int D>
+double min_parametric_sj(const pillow::Mesh<D>& m) {
+  double q = 2;
+  for (pillow::ElementId e = 0; e < m.element_count(); ++e) {
+    pillow::CornerPoints<D> u;
+    for (int c = 0; c < pillow::Cube<D>::corners; ++c) u[c] = m.param(m.element(e)[c]);
+    q = std::min(q, pillow::scaled_jacobian<D>(u));
+  }
+  return q;
+}
+
 /// The shortest edge over the elements of `m` (physical space; +inf if it has none).
 template <int D>
 double shortest_edge(const pillow::Mesh<D>& m) {
