@@ -9,7 +9,7 @@ if [ "${1:-}" = "--sanitize" ]; then
   dir=build-sanitize
   # Fewer property cases under the sanitizers (about 10x slower).
   # The benchmarks are left out: their figures mean nothing under the sanitizers, and the Release build runs them.
-  args=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DPILLOW_SANITIZE=ON -DPILLOW_BENCHMARKS=OFF "-DPILLOW_RC_PARAMS=seed=20261214 max_success=15")
+  args=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DPILLOW_SANITIZE=ON -DPILLOW_BENCHMARKS=OFF "-DPILLOW_RC_PARAMS=seed=20261214 max_success=25")
 fi
 cmake -S . -B "$dir" -G Ninja "${args[@]}" >&2
 cmake --build "$dir" -j "$(nproc)" >&2

@@ -34,7 +34,7 @@ doctest_discover_tests(unit_tests PROPERTIES LABELS unit FAIL_REGULAR_EXPRESSION
 # ctest pins the seed; run ./property_tests directly with RC_PARAMS to run
 # longer, larger or with another seed, or to replay a failure (README).
 find_package(rapidcheck REQUIRED)
-set(PILLOW_RC_PARAMS "seed=20261214 max_success=100" CACHE STRING "RC_PARAMS for the property tests under ctest")
+set(PILLOW_RC_PARAMS "seed=20261214 max_success=200" CACHE STRING "RC_PARAMS for the property tests under ctest")
 add_executable(property_tests property/property_claims.cpp property/property_placement.cpp property/property_smoothing.cpp property/property_external_check.cpp property/property_diff.cpp property/property_nested.cpp)
 target_precompile_headers(property_tests REUSE_FROM unit_tests)
 target_include_directories(property_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
