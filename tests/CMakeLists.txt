@@ -234,9 +234,7 @@ if(PILLOW_SANITIZE)
     "level_grid: placeholder cells at the zone's concave corners stay positive (a ball, three levels)"
     "property: 3D three nested levels: every claim, C4 across levels, pillowref check"
     "property: 3D two nested levels: every claim, C4 across levels, pillowref check"
-    "smoothing problem: an element that leans into a neighbour cell is kept there (its home cell)"
-    "Table 3-1: placement's final repair (step 5) and patches (step 6) lower no minimum on any shape or alternative"
-    "property: 3D placement's patches keep placement's rules")
+    "smoothing problem: an element that leans into a neighbour cell is kept there (its home cell)")
   set(PILLOW_SANITIZE_LONG_FILE "${CMAKE_CURRENT_BINARY_DIR}/sanitize_long_cases.cmake")
   file(WRITE ${PILLOW_SANITIZE_LONG_FILE} "")
   foreach(c ${PILLOW_SANITIZE_LONG_CASES})
