@@ -21,6 +21,14 @@
 /// stays in the grid cell whose interior held it, and its parametric one in
 /// its original cell's closed box where it was there (claim C6, and the
 /// elements per cell `pillowref check` counts by centroid).
+///
+/// The descent's gradient is analytic (PlacementPatchProblem::gradient: the
+/// scaled Jacobians' gradients of numerics/corner_jacobian.hpp, carried to
+/// the parameters through the grid map's tangents), not finite differences:
+/// 1 + 2k evaluations of every term at a node with k variables became one
+/// pass over the patch's elements, and a property case about 3x faster.
+/// Where a step would cross a wall the start touches, the variable's slope
+/// is 0, as the finite differences made it.
 
 #include "mesh.hpp"
 #include "node_placement.hpp"
@@ -39,6 +47,8 @@ inline constexpr int kPlacementPatchIterations = 200;
 inline constexpr double kPlacementPatchGain = 1e-4;
 /// The step stops when the worst element's lowest scaled corner Jacobian is at least this.
 inline constexpr double kPlacementPatchEnough = 0.5;
+/// The gradient examines a wall (a constraint the objective is +inf beyond) when its slack is below this.
+inline constexpr double kPatchWallReach = 1e-3;
 /// In parametric space, no corner or hex centre falls below the lesser of this and its patch's lowest at the
 /// patch's start (placement's judgement there, PlacementCorners, keeps claim C6 meaningful; nothing after the
 /// last pass needs more than validity with room).

@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "../numerics/worst_patch_descent.hpp"
@@ -49,6 +50,10 @@ struct PlacementPatchProblem {
     LinearisedCellDepth<D> linear;       // about the centroid, in its home cell
   };
   std::vector<Start> start;
+  std::vector<ElementId> patch;              // the current patch's elements, as `begin` was given them (slot order)
+  std::vector<Point<D>> gradient_x;          // per node: the objective's gradient with respect to its physical position
+  std::vector<std::int32_t> first_variable;  // per node: its first variable in gradient(), or -1
+  std::vector<Eigen::Matrix<double, D, D>> tangents;  // per node with variables: the grid map's tangents, transposed
 
   explicit PlacementPatchProblem(Mesh<D>& m)
       : mesh(m), grid(m.grid()), grid_nodes(static_cast<NodeId>(m.grid().node_count())),
@@ -62,6 +67,9 @@ struct PlacementPatchProblem {
     edge_floor.assign(nodes, std::numeric_limits<double>::infinity());
     home.assign(static_cast<std::size_t>(mesh.element_count()), -1);
     parametric_home.assign(static_cast<std::size_t>(mesh.element_count()), 0);
+    gradient_x.assign(nodes, Point<D>::Zero());
+    first_variable.assign(nodes, -1);
+    tangents.resize(nodes);
     for (NodeId n = 0; n < mesh.node_count(); ++n) {
       u[n] = mesh.param(n);
       x[n] = mesh.x(n);
@@ -164,6 +172,7 @@ struct PlacementPatchProblem {
   void begin(const std::vector<ElementId>& elements, ElementId worst) {
     const double inf = std::numeric_limits<double>::infinity();
     start.resize(elements.size());
+    patch = elements;
     double bound = inf;
     parametric_bound = inf;
     for (ElementId e : elements) {
@@ -195,6 +204,135 @@ struct PlacementPatchProblem {
   static double term(double q) {
     const double r = inverse_power(q);
     return r * r;
+  }
+  static double term_slope(double q) { return -16 * term(q) / q; }
+  /// The cell barrier's axis at n: the free axis nearest a face of n's parametric cell, and +1 when that face
+  /// is the lower one (depth u - cell), -1 when the upper (cell + 1 - u); cell_depth is its depth.
+  std::pair<int, double> cell_depth_axis(NodeId n) const {
+    double depth = std::numeric_limits<double>::infinity(), sign = 0;
+    int axis = 0;
+    for (int a = 0; a < D; ++a)
+      if (free[static_cast<std::size_t>(n)] >> a & 1) {
+        if (u[n][a] - cell[n][a] < depth) depth = u[n][a] - cell[n][a], axis = a, sign = 1;
+        if (cell[n][a] + 1 - u[n][a] < depth) depth = cell[n][a] + 1 - u[n][a], axis = a, sign = -1;
+      }
+    return {axis, sign};
+  }
+  /// Adds the gradient of element slot's element_sum terms, with respect to its corner points, to `out`
+  /// (element_sum's physical terms, differentiated: corners, centre, edge barriers and the centroid's barrier,
+  /// whose depth is differentiated by its linearisation about the patch's start).
+  void add_element_gradient(std::size_t slot, CornerPoints<D>& out) const {
+    const ElementId e = patch[slot];
+    const Start& s = start[slot];
+    const CornerPoints<D> xe = corners(x, e);
+    for (int c = 0; c < Cube<D>::corners; ++c) {
+      const Eigen::Matrix<double, D, D> a = corner_jacobian<D>(xe, c);
+      const double q = scaled_determinant<D>(a);
+      add_corner_jacobian_gradient<D>(c, scaled_determinant_gradient<D>(a, q), term_slope(q), out);
+    }
+    if constexpr (D == 3) {
+      const Eigen::Matrix<double, D, D> a = centre_jacobian<D>(xe);
+      const double q = scaled_determinant<D>(a);
+      add_centre_jacobian_gradient<D>(scaled_determinant_gradient<D>(a, q), term_slope(q), out);
+    }
+    const auto& v = mesh.element(e);
+    Cube<D>::for_each_edge([&](int j, int c, int k) {
+      const Point<D> edge = xe[k] - xe[c];
+      const double length = edge.norm(), floor = std::max({edge_floor[v[c]], edge_floor[v[k]], shortest});
+      const double slope = patch_barrier_slope(length / floor, 1, s.b[static_cast<std::size_t>(j)], barrier);
+      if (slope == 0) return;
+      const Point<D> d = slope / (length * floor) * edge;
+      out[k] += d;
+      out[c] -= d;
+    });
+    if (const std::int64_t h = home[static_cast<std::size_t>(e)]; h >= 0) {
+      const Point<D> m = centroid(xe);
+      double depth = s.linear(m);
+      if (!(depth >= 2 * kParametricCellBarrier)) depth = depth_in_grid_cell(grid, m, h);
+      const double slope = patch_barrier_slope(depth, 0, s.centroid_b, barrier);
+      if (slope != 0) {
+        const Point<D> d = slope / Cube<D>::corners * s.linear.gradient(m);
+        for (Point<D>& o : out) o += d;
+      }
+    }
+  }
+  /// The objective's gradient (worst_patch_descent.hpp): the elements' terms by add_element_gradient, carried
+  /// to the parametric variables through the grid's map (x = map(u)), and the nodes' cell barriers.
+  /// Calls visit(space, slack, d) for each wall of element slot (a constraint element_sum makes +inf: physical
+  /// corners above 0, parametric corners at least parametric_bound, centres at least their floors, edges at
+  /// least their floors) whose slack is below kPatchWallReach; d is the wall's gradient with respect to the
+  /// element's corner points in `space` (0: physical, 1: parametric).
+  template <class Visit>
+  void for_each_near_wall(std::size_t slot, Visit&& visit) const {
+    const ElementId e = patch[slot];
+    for (int space = 0; space < (parametric_too ? 2 : 1); ++space) {
+      const CornerPoints<D> at = corners(space ? u : x, e);
+      auto wall = [&](int c, double floor) {  // corner c's (the centre's for c < 0)
+        const Eigen::Matrix<double, D, D> a = c < 0 ? centre_jacobian<D>(at) : corner_jacobian<D>(at, c);
+        const double q = scaled_determinant<D>(a);
+        if (!(q - floor < kPatchWallReach)) return;
+        CornerPoints<D> d;
+        d.fill(Point<D>::Zero());
+        if (c < 0)
+          add_centre_jacobian_gradient<D>(scaled_determinant_gradient<D>(a, q), 1.0, d);
+        else
+          add_corner_jacobian_gradient<D>(c, scaled_determinant_gradient<D>(a, q), 1.0, d);
+        visit(space, q - floor, d);
+      };
+      for (int c = 0; c < Cube<D>::corners; ++c) wall(c, space ? parametric_bound : 0.0);
+      if constexpr (D == 3) wall(-1, start[slot].centre_floor[static_cast<std::size_t>(space)]);
+    }
+    const CornerPoints<D> xe = corners(x, e);
+    const auto& v = mesh.element(e);
+    Cube<D>::for_each_edge([&](int, int c, int k) {
+      const double r = edge_ratio(xe, v, c, k);
+      if (!(r - 1 < kPatchWallReach)) return;
+      CornerPoints<D> d;
+      d.fill(Point<D>::Zero());
+      const Point<D> edge = xe[k] - xe[c];
+      d[k] = r / edge.squaredNorm() * edge;  // d r / d x_k
+      d[c] = -d[k];
+      visit(0, r - 1, d);
+    });
+  }
+  /// The objective's gradient (worst_patch_descent.hpp): the elements' terms by add_element_gradient, carried
+  /// to the parametric variables through the grid's map (x = map(u)), and the nodes' cell barriers. As the
+  /// step's finite differences do, a variable whose step of kPatchDifferenceStep (in its scale) would cross a
+  /// wall, by the wall's linearisation, gets slope 0: the descent slides along the walls its start touches
+  /// (the mesh's shortest edge, a centre at its floor) instead of stopping at them.
+  void gradient(const std::vector<PatchVariable>& vars, Eigen::VectorXd& g) {
+    for (std::size_t i = 0; i < vars.size(); ++i)
+      if (i == 0 || vars[i - 1].node != vars[i].node) {
+        first_variable[vars[i].node] = static_cast<std::int32_t>(i);
+        tangents[vars[i].node] = grid.map_tangents(u[vars[i].node]).transpose();
+      }
+    std::vector<char> blocked(vars.size(), 0);
+    for (std::size_t slot = 0; slot < patch.size(); ++slot) {
+      CornerPoints<D> d;
+      d.fill(Point<D>::Zero());
+      add_element_gradient(slot, d);
+      const auto& v = mesh.element(patch[slot]);
+      for (int k = 0; k < Cube<D>::corners; ++k) gradient_x[v[k]] += d[k];
+      for_each_near_wall(slot, [&](int space, double slack, const CornerPoints<D>& wall) {
+        for (int k = 0; k < Cube<D>::corners; ++k) {
+          const NodeId n = v[k];
+          if (first_variable[n] < 0) continue;
+          const Point<D> du = space ? wall[k] : Point<D>(tangents[n] * wall[k]);
+          for (auto i = static_cast<std::size_t>(first_variable[n]); i < vars.size() && vars[i].node == n; ++i)
+            if (kPatchDifferenceStep * std::abs(vars[i].scale * du[vars[i].axis]) > slack) blocked[i] = 1;
+        }
+      });
+    }
+    for (std::size_t i = 0; i < vars.size();) {
+      const NodeId n = vars[i].node;
+      Point<D> gu = tangents[n] * gradient_x[n];
+      const auto [axis, sign] = cell_depth_axis(n);
+      gu[axis] += sign * patch_barrier_slope(cell_depth(n), 0, cell_b[static_cast<std::size_t>(n)], barrier);
+      for (; i < vars.size() && vars[i].node == n; ++i)
+        g[static_cast<Eigen::Index>(i)] = blocked[i] ? 0.0 : vars[i].scale * gu[vars[i].axis];
+    }
+    for (ElementId e : patch)
+      for (NodeId n : mesh.element(e)) gradient_x[n].setZero(), first_variable[n] = -1;
   }
   double element_sum(ElementId e, std::size_t slot, double& low, bool exact) const {
     const double inf = std::numeric_limits<double>::infinity();

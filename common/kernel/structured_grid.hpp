@@ -66,6 +66,11 @@ class StructuredGrid {
   ///         (continuous across cells; exact identity on the uniform grid).
   Point<D> map(const Point<D>& p) const;
 
+  /// The derivative of map() at p: column d is d map / d p_d, in the cell map() interpolates (the identity on
+  /// the uniform grid). Continuous along p_d within a cell and, for a multilinear map, along the axes p lies on
+  /// a grid plane of.
+  Eigen::Matrix<double, D, D> map_tangents(const Point<D>& p) const;
+
   /// True when parametric coordinate p_d lies on the domain boundary x_d = 0
   /// (side 0) or x_d = N_d (side 1).
   bool on_boundary(const Point<D>& p, int d, int side) const { return p[d] == (side ? extents_[d] : 0); }
@@ -75,6 +80,9 @@ class StructuredGrid {
   Index<D> node_extents_;  ///< extents + 1
   std::vector<Point<D>> nodes_;
   bool uniform_ = true;
+  /// The cell map() interpolates at p (the one whose floor p is in, clamped to the grid), its corners and p's
+  /// coordinates in it.
+  void interpolated_cell(const Point<D>& p, CornerPoints<D>& corners, Point<D>& local) const;
 };
 
 /// The corner points of cell `id` of a structured grid, in the internal order.
@@ -100,6 +108,8 @@ struct LinearisedCellDepth {
   LinearisedCellDepth() = default;
   /// The linearised depth of m (-inf when not valid).
   double operator()(const Point<D>& m) const;
+  /// Its gradient at m: the row of `inverse` of the nearest face's axis, signed (0 when not valid).
+  Point<D> gradient(const Point<D>& m) const;
 };
 
 extern template class StructuredGrid<2>;

@@ -61,22 +61,36 @@ Point<D> StructuredGrid<D>::node_index_to_param(std::int64_t id) const {
 }
 
 template <int D>
-Point<D> StructuredGrid<D>::map(const Point<D>& p) const {
-  if (uniform_) return p;
+void StructuredGrid<D>::interpolated_cell(const Point<D>& p, CornerPoints<D>& x, Point<D>& u) const {
   Index<D> cell{};
-  Point<D> u;
   for (int d = 0; d < D; ++d) {
     const int i = std::clamp(static_cast<int>(std::floor(p[d])), 0, extents_[d] - 1);
     cell[d] = i;
     u[d] = p[d] - i;
   }
-  CornerPoints<D> x;
   for (int c = 0; c < Cube<D>::corners; ++c) {
     Index<D> n = cell;
     for (int d = 0; d < D; ++d) n[d] += Cube<D>::coordinate(c, d);
     x[c] = nodes_[static_cast<std::size_t>(node_id(n))];
   }
+}
+
+template <int D>
+Point<D> StructuredGrid<D>::map(const Point<D>& p) const {
+  if (uniform_) return p;
+  CornerPoints<D> x;
+  Point<D> u;
+  interpolated_cell(p, x, u);
   return multilinear_point<D, D>(x, u);
+}
+
+template <int D>
+Eigen::Matrix<double, D, D> StructuredGrid<D>::map_tangents(const Point<D>& p) const {
+  if (uniform_) return Eigen::Matrix<double, D, D>::Identity();
+  CornerPoints<D> x;
+  Point<D> u;
+  interpolated_cell(p, x, u);
+  return multilinear_tangents<D, D>(x, u);
 }
 
 template <int D>
@@ -106,6 +120,19 @@ double LinearisedCellDepth<D>::operator()(const Point<D>& m) const {
   if (!valid) return -std::numeric_limits<double>::infinity();
   const Point<D> u = reference + inverse * (m - start);
   return std::min(u.minCoeff(), 1 - u.maxCoeff());
+}
+
+template <int D>
+Point<D> LinearisedCellDepth<D>::gradient(const Point<D>& m) const {
+  if (!valid) return Point<D>::Zero();
+  const Point<D> u = reference + inverse * (m - start);
+  int axis = 0;
+  double depth = std::numeric_limits<double>::infinity(), sign = 1;
+  for (int d = 0; d < D; ++d) {
+    if (u[d] < depth) depth = u[d], axis = d, sign = 1;
+    if (1 - u[d] < depth) depth = 1 - u[d], axis = d, sign = -1;
+  }
+  return sign * inverse.row(axis).transpose();
 }
 
 template <int D>

@@ -74,6 +74,59 @@ double scaled_jacobian(const CornerPoints<D>& x) {
   return m;
 }
 
+/// The gradient of det(A) with respect to A's entries: column d is d det / d a_d (the cofactors of column d; for
+/// D = 3, a_{d+1} x a_{d+2}).
+template <int D>
+Eigen::Matrix<double, D, D> determinant_gradient(const Eigen::Matrix<double, D, D>& a) {
+  static_assert(D == 2 || D == 3, "quads and hexes");
+  Eigen::Matrix<double, D, D> g;
+  if constexpr (D == 2) {
+    g.col(0) << a(1, 1), -a(0, 1);
+    g.col(1) << -a(1, 0), a(0, 0);
+  } else {
+    for (int d = 0; d < 3; ++d) g.col(d) = a.col((d + 1) % 3).cross(a.col((d + 2) % 3));
+  }
+  return g;
+}
+
+/// The gradient of scaled_determinant(A) = det(A) / prod |a_d| with respect to A's entries: column d is
+/// cof_d / prod |a| - q a_d / |a_d|^2 (cof = determinant_gradient). Zero when a column has zero length (where
+/// scaled_determinant is 0 by definition).
+/// @param q  scaled_determinant(a), computed by the caller.
+template <int D>
+Eigen::Matrix<double, D, D> scaled_determinant_gradient(const Eigen::Matrix<double, D, D>& a, double q) {
+  double lengths = 1;
+  for (int d = 0; d < D; ++d) lengths *= a.col(d).norm();
+  if (lengths == 0) return Eigen::Matrix<double, D, D>::Zero();
+  Eigen::Matrix<double, D, D> g = determinant_gradient<D>(a) / lengths;
+  for (int d = 0; d < D; ++d) g.col(d) -= q * a.col(d) / a.col(d).squaredNorm();
+  return g;
+}
+
+/// Adds weight times the gradient of a function of corner c's Jacobian (dA: its gradient with respect to the
+/// Jacobian's entries) to the gradient with respect to the corner points, `out` (corner_jacobian's columns
+/// are the signed edges from c toward its neighbours).
+template <int D>
+void add_corner_jacobian_gradient(int c, const Eigen::Matrix<double, D, D>& da, double weight, CornerPoints<D>& out) {
+  for (int d = 0; d < D; ++d) {
+    const double sign = Cube<D>::coordinate(c, d) ? -weight : weight;
+    out[Cube<D>::neighbour(c, d)] += sign * da.col(d);
+    out[c] -= sign * da.col(d);
+  }
+}
+
+/// The same for the centre Jacobian (centre_jacobian: column d is the mean of the edges along axis d).
+template <int D>
+void add_centre_jacobian_gradient(const Eigen::Matrix<double, D, D>& da, double weight, CornerPoints<D>& out) {
+  const double w = weight / static_cast<double>(Cube<D>::corners_per_facet);
+  for (int c = 0; c < Cube<D>::corners; ++c)
+    for (int d = 0; d < D; ++d)
+      if (!Cube<D>::coordinate(c, d)) {
+        out[Cube<D>::neighbour(c, d)] += w * da.col(d);
+        out[c] -= w * da.col(d);
+      }
+}
+
 /// Number of corners with a non-positive determinant.
 template <int D>
 int nonpositive_corners(const CornerPoints<D>& x) {

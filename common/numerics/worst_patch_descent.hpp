@@ -28,6 +28,14 @@
 ///     double node_sum(std::int32_t n, bool exact) const;
 ///     bool kept(std::int32_t n) const;                    // every rule holds at n, checked exactly
 ///
+/// and, optionally,
+///
+///     void gradient(const std::vector<PatchVariable>& vars, Eigen::VectorXd& g);  // d objective / d vars
+///
+/// the objective's gradient at the current coordinates, g[v] = d f / d z_v with z_v the variable in units of
+/// its scale. Without it the step differentiates by one-sided finite differences, 1 + 2 k evaluations of the
+/// terms at a node with k variables.
+///
 /// element_sum is +inf where e is not acceptable, and sets `low` to e's
 /// quality (the least corner's) where it is finite; `slot` is e's place in
 /// the list `begin` was given, so that the problem can keep per-element
@@ -65,6 +73,9 @@ struct WorstPatchOptions {
   double enough = 0.98;   ///< the step stops when the worst element's quality is at least this
 };
 
+/// The step of the finite differences (in each variable's scale), and so of a gradient that mimics them at walls.
+inline constexpr double kPatchDifferenceStep = 1e-7;
+
 /// The barrier that keeps a descent off a wall: weight * ((b - r) / (r - a))^2 for r in (a, b), 0 from b
 /// up (so none counts where a patch starts, with b at most the start's r), +inf below a, and at a unless b = a
 /// (a hard wall where the start already touches it).
@@ -73,6 +84,13 @@ inline double patch_barrier(double r, double a, double b, double weight) {
   if (!(r > a)) return std::numeric_limits<double>::infinity();
   const double t = (b - r) / (r - a);
   return weight * t * t;
+}
+
+/// d patch_barrier / d r (0 from b up and, where the barrier is +inf, below a).
+inline double patch_barrier_slope(double r, double a, double b, double weight) {
+  if (r >= b || !(r > a)) return 0.0;
+  const double t = (b - r) / (r - a);
+  return -2 * weight * t * (b - a) / ((r - a) * (r - a));
 }
 
 namespace detail {
@@ -161,16 +179,21 @@ int descend_worst_patches(Problem& p, const WorstPatchOptions& opt) {
       }
       return sum;
     };
-    // One-sided finite differences, each over the terms of the variable's node only (no other term depends on
-    // it): the descending side's slope, 0 where neither side descends or a side is not finite (a constraint is
-    // active). One-sided, since the objective bends: where a node sliding in parametric space crosses a grid
-    // line (its position is the grid's map of its parameters) and where a barrier starts; a central difference
-    // at a bend averages two slopes and may point uphill on both sides (on random 10 % of the spherical shell,
-    // central differences stopped smoothing's first patch at once: 0.332, against 0.379 one-sided).
+    // The problem's own gradient where it has one; otherwise one-sided finite differences, each over the terms of the
+    // variable's node only (no other term depends on it): the descending side's slope, 0 where neither side descends or
+    // a side is not finite (a constraint is active). One-sided, since the objective bends: where a node sliding in
+    // parametric space crosses a grid line (its position is the grid's map of its parameters) and where a barrier
+    // starts; a central difference at a bend averages two slopes and may point uphill on both sides (on random 10 % of
+    // the spherical shell, central differences stopped smoothing's first patch at once: 0.332, against 0.379
+    // one-sided).
     auto gradient = [&](const Eigen::VectorXd& z) {
-      constexpr double h = 1e-7;
+      constexpr double h = kPatchDifferenceStep;
       put(z);
       Eigen::VectorXd g(z.size());
+      if constexpr (requires { p.gradient(vars, g); }) {
+        p.gradient(vars, g);
+        return g;
+      }
       for (std::size_t v = 0; v < vars.size();) {
         const std::int32_t n = vars[v].node;
         auto local = [&]() {
