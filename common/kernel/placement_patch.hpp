@@ -26,9 +26,13 @@
 /// scaled Jacobians' gradients of numerics/corner_jacobian.hpp, carried to
 /// the parameters through the grid map's tangents), not finite differences:
 /// 1 + 2k evaluations of every term at a node with k variables became one
-/// pass over the patch's elements, and a property case about 3x faster.
+/// pass over the patch's elements, and a 3D property case about 3x faster.
 /// Where a step would cross a wall the start touches, the variable's slope
-/// is 0, as the finite differences made it.
+/// is 0, as the finite differences made it; where a descent on it still
+/// ends early (a corner tied with the patch's minimum), the differences go
+/// on for the iterations left (random 10 % of 24³ as placed: 0.3395 with
+/// the analytic gradient alone, 0.3487 with the fallback, 0.3488 with the
+/// differences alone; 8.9, 9.4 and 11.2 CPU-s).
 
 #include "mesh.hpp"
 #include "node_placement.hpp"

@@ -34,7 +34,8 @@
 ///
 /// the objective's gradient at the current coordinates, g[v] = d f / d z_v with z_v the variable in units of
 /// its scale. Without it the step differentiates by one-sided finite differences, 1 + 2 k evaluations of the
-/// terms at a node with k variables.
+/// terms at a node with k variables; with it, the differences take over only where a descent on it ends
+/// before its iterations (below).
 ///
 /// element_sum is +inf where e is not acceptable, and sets `low` to e's
 /// quality (the least corner's) where it is finite; `slot` is e's place in
@@ -186,14 +187,10 @@ int descend_worst_patches(Problem& p, const WorstPatchOptions& opt) {
     // starts; a central difference at a bend averages two slopes and may point uphill on both sides (on random 10 % of
     // the spherical shell, central differences stopped smoothing's first patch at once: 0.332, against 0.379
     // one-sided).
-    auto gradient = [&](const Eigen::VectorXd& z) {
+    auto differences = [&](const Eigen::VectorXd& z) {
       constexpr double h = kPatchDifferenceStep;
       put(z);
       Eigen::VectorXd g(z.size());
-      if constexpr (requires { p.gradient(vars, g); }) {
-        p.gradient(vars, g);
-        return g;
-      }
       for (std::size_t v = 0; v < vars.size();) {
         const std::int32_t n = vars[v].node;
         auto local = [&]() {
@@ -226,7 +223,26 @@ int descend_worst_patches(Problem& p, const WorstPatchOptions& opt) {
     const double f0 = objective(z);
     LimitedMemoryBfgsOptions lo;
     lo.iterations = opt.iterations;
-    if (std::isfinite(f0)) minimize_limited_memory_bfgs(z, f0, objective, gradient, lo);
+    if constexpr (requires(Eigen::VectorXd& g) { p.gradient(vars, g); }) {
+      int evaluations = 0;
+      auto gradient = [&](const Eigen::VectorXd& at) {
+        ++evaluations;
+        put(at);
+        Eigen::VectorXd g(at.size());
+        p.gradient(vars, g);
+        return g;
+      };
+      const double f = std::isfinite(f0) ? minimize_limited_memory_bfgs(z, f0, objective, gradient, lo) : f0;
+      // A descent on the analytic gradient that ends before its iterations ran into a wall no variable's slope
+      // knows of (a corner tied with the patch's minimum, which no iterate may lower): the differences, whose
+      // slope is 0 for a variable one of whose sides is not finite, go on from there for the iterations left.
+      if (std::isfinite(f) && evaluations <= lo.iterations) {
+        lo.iterations -= evaluations - 1;
+        minimize_limited_memory_bfgs(z, f, objective, differences, lo);
+      }
+    } else if (std::isfinite(f0)) {
+      minimize_limited_memory_bfgs(z, f0, objective, differences, lo);
+    }
     put(z);  // the last accepted iterate (z = 0, where the patch was, when none)
     for (std::int32_t n : nodes)
       if (!p.kept(n)) {  // cannot happen (the objective is +inf there): no move
