@@ -256,8 +256,6 @@ struct PlacementPatchProblem {
       }
     }
   }
-  /// The objective's gradient (worst_patch_descent.hpp): the elements' terms by add_element_gradient, carried
-  /// to the parametric variables through the grid's map (x = map(u)), and the nodes' cell barriers.
   /// Calls visit(space, slack, d) for each wall of element slot (a constraint element_sum makes +inf: physical
   /// corners above 0, parametric corners at least parametric_bound, centres at least their floors, edges at
   /// least their floors) whose slack is below kPatchWallReach; d is the wall's gradient with respect to the
