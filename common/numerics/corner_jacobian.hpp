@@ -103,6 +103,29 @@ Eigen::Matrix<double, D, D> scaled_determinant_gradient(const Eigen::Matrix<doub
   return g;
 }
 
+/// scaled_determinant(A) and its gradient (scaled_determinant_gradient) in one pass: the column lengths once, and
+/// the determinant from the cofactors (a_0 . cof_0), so within rounding of scaled_determinant, not bit for bit.
+/// @param g  set to the gradient (0 where a column has zero length).
+/// @return q, 0 where a column has zero length.
+template <int D>
+double scaled_determinant_and_gradient(const Eigen::Matrix<double, D, D>& a, Eigen::Matrix<double, D, D>& g) {
+  Eigen::Matrix<double, D, 1> length2;
+  double lengths = 1;
+  for (int d = 0; d < D; ++d) {
+    length2[d] = a.col(d).squaredNorm();
+    lengths *= std::sqrt(length2[d]);
+  }
+  if (lengths == 0) {
+    g.setZero();
+    return 0;
+  }
+  const Eigen::Matrix<double, D, D> cofactors = determinant_gradient<D>(a);
+  const double q = a.col(0).dot(cofactors.col(0)) / lengths;
+  g = cofactors / lengths;
+  for (int d = 0; d < D; ++d) g.col(d) -= (q / length2[d]) * a.col(d);
+  return q;
+}
+
 /// Adds weight times the gradient of a function of corner c's Jacobian (dA: its gradient with respect to the
 /// Jacobian's entries) to the gradient with respect to the corner points, `out` (corner_jacobian's columns
 /// are the signed edges from c toward its neighbours).
@@ -125,6 +148,28 @@ void add_centre_jacobian_gradient(const Eigen::Matrix<double, D, D>& da, double 
         out[Cube<D>::neighbour(c, d)] += w * da.col(d);
         out[c] -= w * da.col(d);
       }
+}
+
+/// The gradient with respect to corner point k alone of a function of corner c's Jacobian (dA: its gradient
+/// with respect to the Jacobian's entries): add_corner_jacobian_gradient's out[k], without the other corners'.
+template <int D>
+Point<D> corner_jacobian_gradient_at(int c, int k, const Eigen::Matrix<double, D, D>& da) {
+  Point<D> g = Point<D>::Zero();
+  for (int d = 0; d < D; ++d) {
+    const double sign = Cube<D>::coordinate(c, d) ? -1.0 : 1.0;
+    if (Cube<D>::neighbour(c, d) == k) g += sign * da.col(d);
+    if (c == k) g -= sign * da.col(d);
+  }
+  return g;
+}
+
+/// The same for the centre Jacobian: add_centre_jacobian_gradient's out[k] (corner k ends one edge along each
+/// axis d, at its far end where x_d = 1).
+template <int D>
+Point<D> centre_jacobian_gradient_at(int k, const Eigen::Matrix<double, D, D>& da) {
+  Point<D> g = Point<D>::Zero();
+  for (int d = 0; d < D; ++d) g += (Cube<D>::coordinate(k, d) ? 1.0 : -1.0) * da.col(d);
+  return g / static_cast<double>(Cube<D>::corners_per_facet);
 }
 
 /// Number of corners with a non-positive determinant.

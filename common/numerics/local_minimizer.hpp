@@ -2,10 +2,12 @@
 /// @file local_minimizer.hpp
 /// Minimise a function of one node's position: damped Newton steps on
 /// finite-difference derivatives (Eigen), with a backtracking line search
-/// and a compass-search fallback where the function is infinite nearby. The
-/// one node-at-a-time optimiser of the project: node placement
-/// (node_placement.hpp, parametric space) and the smoothers (optimize.hpp,
-/// untangle.hpp, physical space) differ only in the function they hand it.
+/// and a compass-search fallback where the function is infinite nearby; or,
+/// where the caller has the gradient (minimize_locally_by_gradient), the
+/// same steps on it. The one node-at-a-time optimiser of the project: node
+/// placement (node_placement.hpp, parametric space) and the untangler
+/// (untangle.hpp) hand it a function, `optimize` (optimize.hpp, physical
+/// space) a function and its gradient.
 /// Many nodes at once: limited_memory_bfgs.hpp.
 ///
 /// The caller encodes every constraint in f: f(p) = +inf wherever p is not
@@ -16,6 +18,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "point.hpp"
 
@@ -34,6 +37,66 @@ struct LocalMinimum {
   double f = 0;
   bool moved = false;
 };
+
+namespace detail {
+
+/// The best of the 2 k compass moves of a quarter of `longest` from p along the free axes (k of them) where f
+/// is below fp - improvement, or nullopt when none is.
+template <int D, class F>
+std::optional<Eigen::Matrix<double, D, 1>> compass_move(const Point<D>& p, double fp, unsigned free, double longest,
+                                                        double improvement, F& f) {
+  using Vec = Eigen::Matrix<double, D, 1>;
+  double best = fp;
+  Vec dir = Vec::Zero();
+  for (int a = 0; a < D; ++a)
+    for (double s : {-1.0, 1.0}) {
+      if (!(free >> a & 1)) continue;
+      const Vec step = s * 0.25 * longest * Vec::Unit(a);
+      const double v = f(Point<D>(p + step));
+      if (v < best) {
+        best = v;
+        dir = step;
+      }
+    }
+  if (!(best < fp - improvement)) return std::nullopt;
+  return dir;
+}
+
+/// The damped Newton direction for gradient g and Hessian `hess` (an identity row and column on every fixed
+/// axis): the Newton step where the Hessian is positive definite and the step descends, else steepest descent
+/// of length `longest`; at most `longest` long.
+template <int D>
+Eigen::Matrix<double, D, 1> newton_direction(const Eigen::Matrix<double, D, 1>& g,
+                                             const Eigen::Matrix<double, D, D>& hess, double longest) {
+  using Vec = Eigen::Matrix<double, D, 1>;
+  const Eigen::LDLT<Eigen::Matrix<double, D, D>> ldlt(hess);
+  const bool newton = ldlt.info() == Eigen::Success && (ldlt.vectorD().array() > 0).all();
+  Vec dir = newton ? Vec(ldlt.solve(-g)) : Vec(-g);
+  if (!newton || !dir.allFinite() || dir.dot(g) >= 0) dir = -g * (longest / g.norm());
+  if (dir.norm() > longest) dir *= longest / dir.norm();
+  return dir;
+}
+
+/// Backtracking along dir from out.p (opt.backtracks halvings): out becomes the first trial below
+/// out.f - improvement. @return whether one was.
+template <int D, class F>
+bool backtrack(const Eigen::Matrix<double, D, 1>& dir, double improvement, F& f, const LocalMinimizerOptions& opt,
+               LocalMinimum<D>& out) {
+  const Point<D> p = out.p;
+  const double fp = out.f;
+  double t = 1;
+  for (int b = 0; b <= opt.backtracks; ++b, t *= 0.5) {
+    const Point<D> trial = p + t * dir;
+    const double v = f(trial);
+    if (v < fp - improvement) {
+      out = {trial, v, true};
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace detail
 
 /// Minimise f over p0 + span{e_a : bit a of `free`}.
 /// @param p0     start, with f(p0) = f0 (finite).
@@ -83,39 +146,82 @@ LocalMinimum<D> minimize_locally(const Point<D>& p0, double f0, unsigned free, d
 
     Vec dir;
     if (finite && g.norm() > 0) {
-      const Eigen::LDLT<Mat> ldlt(hess);
-      const bool newton = ldlt.info() == Eigen::Success && (ldlt.vectorD().array() > 0).all();
-      dir = newton ? Vec(ldlt.solve(-g)) : Vec(-g);
-      if (!newton || !dir.allFinite() || dir.dot(g) >= 0) dir = -g * (longest / g.norm());
+      dir = detail::newton_direction<D>(g, hess, longest);
     } else {
       // Infinite nearby (a constraint is active) or flat: the best compass move.
-      double best = fp;
-      dir = Vec::Zero();
-      for (int a = 0; a < D; ++a)
-        for (double s : {-1.0, 1.0}) {
-          if (!is_free(a)) continue;
-          const Vec step = s * 0.25 * longest * unit(a);
-          const double v = f(Point<D>(p + step));
-          if (v < best) {
-            best = v;
-            dir = step;
-          }
-        }
-      if (!(best < fp - improvement)) return out;
+      const auto compass = detail::compass_move<D>(p, fp, free, longest, improvement, f);
+      if (!compass) return out;
+      dir = *compass;
     }
-    if (dir.norm() > longest) dir *= longest / dir.norm();
+    if (!detail::backtrack<D>(dir, improvement, f, opt, out)) break;
+  }
+  return out;
+}
 
-    bool accepted = false;
-    double t = 1;
-    for (int b = 0; b <= opt.backtracks && !accepted; ++b, t *= 0.5) {
-      const Point<D> trial = p + t * dir;
-      const double v = f(trial);
-      if (v < fp - improvement) {
-        out = {trial, v, true};
-        accepted = true;
+/// minimize_locally with the gradient of f given: the same damped Newton iterations, the Hessian from forward
+/// differences of the gradient at the first iteration (1 + k gradients for k free axes, against 2 k^2 + 1
+/// values of f an iteration for minimize_locally's differences; in 3D, k = 3: 4 against 19), symmetrised, and
+/// from then on its BFGS update by the step and the gradient's change (1 gradient an iteration; differences
+/// again after a compass move, or where the update would not keep it positive definite). Constraints stay in
+/// f alone (the gradient is that of f's finite part), so where the Newton step's line search finds no lower
+/// value (a constraint in the way), the compass move, as minimize_locally does where a difference meets one.
+/// @param grad  (Point<D> p, Eigen::Matrix<double, D, 1>& g) -> bool: g = grad f(p), false where undefined
+///              (then the compass move).
+/// @post as minimize_locally's.
+template <int D, class F, class G>
+LocalMinimum<D> minimize_locally_by_gradient(const Point<D>& p0, double f0, unsigned free, double scale, F&& f,
+                                             G&& grad, const LocalMinimizerOptions& opt = {}) {
+  LocalMinimum<D> out{p0, f0, false};
+  if (!(free & ((1u << D) - 1)) || !(scale > 0) || !std::isfinite(f0)) return out;
+  using Vec = Eigen::Matrix<double, D, 1>;
+  using Mat = Eigen::Matrix<double, D, D>;
+  const double h = opt.fd_step * scale;
+  const double improvement = 1e-12 * std::abs(f0) + 1e-300;
+  const double longest = opt.max_step * scale;
+  const Vec mask = Vec::NullaryExpr([free](Eigen::Index a) { return (free >> a & 1) ? 1.0 : 0.0; });
+  // The Hessian by forward differences of the gradient g at p; false where a gradient is undefined.
+  auto differenced = [&](const Point<D>& p, const Vec& g, Mat& hess) {
+    hess.setZero();
+    Vec ga;
+    for (int a = 0; a < D; ++a) {
+      if (!(free >> a & 1)) {  // a fixed axis: an identity row and column, so the step has no component there
+        hess(a, a) = 1;
+        continue;
       }
+      if (!grad(Point<D>(p + h * Vec::Unit(a)), ga) || !ga.allFinite()) return false;
+      hess.col(a) = (ga - g).cwiseProduct(mask) / h;
     }
-    if (!accepted) break;
+    hess = (0.5 * (hess + hess.transpose())).eval();
+    return true;
+  };
+
+  Vec g, previous_g;
+  Mat hess;
+  bool fresh = true;  // the next Hessian by differences
+  Point<D> previous_p = p0;
+  for (int it = 0; it < opt.iterations; ++it) {
+    const Point<D> p = out.p;
+    bool finite = grad(p, g) && g.allFinite();
+    g = g.cwiseProduct(mask);
+    if (finite && !fresh) {  // BFGS: H + y y^T / y.s - H s s^T H / s.H s, kept only where y.s > 0
+      const Vec s = p - previous_p, y = g - previous_g, hs = hess * s;
+      const double ys = y.dot(s), shs = s.dot(hs);
+      if (ys > 0 && shs > 0)
+        hess += y * y.transpose() / ys - hs * hs.transpose() / shs;
+      else
+        fresh = true;
+    }
+    if (finite && fresh) finite = differenced(p, g, hess);
+    bool moved = false;
+    if (finite && g.norm() > 0)
+      moved = detail::backtrack<D>(detail::newton_direction<D>(g, hess, longest), improvement, f, opt, out);
+    fresh = !moved;
+    previous_p = p;
+    previous_g = g;
+    if (!moved) {
+      const auto compass = detail::compass_move<D>(p, out.f, free, longest, improvement, f);
+      if (!compass || !detail::backtrack<D>(*compass, improvement, f, opt, out)) break;
+    }
   }
   return out;
 }

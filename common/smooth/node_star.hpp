@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -42,6 +43,29 @@ struct NodeStar {
     if constexpr (D == 3)
       for (const auto& [e, k] : corners)
         if (!visit(centre_jacobian<D>(p.corners(e)))) return;
+  }
+  /// The gradient, with respect to the node's physical position, of the sum of term(A, q) over what
+  /// for_each_moving and for_each_centre visit, at the problem's current positions.
+  /// @param term_gradient  (A, D x D matrix& dT) -> bool: dT = d term / d A, false where the term is undefined
+  ///                       (optimize.hpp's smoothing_term_gradient).
+  /// @return nullopt where term_gradient is false for a corner or a centre.
+  template <class TermGradient>
+  std::optional<Point<D>> gradient(const SmoothingProblem<D>& p, TermGradient&& term_gradient) const {
+    Point<D> g = Point<D>::Zero();
+    Eigen::Matrix<double, D, D> dt;
+    for (const auto& [e, k] : corners) {
+      const CornerPoints<D> x = p.corners(e);
+      for (int d = -1; d < D; ++d) {
+        const int c = d < 0 ? k : Cube<D>::neighbour(k, d);
+        if (!term_gradient(corner_jacobian<D>(x, c), dt)) return std::nullopt;
+        g += corner_jacobian_gradient_at<D>(c, k, dt);
+      }
+      if constexpr (D == 3) {
+        if (!term_gradient(centre_jacobian<D>(x), dt)) return std::nullopt;
+        g += centre_jacobian_gradient_at<D>(k, dt);
+      }
+    }
+    return g;
   }
   /// Minimum scaled Jacobian over every corner of the elements at the node.
   double local_min(const SmoothingProblem<D>& p) const;

@@ -1,8 +1,10 @@
 #pragma once
 /// @file optimize.hpp
 /// Optimisation-based smoothing (`--smooth optimize`): node by node, a few
-/// damped Newton steps (local_minimizer.hpp, Eigen) on a local objective of
-/// the corners that move with the node (node_star.hpp):
+/// damped Newton steps on a local objective of the corners that move with the
+/// node (node_star.hpp), on its analytic gradient (smoothing_term_gradient,
+/// NodeStar::gradient; local_minimizer.hpp's minimize_locally_by_gradient:
+/// the Hessian by differences of the gradient, then its BFGS update):
 ///  - MinScaledJacobian: sum of (1/q)^16 over those corners, q the scaled
 ///    corner Jacobian: a smooth stand-in for maximising their minimum;
 ///  - InverseMeanRatio: sum of 1/mean ratio (Knupp 2000) over them;
@@ -45,6 +47,35 @@ double smoothing_term(SmoothObjective objective, const Eigen::Matrix<double, D, 
     return r8 * r8;
   }
   return objective == SmoothObjective::InverseMeanRatio ? 1 / corner_mean_ratio<D>(a) : corner_condition<D>(a);
+}
+
+/// The gradient of smoothing_term(objective, A, scaled_determinant(A)) with respect to A's entries:
+///  - MinScaledJacobian, q^-16: -16 q^-17 dq/dA (scaled_determinant_and_gradient);
+///  - InverseMeanRatio, T = |A|^2 / (D det^(2/D)): T (2 A / |A|^2 - (2/D) cof(A) / det A);
+///  - Condition, |A| |B| / D with B = A^-1: (|B| A / |A| - |A| B^T B B^T / |B|) / D (d B = -B dA B).
+/// @param dt  set to the gradient where the term is defined.
+/// @return false where it is not (q <= 0: a non-positive determinant or a zero-length column).
+template <int D>
+bool smoothing_term_gradient(SmoothObjective objective, const Eigen::Matrix<double, D, D>& a,
+                             Eigen::Matrix<double, D, D>& dt) {
+  if (objective == SmoothObjective::MinScaledJacobian) {
+    const double q = scaled_determinant_and_gradient<D>(a, dt);
+    if (!(q > 0)) return false;
+    const double r = 1 / q, r2 = r * r, r4 = r2 * r2, r8 = r4 * r4;
+    dt *= -16 * r8 * r8 * r;
+    return true;
+  }
+  const double det = a.determinant(), frob2 = a.squaredNorm();
+  if (!(det > 0) || !(frob2 > 0)) return false;
+  if (objective == SmoothObjective::InverseMeanRatio) {
+    const double t = frob2 / (D * std::pow(det, 2.0 / D));
+    dt = t * (2 / frob2 * a - (2.0 / D / det) * determinant_gradient<D>(a));
+    return true;
+  }
+  const Eigen::Matrix<double, D, D> b = a.inverse();
+  const double na = std::sqrt(frob2), nb = b.norm();
+  dt = (nb / na * a - na / nb * (b.transpose() * b * b.transpose())) / D;
+  return true;
 }
 
 /// Node by node, then around the worst elements (worst_patch.hpp).

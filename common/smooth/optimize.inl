@@ -14,6 +14,9 @@ int optimize_smooth(SmoothingProblem<D>& p, const SmoothOptions& opt) {
   LocalMinimizerOptions lm;
   lm.iterations = 2;
   auto term = [&opt](const Eigen::Matrix<double, D, D>& a, double q) { return smoothing_term<D>(opt.objective, a, q); };
+  auto term_gradient = [&opt](const Eigen::Matrix<double, D, D>& a, Eigen::Matrix<double, D, D>& dt) {
+    return smoothing_term_gradient<D>(opt.objective, a, dt);
+  };
   std::vector<double> minima, tails;  // mesh minimum and low-tail mean at the start of each sweep
   for (; sweep < opt.iterations; ++sweep) {
     const std::pair<double, double> quality = p.min_and_low_tail(kOptimizeTail);
@@ -71,7 +74,17 @@ int optimize_smooth(SmoothingProblem<D>& p, const SmoothOptions& opt) {
         p.x[n] = old;
         continue;
       }
-      const LocalMinimum<D> best = minimize_locally<D>(start, f0, slide ? slide : free, scale, at, lm);
+      // The objective's gradient (its finite part: the constraints are f's alone), through the grid's map for a
+      // sliding node.
+      auto gradient = [&](const Point<D>& v, Eigen::Matrix<double, D, 1>& g) {
+        p.x[n] = slide ? grid.map(v) : v;
+        const std::optional<Point<D>> gx = star.gradient(p, term_gradient);
+        if (!gx) return false;
+        g = slide ? Point<D>(grid.map_tangents(v).transpose() * *gx) : *gx;
+        return true;
+      };
+      const LocalMinimum<D> best =
+          minimize_locally_by_gradient<D>(start, f0, slide ? slide : free, scale, at, gradient, lm);
       if (slide) p.u[n] = best.p;
       p.x[n] = !slide ? best.p : best.moved ? grid.map(best.p) : old;
       moved += best.moved;

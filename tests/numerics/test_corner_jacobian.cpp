@@ -66,24 +66,38 @@ void check_gradients(std::mt19937& rng) {
         add_centre_jacobian_gradient<D>(scaled_determinant_gradient<D>(a, q(x)), 1.0, g);
       else
         add_corner_jacobian_gradient<D>(c, scaled_determinant_gradient<D>(a, q(x)), 1.0, g);
-      for (int k = 0; k < Cube<D>::corners; ++k)
+      // The one-pass form gives the same value and gradient, within rounding.
+      Eigen::Matrix<double, D, D> fused;
+      CHECK(scaled_determinant_and_gradient<D>(a, fused) == doctest::Approx(q(x)).epsilon(1e-14));
+      CHECK((fused - scaled_determinant_gradient<D>(a, q(x))).norm() <= 1e-13);
+      for (int k = 0; k < Cube<D>::corners; ++k) {
+        // One corner point's share alone is the whole gradient's at that point.
+        const Point<D> at =
+            c < 0 ? centre_jacobian_gradient_at<D>(k, fused) : corner_jacobian_gradient_at<D>(c, k, fused);
         for (int d = 0; d < D; ++d) {
           CAPTURE(D);
           CAPTURE(c);
           CAPTURE(k);
           CAPTURE(d);
           CHECK(g[k][d] == doctest::Approx(central_difference<D>(x, k, d, q)).epsilon(1e-6).scale(1));
+          CHECK(at[d] == doctest::Approx(g[k][d]).epsilon(1e-12).scale(1));
         }
+      }
     }
   }
 }
 
 }  // namespace
 
-TEST_CASE("scaled Jacobian's gradient: corners and centre against central differences, 2D and 3D") {
+TEST_CASE(
+    "scaled Jacobian's gradient: corners and centre against central differences, 2D and 3D; the one-pass form "
+    "and one corner point's share agree") {
   std::mt19937 rng(20261222);
   check_gradients<2>(rng);
   check_gradients<3>(rng);
   // A zero-length column: the scaled determinant is 0 by definition, and so is its gradient.
   CHECK(scaled_determinant_gradient<2>(Eigen::Matrix2d::Zero(), 0.0).isZero());
+  Eigen::Matrix2d g = Eigen::Matrix2d::Ones();
+  CHECK(scaled_determinant_and_gradient<2>(Eigen::Matrix2d::Zero(), g) == 0.0);
+  CHECK(g.isZero());
 }

@@ -46,3 +46,59 @@ TEST_CASE("local minimiser: a constraint (infinite values) is never crossed, fix
   CHECK_FALSE(minimize_locally<2>(start, walled(start), 0, 1.0, walled, opt).moved);
   CHECK_FALSE(minimize_locally<2>(Point<2>(1, 0), walled(Point<2>(1, 0)), 0b11, 1.0, walled, opt).moved);
 }
+
+TEST_CASE("local minimiser by gradient: the bowl's minimum, a wall never crossed, fixed axes never moved") {
+  const Point<3> centre(0.3, -0.2, 0.1);
+  auto bowl = [&](const Point<3>& p) {
+    const Point<3> d = p - centre;
+    return 1 + d[0] * d[0] + 4 * d[1] * d[1] + 9 * d[2] * d[2] + d[0] * d[1];
+  };
+  int gradients = 0;
+  auto bowl_gradient = [&](const Point<3>& p, Eigen::Vector3d& g) {
+    ++gradients;
+    const Point<3> d = p - centre;
+    g << 2 * d[0] + d[1], 8 * d[1] + d[0], 18 * d[2];
+    return true;
+  };
+  LocalMinimizerOptions opt;
+  opt.iterations = 10;
+  const Point<3> start = Point<3>::Zero();
+  const LocalMinimum<3> m = minimize_locally_by_gradient<3>(start, bowl(start), 0b111, 1.0, bowl, bowl_gradient, opt);
+  CHECK(m.moved);
+  CHECK((m.p - centre).norm() < 1e-6);
+  CHECK(m.f == doctest::Approx(1.0));
+  // The first iteration differences the gradient along each axis; the BFGS update needs one gradient after that.
+  gradients = 0;
+  opt.iterations = 2;
+  minimize_locally_by_gradient<3>(start, bowl(start), 0b111, 1.0, bowl, bowl_gradient, opt);
+  CHECK(gradients == 5);
+
+  // The bowl's minimum at x = 1 lies beyond a wall at x = 0.5 that only f knows of.
+  auto walled = [](const Point<2>& p) {
+    if (p[0] > 0.5) return std::numeric_limits<double>::infinity();
+    return (p[0] - 1) * (p[0] - 1) + (p[1] - 0.25) * (p[1] - 0.25);
+  };
+  auto walled_gradient = [](const Point<2>& p, Eigen::Vector2d& g) {
+    g << 2 * (p[0] - 1), 2 * (p[1] - 0.25);
+    return true;
+  };
+  opt.iterations = 20;
+  const Point<2> at(0, 0);
+  const LocalMinimum<2> w = minimize_locally_by_gradient<2>(at, walled(at), 0b11, 1.0, walled, walled_gradient, opt);
+  CHECK(w.p[0] <= 0.5);
+  CHECK(w.p[0] > 0.4);  // it reaches the wall: the compass move goes on where the Newton step is refused
+  CHECK(w.f < walled(at));
+  const LocalMinimum<2> x_only =
+      minimize_locally_by_gradient<2>(at, walled(at), 0b01, 1.0, walled, walled_gradient, opt);
+  CHECK(x_only.p[1] == 0);
+  CHECK(x_only.p[0] > 0);
+  // Nothing free, an infinite start, or a gradient that is undefined everywhere with no lower compass point.
+  CHECK_FALSE(minimize_locally_by_gradient<2>(at, walled(at), 0, 1.0, walled, walled_gradient, opt).moved);
+  CHECK_FALSE(
+      minimize_locally_by_gradient<2>(Point<2>(1, 0), walled(Point<2>(1, 0)), 0b11, 1.0, walled, walled_gradient, opt)
+          .moved);
+  auto undefined = [](const Point<2>&, Eigen::Vector2d&) { return false; };
+  CHECK(minimize_locally_by_gradient<2>(at, walled(at), 0b11, 1.0, walled, undefined, opt).moved);  // compass moves
+  const Point<2> bottom(0.5, 0.25);  // on the wall, at the lowest point left of it
+  CHECK_FALSE(minimize_locally_by_gradient<2>(bottom, walled(bottom), 0b11, 1.0, walled, undefined, opt).moved);
+}

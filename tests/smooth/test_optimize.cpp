@@ -1,9 +1,14 @@
 // smooth/optimize.hpp: on a grid with a sheared interior node the optimiser
-// raises the minimum scaled Jacobian (with either objective) and never lowers it.
+// raises the minimum scaled Jacobian (with each objective) and never lowers it;
+// each objective's gradient, per term and summed over a node's star, against
+// central differences.
 #include <doctest/doctest.h>
 
 #include <memory>
+#include <optional>
+#include <random>
 
+#include "common/smooth/optimize.hpp"
 #include "common/smooth/smooth.hpp"
 
 using namespace pillow;
@@ -25,4 +30,93 @@ TEST_CASE("optimize: a sheared node is moved back, the minimum scaled Jacobian r
     CHECK(r.min_scaled_jacobian_after > 0.9);
     CHECK(r.moved_nodes >= 1);
   }
+}
+
+namespace {
+
+/// Checks smoothing_term_gradient against central differences of smoothing_term on random positive matrices.
+template <int D>
+void check_term_gradients(SmoothObjective objective, std::mt19937& rng) {
+  std::uniform_real_distribution<double> jiggle(-0.3, 0.3);
+  for (int trial = 0; trial < 20; ++trial) {
+    Eigen::Matrix<double, D, D> a = Eigen::Matrix<double, D, D>::Identity();
+    for (int i = 0; i < D; ++i)
+      for (int j = 0; j < D; ++j) a(i, j) += jiggle(rng);
+    auto term = [&](const Eigen::Matrix<double, D, D>& m) {
+      return smoothing_term<D>(objective, m, scaled_determinant<D>(m));
+    };
+    Eigen::Matrix<double, D, D> dt;
+    REQUIRE(smoothing_term_gradient<D>(objective, a, dt));
+    for (int i = 0; i < D; ++i)
+      for (int j = 0; j < D; ++j) {
+        constexpr double h = 1e-6;
+        Eigen::Matrix<double, D, D> plus = a, minus = a;
+        plus(i, j) += h;
+        minus(i, j) -= h;
+        CAPTURE(D);
+        CAPTURE(i);
+        CAPTURE(j);
+        CHECK(dt(i, j) == doctest::Approx((term(plus) - term(minus)) / (2 * h)).epsilon(1e-5).scale(1));
+      }
+    // Where the term is undefined (an inverted matrix) the gradient says so.
+    Eigen::Matrix<double, D, D> inverted = a;
+    inverted.col(0) = -inverted.col(0);
+    CHECK_FALSE(smoothing_term_gradient<D>(objective, inverted, dt));
+  }
+}
+
+}  // namespace
+
+TEST_CASE("optimize: each objective's term gradient against central differences, 2D and 3D") {
+  std::mt19937 rng(20261223);
+  for (SmoothObjective objective :
+       {SmoothObjective::MinScaledJacobian, SmoothObjective::InverseMeanRatio, SmoothObjective::Condition}) {
+    CAPTURE(std::string(to_string(objective)));
+    check_term_gradients<2>(objective, rng);
+    check_term_gradients<3>(objective, rng);
+  }
+}
+
+TEST_CASE("optimize: a node star's gradient is the derivative of the sum the objective adds up") {
+  // A 3^3 grid whose interior node is pushed off centre; the star's sum of terms over its moving corners and centres,
+  // differenced at that node, against NodeStar::gradient.
+  const auto grid = std::make_shared<const StructuredGrid<3>>(Index<3>{2, 2, 2});
+  Mesh<3> mesh(grid);
+  const NodeId inner = static_cast<NodeId>(grid->node_id({1, 1, 1}));
+  mesh.move_physical(inner, Point<3>(1.2, 0.85, 1.1));
+  SmoothingProblem<3> p = smoothing_problem(mesh, SmoothScope::All);
+  const NodeStar<3> star(p, inner);
+  for (SmoothObjective objective :
+       {SmoothObjective::MinScaledJacobian, SmoothObjective::InverseMeanRatio, SmoothObjective::Condition}) {
+    auto sum = [&](const Point<3>& x) {
+      p.x[inner] = x;
+      double s = 0;
+      auto add = [&](const Eigen::Matrix3d& a) {
+        s += smoothing_term<3>(objective, a, scaled_determinant<3>(a));
+        return true;
+      };
+      star.for_each_moving(p, add);
+      star.for_each_centre(p, add);
+      return s;
+    };
+    const Point<3> x0 = p.x[inner];
+    p.x[inner] = x0;
+    const std::optional<Point<3>> g = star.gradient(
+        p, [&](const Eigen::Matrix3d& a, Eigen::Matrix3d& dt) { return smoothing_term_gradient<3>(objective, a, dt); });
+    REQUIRE(g.has_value());
+    CAPTURE(std::string(to_string(objective)));
+    for (int d = 0; d < 3; ++d) {
+      constexpr double h = 1e-6;
+      const double plus = sum(x0 + h * Point<3>::Unit(d)), minus = sum(x0 - h * Point<3>::Unit(d));
+      CHECK((*g)[d] == doctest::Approx((plus - minus) / (2 * h)).epsilon(1e-5).scale(1));
+    }
+    p.x[inner] = x0;
+  }
+  // An inverted corner at the node: the gradient is undefined.
+  p.x[inner] = Point<3>(2.5, 1, 1);
+  CHECK_FALSE(star.gradient(p,
+                            [](const Eigen::Matrix3d& a, Eigen::Matrix3d& dt) {
+                              return smoothing_term_gradient<3>(SmoothObjective::MinScaledJacobian, a, dt);
+                            })
+                  .has_value());
 }
