@@ -158,6 +158,13 @@ LocalMinimum<D> minimize_locally(const Point<D>& p0, double f0, unsigned free, d
   return out;
 }
 
+/// A node's Hessian carried from one minimize_locally_by_gradient call to the next (its `kept` argument).
+template <int D>
+struct KeptHessian {
+  Eigen::Matrix<double, D, D> matrix;
+  bool known = false;
+};
+
 /// minimize_locally with the gradient of f given: the same damped Newton iterations, the Hessian from forward
 /// differences of the gradient at the first iteration (1 + k gradients for k free axes, against 2 k^2 + 1
 /// values of f an iteration for minimize_locally's differences; in 3D, k = 3: 4 against 19), symmetrised, and
@@ -167,10 +174,14 @@ LocalMinimum<D> minimize_locally(const Point<D>& p0, double f0, unsigned free, d
 /// value (a constraint in the way), the compass move, as minimize_locally does where a difference meets one.
 /// @param grad  (Point<D> p, Eigen::Matrix<double, D, 1>& g) -> bool: g = grad f(p), false where undefined
 ///              (then the compass move).
+/// @param kept  null, or the Hessian a call before this one left for the same node and free axes: where it is
+///              known, the first iteration starts from it instead of differences, and the call leaves its own
+///              last Hessian there (unknown where the last iteration found no Newton step).
 /// @post as minimize_locally's.
 template <int D, class F, class G>
 LocalMinimum<D> minimize_locally_by_gradient(const Point<D>& p0, double f0, unsigned free, double scale, F&& f,
-                                             G&& grad, const LocalMinimizerOptions& opt = {}) {
+                                             G&& grad, const LocalMinimizerOptions& opt = {},
+                                             KeptHessian<D>* kept = nullptr) {
   LocalMinimum<D> out{p0, f0, false};
   if (!(free & ((1u << D) - 1)) || !(scale > 0) || !std::isfinite(f0)) return out;
   using Vec = Eigen::Matrix<double, D, 1>;
@@ -197,13 +208,18 @@ LocalMinimum<D> minimize_locally_by_gradient(const Point<D>& p0, double f0, unsi
 
   Vec g, previous_g;
   Mat hess;
-  bool fresh = true;  // the next Hessian by differences
+  bool fresh = true;    // the next Hessian by differences
+  bool update = false;  // a step and the gradient's change to update it by (BFGS)
+  if (kept && kept->known) {
+    hess = kept->matrix;
+    fresh = false;
+  }
   Point<D> previous_p = p0;
   for (int it = 0; it < opt.iterations; ++it) {
     const Point<D> p = out.p;
     bool finite = grad(p, g) && g.allFinite();
     g = g.cwiseProduct(mask);
-    if (finite && !fresh) {  // BFGS: H + y y^T / y.s - H s s^T H / s.H s, kept only where y.s > 0
+    if (finite && !fresh && update) {  // BFGS: H + y y^T / y.s - H s s^T H / s.H s, kept only where y.s > 0
       const Vec s = p - previous_p, y = g - previous_g, hs = hess * s;
       const double ys = y.dot(s), shs = s.dot(hs);
       if (ys > 0 && shs > 0)
@@ -216,8 +232,13 @@ LocalMinimum<D> minimize_locally_by_gradient(const Point<D>& p0, double f0, unsi
     if (finite && g.norm() > 0)
       moved = detail::backtrack<D>(detail::newton_direction<D>(g, hess, longest), improvement, f, opt, out);
     fresh = !moved;
+    update = moved;
     previous_p = p;
     previous_g = g;
+    if (kept) {
+      kept->matrix = hess;
+      kept->known = moved;
+    }
     if (!moved) {
       const auto compass = detail::compass_move<D>(p, out.f, free, longest, improvement, f);
       if (!compass || !detail::backtrack<D>(*compass, improvement, f, opt, out)) break;

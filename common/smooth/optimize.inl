@@ -17,6 +17,7 @@ int optimize_smooth(SmoothingProblem<D>& p, const SmoothOptions& opt) {
   auto term_gradient = [&opt](const Eigen::Matrix<double, D, D>& a, Eigen::Matrix<double, D, D>& dt) {
     return smoothing_term_gradient<D>(opt.objective, a, dt);
   };
+  std::vector<KeptHessian<D>> hessians(static_cast<std::size_t>(p.node_count()));  // per node, from sweep to sweep
   std::vector<double> minima, tails;  // mesh minimum and low-tail mean at the start of each sweep
   for (; sweep < opt.iterations; ++sweep) {
     const std::pair<double, double> quality = p.min_and_low_tail(kOptimizeTail);
@@ -83,8 +84,8 @@ int optimize_smooth(SmoothingProblem<D>& p, const SmoothOptions& opt) {
         g = slide ? Point<D>(grid.map_tangents(v).transpose() * *gx) : *gx;
         return true;
       };
-      const LocalMinimum<D> best =
-          minimize_locally_by_gradient<D>(start, f0, slide ? slide : free, scale, at, gradient, lm);
+      const LocalMinimum<D> best = minimize_locally_by_gradient<D>(start, f0, slide ? slide : free, scale, at, gradient,
+                                                                   lm, &hessians[static_cast<std::size_t>(n)]);
       if (slide) p.u[n] = best.p;
       p.x[n] = !slide ? best.p : best.moved ? grid.map(best.p) : old;
       moved += best.moved;

@@ -72,6 +72,16 @@ TEST_CASE("local minimiser by gradient: the bowl's minimum, a wall never crossed
   opt.iterations = 2;
   minimize_locally_by_gradient<3>(start, bowl(start), 0b111, 1.0, bowl, bowl_gradient, opt);
   CHECK(gradients == 5);
+  // A Hessian kept from the call before: no differences, one gradient an iteration; it still reaches the minimum.
+  KeptHessian<3> kept;
+  minimize_locally_by_gradient<3>(start, bowl(start), 0b111, 1.0, bowl, bowl_gradient, opt, &kept);
+  CHECK(kept.known);  // its last iteration moved
+  gradients = 0;
+  const Point<3> near(0.2, -0.1, 0.0);
+  const LocalMinimum<3> again =
+      minimize_locally_by_gradient<3>(near, bowl(near), 0b111, 1.0, bowl, bowl_gradient, opt, &kept);
+  CHECK(gradients == 2);
+  CHECK((again.p - centre).norm() < 1e-3);
 
   // The bowl's minimum at x = 1 lies beyond a wall at x = 0.5 that only f knows of.
   auto walled = [](const Point<2>& p) {
