@@ -40,6 +40,20 @@ struct LocalMinimum {
 
 namespace detail {
 
+/// True when a search from f0 can start: a finite start, a free axis and a positive length scale.
+template <int D>
+bool can_search(double f0, unsigned free, double scale) {
+  return (free & ((1u << D) - 1)) && scale > 0 && std::isfinite(f0);
+}
+
+/// A search's lengths: its difference step, the least decrease that counts as one, and its longest step.
+struct SearchLengths {
+  double h, improvement, longest;
+};
+inline SearchLengths search_lengths(double f0, double scale, const LocalMinimizerOptions& opt) {
+  return {opt.fd_step * scale, 1e-12 * std::abs(f0) + 1e-300, opt.max_step * scale};
+}
+
 /// The best of the 2 k compass moves of a quarter of `longest` from p along the free axes (k of them) where f
 /// is below fp - improvement, or nullopt when none is.
 template <int D, class F>
@@ -108,12 +122,11 @@ template <int D, class F>
 LocalMinimum<D> minimize_locally(const Point<D>& p0, double f0, unsigned free, double scale, F&& f,
                                  const LocalMinimizerOptions& opt = {}) {
   LocalMinimum<D> out{p0, f0, false};
-  if (!(free & ((1u << D) - 1)) || !(scale > 0) || !std::isfinite(f0)) return out;
+  if (!detail::can_search<D>(f0, free, scale)) return out;
   using Vec = Eigen::Matrix<double, D, 1>;
   using Mat = Eigen::Matrix<double, D, D>;
-  const double h = opt.fd_step * scale;
-  const double improvement = 1e-12 * std::abs(f0) + 1e-300;
-  const double longest = opt.max_step * scale;
+  const detail::SearchLengths lengths = detail::search_lengths(f0, scale, opt);  // no structured binding: clang 14
+  const double h = lengths.h, improvement = lengths.improvement, longest = lengths.longest;  // and lambdas
   auto unit = [](int a) { return Vec::Unit(a); };
   auto is_free = [&](int a) { return (free >> a & 1) != 0; };
 
@@ -183,12 +196,11 @@ LocalMinimum<D> minimize_locally_by_gradient(const Point<D>& p0, double f0, unsi
                                              G&& grad, const LocalMinimizerOptions& opt = {},
                                              KeptHessian<D>* kept = nullptr) {
   LocalMinimum<D> out{p0, f0, false};
-  if (!(free & ((1u << D) - 1)) || !(scale > 0) || !std::isfinite(f0)) return out;
+  if (!detail::can_search<D>(f0, free, scale)) return out;
   using Vec = Eigen::Matrix<double, D, 1>;
   using Mat = Eigen::Matrix<double, D, D>;
-  const double h = opt.fd_step * scale;
-  const double improvement = 1e-12 * std::abs(f0) + 1e-300;
-  const double longest = opt.max_step * scale;
+  const detail::SearchLengths lengths = detail::search_lengths(f0, scale, opt);  // no structured binding: clang 14
+  const double h = lengths.h, improvement = lengths.improvement, longest = lengths.longest;  // and lambdas
   const Vec mask = Vec::NullaryExpr([free](Eigen::Index a) { return (free >> a & 1) ? 1.0 : 0.0; });
   // The Hessian by forward differences of the gradient g at p; false where a gradient is undefined.
   auto differenced = [&](const Point<D>& p, const Vec& g, Mat& hess) {

@@ -4,7 +4,8 @@
 /// damped Newton steps on a local objective of the corners that move with the
 /// node (node_star.hpp), on its analytic gradient (smoothing_term_gradient,
 /// NodeStar::gradient; local_minimizer.hpp's minimize_locally_by_gradient:
-/// the Hessian by differences of the gradient, then its BFGS update):
+/// the Hessian by differences of the gradient, then its BFGS update, each
+/// node's kept from one sweep to the next, KeptHessian):
 ///  - MinScaledJacobian: sum of (1/q)^16 over those corners, q the scaled
 ///    corner Jacobian: a smooth stand-in for maximising their minimum;
 ///  - InverseMeanRatio: sum of 1/mean ratio (Knupp 2000) over them;
