@@ -89,9 +89,10 @@ void check_gradients(std::mt19937& rng) {
 
 }  // namespace
 
+// (No ';' in a test's name: ctest's discovery would split it in two.)
 TEST_CASE(
-    "scaled Jacobian's gradient: corners and centre against central differences, 2D and 3D; the one-pass form "
-    "and one corner point's share agree") {
+    "scaled Jacobian's gradient: corners and centre against central differences, 2D and 3D, with the one-pass form "
+    "and one corner point's share") {
   std::mt19937 rng(20261222);
   check_gradients<2>(rng);
   check_gradients<3>(rng);
