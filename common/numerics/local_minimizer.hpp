@@ -218,8 +218,8 @@ LocalMinimum<D> minimize_locally_by_gradient(const Point<D>& p0, double f0, unsi
     return true;
   };
 
-  Vec g, previous_g;
-  Mat hess;
+  Vec g = Vec::Zero(), previous_g = Vec::Zero();
+  Mat hess = Mat::Identity();
   bool fresh = true;    // the next Hessian by differences
   bool update = false;  // a step and the gradient's change to update it by (BFGS)
   if (kept && kept->known) {
