@@ -41,12 +41,13 @@ int laplace_smooth(SmoothingProblem<D>& p, const SmoothOptions& opt) {
       scale_sum += weight / static_cast<double>(neighbours.size());  // the node's mean edge length
       ++counted;
       const NodeStar<D> star(p, n);
-      const double before = star.local_min(p);
+      const double floor = star.fixed_floor(p);  // the node's move leaves it as it is
+      const double before = std::min(floor, star.moving_min(p));
       const double bound = std::min(before, m0);
       bool moved = false;
       for (double t : {1.0, 0.5, 0.25}) {
         p.x[n] = old + t * step;
-        const double q = star.local_min(p);
+        const double q = std::min(floor, star.moving_min(p));
         if (q >= bound && q > 0 && p.edges_long_enough(n) && p.centroids_kept(n)) {
           largest_move = std::max(largest_move, t * step.norm());
           moved = true;

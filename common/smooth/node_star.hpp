@@ -20,10 +20,16 @@ namespace pillow {
 template <int D>
 struct NodeStar {
   NodeId node = -1;
-  std::vector<std::pair<ElementId, int>> corners;          ///< (element, local corner of the node)
-  double floor = std::numeric_limits<double>::infinity();  ///< min scaled Jacobian of the corners that do not move
+  std::vector<std::pair<ElementId, int>> corners;  ///< (element, local corner of the node)
 
   NodeStar(const SmoothingProblem<D>& p, NodeId n);
+
+  /// Minimum scaled Jacobian of the corners that do not move with the node (every corner of its elements but
+  /// the node's own and its D edge neighbours'), at the problem's current positions; NaN corners are skipped.
+  double fixed_floor(const SmoothingProblem<D>& p) const;
+  /// Minimum scaled Jacobian of the corners that move with the node (for_each_moving), at the problem's
+  /// current positions: -inf when one is NaN, +inf when there are none.
+  double moving_min(const SmoothingProblem<D>& p) const;
 
   /// Calls visit(A) with the Jacobian matrix of every moving corner, at the
   /// problem's current positions; stops early when visit returns false.
@@ -67,8 +73,6 @@ struct NodeStar {
     }
     return g;
   }
-  /// Minimum scaled Jacobian over every corner of the elements at the node.
-  double local_min(const SmoothingProblem<D>& p) const;
 };
 
 extern template struct NodeStar<2>;

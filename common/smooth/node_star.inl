@@ -10,18 +10,25 @@ template <int D>
 NodeStar<D>::NodeStar(const SmoothingProblem<D>& p, NodeId n) : node(n) {
   for (ElementId e : p.elements_of(n)) {
     const auto& v = p.mesh->element(e);
-    const int k = static_cast<int>(std::find(v.begin(), v.end(), n) - v.begin());
-    corners.emplace_back(e, k);
-    const CornerPoints<D> x = p.corners(e);
-    for (int c = 0; c < Cube<D>::corners; ++c)
-      if (const unsigned diff = static_cast<unsigned>(c ^ k); (diff & (diff - 1)) != 0)
-        floor = std::min(floor, scaled_corner_jacobian<D>(x, c));
+    corners.emplace_back(e, static_cast<int>(std::find(v.begin(), v.end(), n) - v.begin()));
   }
 }
 
 template <int D>
-double NodeStar<D>::local_min(const SmoothingProblem<D>& p) const {
-  double q = floor;
+double NodeStar<D>::fixed_floor(const SmoothingProblem<D>& p) const {
+  double q = std::numeric_limits<double>::infinity();
+  for (const auto& [e, k] : corners) {
+    const CornerPoints<D> x = p.corners(e);
+    for (int c = 0; c < Cube<D>::corners; ++c)
+      if (const unsigned diff = static_cast<unsigned>(c ^ k); (diff & (diff - 1)) != 0)
+        q = std::min(q, scaled_corner_jacobian<D>(x, c));
+  }
+  return q;
+}
+
+template <int D>
+double NodeStar<D>::moving_min(const SmoothingProblem<D>& p) const {
+  double q = std::numeric_limits<double>::infinity();
   for_each_moving(p, [&](const Eigen::Matrix<double, D, D>& a) {
     const double s = scaled_determinant<D>(a);
     q = std::isnan(s) ? -std::numeric_limits<double>::infinity() : std::min(q, s);

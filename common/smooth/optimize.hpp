@@ -21,6 +21,14 @@
 /// minimum. Boundary nodes move only along the axes smoothing_problem.hpp
 /// leaves them. When the sweeps stop, the patch step (worst_patch.hpp) moves
 /// the nodes around the worst elements together, under the same rules.
+/// Work only where it can change something, with the output of a plain
+/// sweep: a node left alone as good enough is not looked at again until a
+/// node of its elements moves (settled_nodes.hpp); a trial position is
+/// refused by the edge and centroid rules before any Jacobian is computed;
+/// the node's fixed corners (NodeStar::fixed_floor) are measured only where
+/// the node could be good enough, since no corner falls below the sweep's
+/// starting minimum during a sweep and the bound is then that minimum or the
+/// moving corners' own.
 
 #include <cmath>
 #include <limits>

@@ -3,6 +3,7 @@
 /// Body of optimize_smooth() (optimize.hpp).
 
 #include "optimize.hpp"
+#include "settled_nodes.hpp"
 #include "worst_patch.hpp"
 
 namespace pillow {
@@ -18,6 +19,28 @@ int optimize_smooth(SmoothingProblem<D>& p, const SmoothOptions& opt) {
     return smoothing_term_gradient<D>(opt.objective, a, dt);
   };
   std::vector<KeptHessian<D>> hessians(static_cast<std::size_t>(p.node_count()));  // per node, from sweep to sweep
+  SettledNodes<D> settled(p);  // left alone, and nothing at them moved since
+  // The sum of the objective's terms over a node star's moving corners and (hexes) centres at the current
+  // positions, +inf where one of them is not positive; `low` becomes the moving corners' minimum scaled
+  // Jacobian (NodeStar::moving_min).
+  auto star_sum = [&](const NodeStar<D>& star, double& low) {
+    double sum = 0;
+    low = inf;
+    star.for_each_moving(p, [&](const Eigen::Matrix<double, D, D>& a) {
+      const double q = scaled_determinant<D>(a);
+      low = std::isnan(q) ? -inf : std::min(low, q);
+      sum += q > 0 ? term(a, q) : inf;
+      return true;
+    });
+    // The hexes' centres (as Verdict, VTK and Cubit measure them) count in the objective beside the corners
+    // and must stay positive; the acceptance bound is the corners' alone.
+    star.for_each_centre(p, [&](const Eigen::Matrix<double, D, D>& a) {
+      const double q = scaled_determinant<D>(a);
+      sum += q > 0 ? term(a, q) : inf;
+      return true;
+    });
+    return sum;
+  };
   std::vector<double> minima, tails;  // mesh minimum and low-tail mean at the start of each sweep
   for (; sweep < opt.iterations; ++sweep) {
     const std::pair<double, double> quality = p.min_and_low_tail(kOptimizeTail);
@@ -33,33 +56,24 @@ int optimize_smooth(SmoothingProblem<D>& p, const SmoothOptions& opt) {
     int moved = 0;
     for (NodeId n = 0; n < p.node_count(); ++n) {
       const unsigned free = p.free[static_cast<std::size_t>(n)], slide = p.slide[static_cast<std::size_t>(n)];
-      if (!free && !slide) continue;
+      if ((!free && !slide) || settled.settled(n)) continue;
       const NodeStar<D> star(p, n);
-      const double before = star.local_min(p);
+      double low = inf;
+      const double sum0 = star_sum(star, low);  // the objective's sum where the node is
+      // The node's local minimum, min(the fixed corners' floor, low), matters only where it could reach
+      // kOptimizeEnough; below it the bound is min(low, m0) alone, since no corner is below m0 during a sweep
+      // (every move keeps its moving corners at least the bound).
+      const double before = low >= kOptimizeEnough ? std::min(low, star.fixed_floor(p)) : low;
       const double scale = slide ? p.shortest_parametric_edge(n) : p.shortest_edge(n);
+      if (before >= kOptimizeEnough) settled.settle(n);
       if (before >= kOptimizeEnough || !(scale > 0)) continue;
       const double bound = std::min(before, m0);
       auto objective = [&](const Point<D>& x) {
         p.x[n] = x;
-        double sum = 0, low = star.floor;
-        bool ok = true;
-        star.for_each_moving(p, [&](const Eigen::Matrix<double, D, D>& a) {
-          const double q = scaled_determinant<D>(a);
-          if (!(q > 0)) return ok = false;
-          low = std::min(low, q);
-          sum += term(a, q);
-          return true;
-        });
-        // The hexes' centres (as Verdict, VTK and Cubit measure them) count
-        // in the objective beside the corners and must stay positive; the
-        // acceptance bound is the corners' alone.
-        star.for_each_centre(p, [&](const Eigen::Matrix<double, D, D>& a) {
-          const double q = scaled_determinant<D>(a);
-          if (!(q > 0)) return ok = false;
-          sum += term(a, q);
-          return true;
-        });
-        return ok && low >= bound && p.edges_long_enough(n) && p.centroids_kept(n) ? sum : inf;
+        if (!p.edges_long_enough(n) || !p.centroids_kept(n)) return inf;  // first: then a refused move costs
+        double moving_low = inf;                                          // no Jacobian
+        const double sum = star_sum(star, moving_low);
+        return moving_low >= bound ? sum : inf;
       };
       // A sliding node moves in parametric space within its facet of the original boundary, its position the
       // grid's map of its parameters (smoothing_problem.hpp); every other node in physical space.
@@ -70,7 +84,9 @@ int optimize_smooth(SmoothingProblem<D>& p, const SmoothOptions& opt) {
         return p.in_own_facet(n, v) ? objective(grid.map(v)) : inf;
       };
       const Point<D> start = slide ? p.u[n] : old;
-      const double f0 = at(start);
+      // Where the node is free, the sum above is f's at the start (a sliding node starts at the grid's map of
+      // its parameters instead).
+      const double f0 = slide ? at(start) : p.edges_long_enough(n) && p.centroids_kept(n) ? sum0 : inf;
       if (!std::isfinite(f0)) {
         p.x[n] = old;
         continue;
@@ -89,6 +105,7 @@ int optimize_smooth(SmoothingProblem<D>& p, const SmoothOptions& opt) {
       if (slide) p.u[n] = best.p;
       p.x[n] = !slide ? best.p : best.moved ? grid.map(best.p) : old;
       moved += best.moved;
+      if (best.moved) settled.moved(n);
     }
     if (moved == 0) {
       ++sweep;

@@ -4,11 +4,13 @@
 // central differences.
 #include <doctest/doctest.h>
 
+#include <limits>
 #include <memory>
 #include <optional>
 #include <random>
 
 #include "common/smooth/optimize.hpp"
+#include "common/smooth/settled_nodes.hpp"
 #include "common/smooth/smooth.hpp"
 
 using namespace pillow;
@@ -119,4 +121,73 @@ TEST_CASE("optimize: a node star's gradient is the derivative of the sum the obj
                               return smoothing_term_gradient<3>(SmoothObjective::MinScaledJacobian, a, dt);
                             })
                   .has_value());
+}
+
+namespace {
+
+template <int D>
+Index<D> filled(int k) {
+  Index<D> i;
+  i.fill(k);
+  return i;
+}
+
+/// On a 3^D grid with every node jiggled: at each node, min(fixed_floor, moving_min) is the minimum scaled
+/// Jacobian of the node's elements, and a move of the node changes moving_min but leaves fixed_floor as it is
+/// (optimize leaves the floor out of its line search on that account).
+template <int D>
+void check_star_split(std::mt19937& rng) {
+  std::uniform_real_distribution<double> jiggle(-0.15, 0.15);
+  const auto grid = std::make_shared<const StructuredGrid<D>>(filled<D>(3));
+  Mesh<D> mesh(grid);
+  for (NodeId n = 0; n < mesh.node_count(); ++n)
+    mesh.move_physical(n, mesh.x(n) + Point<D>::NullaryExpr([&](Eigen::Index) { return jiggle(rng); }));
+  SmoothingProblem<D> p = smoothing_problem(mesh, SmoothScope::All);
+  for (NodeId n = 0; n < p.node_count(); ++n) {
+    const NodeStar<D> star(p, n);
+    double all = std::numeric_limits<double>::infinity();
+    for (ElementId e : p.elements_of(n)) all = std::min(all, scaled_jacobian<D>(p.corners(e)));
+    CAPTURE(n);
+    CHECK(std::min(star.fixed_floor(p), star.moving_min(p)) == all);
+    const double floor = star.fixed_floor(p), moving = star.moving_min(p);
+    const Point<D> old = p.x[n];
+    p.x[n] = old + Point<D>::Constant(0.1);
+    CHECK(star.fixed_floor(p) == floor);
+    CHECK(star.moving_min(p) != moving);
+    p.x[n] = old;
+  }
+}
+
+}  // namespace
+
+TEST_CASE("node star: its fixed floor and its moving corners make up the node's elements, 2D and 3D") {
+  std::mt19937 rng(15);
+  check_star_split<2>(rng);
+  check_star_split<3>(rng);
+}
+
+TEST_CASE("settled nodes: a move unsettles every node of the mover's elements and no other") {
+  // A 4 x 3 grid of quads: settle every node, move one interior node, and only the nodes of its four quads are
+  // looked at again.
+  const auto grid = std::make_shared<const StructuredGrid<2>>(Index<2>{4, 3});
+  Mesh<2> mesh(grid);
+  const SmoothingProblem<2> p = smoothing_problem(mesh, SmoothScope::All);
+  SettledNodes<2> settled(p);
+  for (NodeId n = 0; n < p.node_count(); ++n) {
+    CHECK_FALSE(settled.settled(n));
+    settled.settle(n);
+  }
+  const NodeId mover = static_cast<NodeId>(grid->node_id({1, 1}));
+  settled.moved(mover);
+  int unsettled = 0;
+  for (int i = 0; i <= 4; ++i)
+    for (int j = 0; j <= 3; ++j) {
+      const NodeId n = static_cast<NodeId>(grid->node_id({i, j}));
+      CAPTURE(i);
+      CAPTURE(j);
+      const bool near = i <= 2 && j <= 2;  // the nodes of the quads at (1, 1)
+      CHECK(settled.settled(n) == !near);
+      unsettled += !settled.settled(n);
+    }
+  CHECK(unsettled == 9);
 }
