@@ -62,6 +62,9 @@ template OriginalDomain<2> original_from_mesh<2>(const CubeMesh<2>& mesh, std::v
                                                  const std::string& file);
 template CheckedMesh<2> checked_mesh<2>(const io::ReadMesh& read, const std::string& file,
                                         const std::optional<OriginalDomain<2>>& domain, const MeshCheckOptions& opt);
+template CheckedMesh<2> checked_cube_mesh<2>(CubeMesh<2> mesh, MeshCheckReport header, bool single_precision_points,
+                                             const std::optional<OriginalDomain<2>>& domain,
+                                             const MeshCheckOptions& opt);
 template std::vector<std::uint64_t> cell_patterns<2>(const CubeMesh<2>& m, const MeshTopology<2>& t,
                                                      const OriginalDomain<2>& o,
                                                      const std::vector<std::int64_t>& cell_of);

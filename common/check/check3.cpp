@@ -62,6 +62,9 @@ template OriginalDomain<3> original_from_mesh<3>(const CubeMesh<3>& mesh, std::v
                                                  const std::string& file);
 template CheckedMesh<3> checked_mesh<3>(const io::ReadMesh& read, const std::string& file,
                                         const std::optional<OriginalDomain<3>>& domain, const MeshCheckOptions& opt);
+template CheckedMesh<3> checked_cube_mesh<3>(CubeMesh<3> mesh, MeshCheckReport header, bool single_precision_points,
+                                             const std::optional<OriginalDomain<3>>& domain,
+                                             const MeshCheckOptions& opt);
 template std::vector<std::uint64_t> cell_patterns<3>(const CubeMesh<3>& m, const MeshTopology<3>& t,
                                                      const OriginalDomain<3>& o,
                                                      const std::vector<std::int64_t>& cell_of);
