@@ -125,20 +125,13 @@ TEST_CASE("optimize: a node star's gradient is the derivative of the sum the obj
 
 namespace {
 
-template <int D>
-Index<D> filled(int k) {
-  Index<D> i;
-  i.fill(k);
-  return i;
-}
-
-/// On a 3^D grid with every node jiggled: at each node, min(fixed_floor, moving_min) is the minimum scaled
+/// On a grid of `extents` cells with every node jiggled: at each node, min(fixed_floor, moving_min) is the minimum scaled
 /// Jacobian of the node's elements, and a move of the node changes moving_min but leaves fixed_floor as it is
 /// (optimize leaves the floor out of its line search on that account).
 template <int D>
-void check_star_split(std::mt19937& rng) {
+void check_star_split(const Index<D>& extents, std::mt19937& rng) {
   std::uniform_real_distribution<double> jiggle(-0.15, 0.15);
-  const auto grid = std::make_shared<const StructuredGrid<D>>(filled<D>(3));
+  const auto grid = std::make_shared<const StructuredGrid<D>>(extents);
   Mesh<D> mesh(grid);
   for (NodeId n = 0; n < mesh.node_count(); ++n)
     mesh.move_physical(n, mesh.x(n) + Point<D>::NullaryExpr([&](Eigen::Index) { return jiggle(rng); }));
@@ -162,8 +155,8 @@ void check_star_split(std::mt19937& rng) {
 
 TEST_CASE("node star: its fixed floor and its moving corners make up the node's elements, 2D and 3D") {
   std::mt19937 rng(15);
-  check_star_split<2>(rng);
-  check_star_split<3>(rng);
+  check_star_split<2>({3, 3}, rng);
+  check_star_split<3>({3, 3, 3}, rng);
 }
 
 TEST_CASE("settled nodes: a move unsettles every node of the mover's elements and no other") {
