@@ -70,8 +70,9 @@ int optimize_smooth(SmoothingProblem<D>& p, const SmoothOptions& opt) {
       const double bound = std::min(before, m0);
       auto objective = [&](const Point<D>& x) {
         p.x[n] = x;
-        if (!p.edges_long_enough(n) || !p.centroids_kept(n)) return inf;  // first: then a refused move costs
-        double moving_low = inf;                                          // no Jacobian
+        // The edge and centroid rules first, so that a move they refuse costs no Jacobian.
+        if (!p.edges_long_enough(n) || !p.centroids_kept(n)) return inf;
+        double moving_low = inf;
         const double sum = star_sum(star, moving_low);
         return moving_low >= bound ? sum : inf;
       };
