@@ -125,9 +125,9 @@ TEST_CASE("optimize: a node star's gradient is the derivative of the sum the obj
 
 namespace {
 
-/// On a grid of `extents` cells with every node jiggled: at each node, min(fixed_floor, moving_min) is the minimum scaled
-/// Jacobian of the node's elements, and a move of the node changes moving_min but leaves fixed_floor as it is
-/// (optimize leaves the floor out of its line search on that account).
+/// On a grid of `extents` cells with every node jiggled: at each node, min(fixed_floor, moving_min) is the
+/// minimum scaled Jacobian of the node's elements, and a move of the node changes moving_min but leaves
+/// fixed_floor as it is (optimize leaves the floor out of its line search on that account).
 template <int D>
 void check_star_split(const Index<D>& extents, std::mt19937& rng) {
   std::uniform_real_distribution<double> jiggle(-0.15, 0.15);
