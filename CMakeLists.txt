@@ -29,6 +29,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(ZLIB REQUIRED)
+find_package(Threads REQUIRED)
 
 # Exodus II output is optional: Debian's libexodusii-dev (exodusII.h, libexoIIv2c, on netCDF).
 find_path(EXODUS_INCLUDE_DIR exodusII.h)
@@ -55,7 +56,7 @@ function(pillow_layer name)
   target_link_libraries(pillow_${name} PUBLIC ${L_PUBLIC} PRIVATE ${L_PRIVATE})
 endfunction()
 
-pillow_layer(numerics SOURCES common/numerics/numerics2.cpp common/numerics/numerics3.cpp common/numerics/union_find.cpp PUBLIC Eigen3::Eigen)
+pillow_layer(numerics SOURCES common/numerics/numerics2.cpp common/numerics/numerics3.cpp common/numerics/union_find.cpp common/numerics/conflict_order.cpp PUBLIC Eigen3::Eigen Threads::Threads)
 if(PILLOW_SANITIZE)
   # Instrumented libraries need the sanitizer runtimes in whatever links
   # them, the installed package's consumers included.
@@ -109,7 +110,7 @@ foreach(layer kernel quality smooth io geometry check app)
 endforeach()
 # Files that include little: loading the precompiled header (about 0.8 s)
 # costs more than it saves (measured per file, README "Build time").
-set_source_files_properties(common/numerics/union_find.cpp common/kernel/alternative.cpp common/kernel/slice_pair.cpp
+set_source_files_properties(common/numerics/union_find.cpp common/numerics/conflict_order.cpp common/kernel/alternative.cpp common/kernel/slice_pair.cpp
   common/io/parse_number.cpp common/io/printable.cpp common/io/binary_data.cpp common/io/vtk_types.cpp common/io/svg.cpp
   common/app/memory_budget.cpp src2d/step_page.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 

@@ -12,6 +12,7 @@
 #include "../common/check/jacobian.hpp"
 #include "../common/check/smoothing.hpp"
 #include "../common/kernel/two_refinement.hpp"
+#include "../common/numerics/conflict_order.hpp"
 #include "../common/smooth/smooth.hpp"
 #include "table_3_1_shapes.hpp"
 
@@ -94,6 +95,7 @@ std::vector<Table31Row> compute_table_3_1() {
         SmoothOptions so;
         so.method = m;
         so.scope = m == SmoothMethod::Laplace ? SmoothScope::Created : SmoothScope::All;
+        so.threads = resolve_threads(0);  // every core: the same minimum on any count (README "Threads")
         const std::vector<Point<3>> before = mesh.points();
         const SmoothReport rep = smooth(mesh, so);
         (m == SmoothMethod::Laplace ? row.after_laplace : row.after_optimize) = rep.min_scaled_jacobian_after;

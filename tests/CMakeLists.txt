@@ -158,9 +158,13 @@ add_test(NAME cli.refine_warped_grid COMMAND ${PR} refine --grid 6x5 --nodes ${C
 set_tests_properties(cli.refine_warped_grid PROPERTIES PASS_REGULAR_EXPRESSION "conformal +true" FAIL_REGULAR_EXPRESSION "FAILS")
 add_test(NAME cli.error_inverted_grid COMMAND ${PR} refine --grid 2x2 --nodes ${CMAKE_CURRENT_SOURCE_DIR}/data/inverted_nodes_2x2.txt --select box:0:1,0:1)
 set_tests_properties(cli.error_inverted_grid PROPERTIES PASS_REGULAR_EXPRESSION "inverted_nodes_2x2.txt: cell \\(1,1\\) is inverted")
-# Claim C7 end to end: two runs write byte-identical files.
-add_test(NAME cli.deterministic_run1 COMMAND ${PR} refine --shape tripod --alternative B -o ${OUT}/det1.vtu --summary ${OUT}/det1.json)
-add_test(NAME cli.deterministic_run2 COMMAND ${PR} refine --shape tripod --alternative B -o ${OUT}/det2.vtu --summary ${OUT}/det2.json)
+# Claim C7 end to end: two runs, on one thread and on two, write byte-identical files.
+add_test(NAME cli.deterministic_run1 COMMAND ${PR} refine --shape tripod --alternative B --threads 1 -o ${OUT}/det1.vtu --summary ${OUT}/det1.json)
+add_test(NAME cli.deterministic_run2 COMMAND ${PR} refine --shape tripod --alternative B --threads 2 -o ${OUT}/det2.vtu --summary ${OUT}/det2.json)
+add_test(NAME cli.error_bad_threads COMMAND ${PR} refine --shape cube --threads -1 -o ${OUT}/never.vtu)
+set_tests_properties(cli.error_bad_threads PROPERTIES PASS_REGULAR_EXPRESSION "--threads -1: expected 0 \\(every core\\) to 1024")
+add_test(NAME cli.error_huge_threads COMMAND ${PR} refine --shape cube --threads 100000 -o ${OUT}/never.vtu)
+set_tests_properties(cli.error_huge_threads PROPERTIES PASS_REGULAR_EXPRESSION "--threads 100000: expected 0 \\(every core\\) to 1024")
 add_test(NAME cli.deterministic_compare COMMAND ${CMAKE_COMMAND} -E compare_files ${OUT}/det1.vtu ${OUT}/det2.vtu)
 add_test(NAME cli.deterministic_compare_summary COMMAND ${CMAKE_COMMAND} -E compare_files ${OUT}/det1.json ${OUT}/det2.json)
 add_test(NAME cli.deterministic_clean COMMAND ${CMAKE_COMMAND} -E rm -f ${OUT}/det1.vtu ${OUT}/det2.vtu ${OUT}/det1.json ${OUT}/det2.json)
@@ -170,7 +174,7 @@ set_tests_properties(cli.deterministic_compare cli.deterministic_compare_summary
 add_test(NAME cli.no_output_on_error COMMAND ${CMAKE_COMMAND} -E cat ${OUT}/never.vtu)
 add_test(NAME cli.no_picture_on_error COMMAND ${CMAKE_COMMAND} -E cat ${OUT}/never.svg)
 set_tests_properties(cli.no_picture_on_error PROPERTIES WILL_FAIL TRUE DEPENDS "cli.error_render_cut;cli.error_render_zone_data" LABELS cli)
-set_tests_properties(cli.no_output_on_error PROPERTIES WILL_FAIL TRUE DEPENDS "cli.error_out_of_range;cli.error_empty")
+set_tests_properties(cli.no_output_on_error PROPERTIES WILL_FAIL TRUE DEPENDS "cli.error_out_of_range;cli.error_empty;cli.error_bad_threads;cli.error_huge_threads")
 # Quality, smoothing, pictures (issues 4 and 6). The picture checks use
 # Debian's Python (scripts/install-deps.sh --test installs it and Chromium).
 set(SYSTEM_PYTHON /usr/bin/python3)

@@ -110,6 +110,10 @@ void add_smoothing_options(CLI::App* cmd, RefineRequest& q) {
                   "laplace: stop when no node moved more than this times the mean edge length; optimize: when "
                   "neither the minimum scaled Jacobian nor the mean of the worst 1 % rose by this over 3 sweeps")
       ->capture_default_str();
+  cmd->add_option("--threads", q.threads,
+                  "threads for optimize's sweeps, 0: every core; the output is the same, bit for bit, for every "
+                  "count (README \"Threads\")")
+      ->capture_default_str();
 }
 
 /// The outputs of refine and adapt.

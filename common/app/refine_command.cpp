@@ -3,6 +3,8 @@
 
 #include "refine_command.hpp"
 
+#include "../numerics/conflict_order.hpp"
+
 namespace pillow::app {
 
 SmoothOptions smooth_options(const RefineRequest& q) {
@@ -15,6 +17,7 @@ SmoothOptions smooth_options(const RefineRequest& q) {
   if (!(q.smooth_tolerance >= 0)) throw std::invalid_argument("--smooth-tolerance must be a non-negative number");
   o.iterations = q.smooth_iterations;
   o.tolerance = q.smooth_tolerance;
+  o.threads = resolve_threads(q.threads);
   return o;
 }
 

@@ -48,6 +48,7 @@ struct RefineRequest {
   SmoothObjective smooth_objective = SmoothObjective::MinScaledJacobian;
   int smooth_iterations = 20;
   double smooth_tolerance = 1e-3;
+  int threads = 0;  ///< --threads: optimize's threads (0: every core; the output is the same for every count)
   bool metrics = false;
   std::string output;
   bool binary = false;  ///< --binary: .vtk big-endian blocks, .vtu raw appended data

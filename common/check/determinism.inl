@@ -25,6 +25,9 @@ Report same_mesh(const Mesh<D>& a, const Mesh<D>& b) {
     if (std::memcmp(a.param(n).data(), b.param(n).data(), sizeof(double) * D) != 0) {
       r.fail("node " + std::to_string(n) + " is placed differently by the runs");
       break;
+    } else if (std::memcmp(a.x(n).data(), b.x(n).data(), sizeof(double) * D) != 0) {
+      r.fail("node " + std::to_string(n) + " is placed alike but lies elsewhere after the runs (smoothing)");
+      break;
     }
   return r;
 }

@@ -2,6 +2,9 @@
 /// @file optimize.inl
 /// Body of optimize_smooth() (optimize.hpp).
 
+#include <atomic>
+
+#include "../numerics/conflict_order.hpp"
 #include "optimize.hpp"
 #include "settled_nodes.hpp"
 #include "worst_patch.hpp"
@@ -20,6 +23,16 @@ int optimize_smooth(SmoothingProblem<D>& p, const SmoothOptions& opt) {
   };
   std::vector<KeptHessian<D>> hessians(static_cast<std::size_t>(p.node_count()));  // per node, from sweep to sweep
   SettledNodes<D> settled(p);  // left alone, and nothing at them moved since
+  // A node's turn reads the positions of its elements' nodes and writes its own (and its neighbours' settled
+  // flags): two movable nodes of one element conflict, and run in the sweep's order; the others may run at once.
+  const int threads = std::max(1, opt.threads);
+  auto movable = [&](NodeId n) { return p.free[static_cast<std::size_t>(n)] || p.slide[static_cast<std::size_t>(n)]; };
+  const ConflictGraph conflicts(p.node_count(), [&](NodeId n, std::vector<std::int32_t>& out) {
+    if (threads == 1 || !movable(n)) return;
+    for (ElementId e : p.elements_of(n))
+      for (NodeId m : p.mesh->element(e))
+        if (movable(m)) out.push_back(m);
+  });
   // The sum of the objective's terms over a node star's moving corners and (hexes) centres at the current
   // positions, +inf where one of them is not positive; `low` becomes the moving corners' minimum scaled
   // Jacobian (NodeStar::moving_min).
@@ -53,10 +66,11 @@ int optimize_smooth(SmoothingProblem<D>& p, const SmoothOptions& opt) {
       break;
     minima.push_back(m0);
     tails.push_back(t0);
-    int moved = 0;
-    for (NodeId n = 0; n < p.node_count(); ++n) {
+    std::atomic<int> moved = 0;
+    // One node's turn of the sweep (Gauss-Seidel: it sees every move made before it in the sweep's order).
+    auto visit = [&](NodeId n) {
       const unsigned free = p.free[static_cast<std::size_t>(n)], slide = p.slide[static_cast<std::size_t>(n)];
-      if ((!free && !slide) || settled.settled(n)) continue;
+      if ((!free && !slide) || settled.settled(n)) return;
       const NodeStar<D> star(p, n);
       double low = inf;
       const double sum0 = star_sum(star, low);  // the objective's sum where the node is
@@ -66,7 +80,7 @@ int optimize_smooth(SmoothingProblem<D>& p, const SmoothOptions& opt) {
       const double before = low >= kOptimizeEnough ? std::min(low, star.fixed_floor(p)) : low;
       const double scale = slide ? p.shortest_parametric_edge(n) : p.shortest_edge(n);
       if (before >= kOptimizeEnough) settled.settle(n);
-      if (before >= kOptimizeEnough || !(scale > 0)) continue;
+      if (before >= kOptimizeEnough || !(scale > 0)) return;
       const double bound = std::min(before, m0);
       auto objective = [&](const Point<D>& x) {
         p.x[n] = x;
@@ -90,7 +104,7 @@ int optimize_smooth(SmoothingProblem<D>& p, const SmoothOptions& opt) {
       const double f0 = slide ? at(start) : p.edges_long_enough(n) && p.centroids_kept(n) ? sum0 : inf;
       if (!std::isfinite(f0)) {
         p.x[n] = old;
-        continue;
+        return;
       }
       // The objective's gradient (its finite part: the constraints are f's alone), through the grid's map for a
       // sliding node.
@@ -105,10 +119,13 @@ int optimize_smooth(SmoothingProblem<D>& p, const SmoothOptions& opt) {
                                                                    lm, &hessians[static_cast<std::size_t>(n)]);
       if (slide) p.u[n] = best.p;
       p.x[n] = !slide ? best.p : best.moved ? grid.map(best.p) : old;
-      moved += best.moved;
-      if (best.moved) settled.moved(n);
-    }
-    if (moved == 0) {
+      if (best.moved) {
+        moved.fetch_add(1, std::memory_order_relaxed);
+        settled.moved(n);
+      }
+    };
+    run_in_conflict_order(conflicts, threads, visit);
+    if (moved.load() == 0) {
       ++sweep;
       break;
     }

@@ -33,6 +33,10 @@ struct SmoothOptions {
   /// Per node of the mesh, 1 for a node that stays where it is whatever the scope (a nested level's
   /// nodes on its Ω_URZ's boundary, app/nested_refine.hpp); empty: none.
   std::vector<char> fixed_nodes;
+  /// Threads for optimize's sweeps (1: one; resolve_threads() turns a request of 0 into every core). Nodes that
+  /// share no element move at once, and the ones that do in the sweep's order (numerics/conflict_order.hpp): the
+  /// output is the same, bit for bit, for every count.
+  int threads = 1;
 };
 
 /// The options' names on the command line and in reports, one table per

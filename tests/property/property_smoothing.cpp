@@ -1,7 +1,8 @@
 // Property: after any smoother, on random regions of random grids (uniform,
 // graded, warped; tests/support/region_generators.hpp), the mesh stays
 // conformal, every corner Jacobian stays positive, boundary nodes stay on the
-// boundary and the minimum scaled Jacobian does not go down (claim S1).
+// boundary and the minimum scaled Jacobian does not go down (claim S1); and
+// optimize on 2 to 4 threads gives its one-thread mesh bit for bit (C7).
 #include <doctest/doctest.h>
 
 #include "common/check/claims.hpp"
@@ -34,11 +35,21 @@ void smoothing_keeps_claims(const RegionCase<D>& region) {
   if (!valid_before.ok)
     RC_FAIL("before smoothing: " + std::string(check::claim_name(valid_before.claim)) + ": " + valid_before.first);
   const std::vector<Point<D>> before = r.mesh.points();
+  Mesh<D> threaded = r.mesh;
   const SmoothReport rep = smooth(r.mesh, so);
   RC_CLASSIFY(rep.moved_nodes > 0, "some node moved");
   for (const check::Report& c :
        {check::conformal(r.mesh), check::positive_jacobians(r.mesh), check::smoothing_preserved(before, r.mesh)})
     if (!c.ok) RC_FAIL(std::string(check::claim_name(c.claim)) + ": " + c.first);
+  // C7 across thread counts: optimize's sweeps keep their order wherever two nodes share an element
+  // (numerics/conflict_order.hpp), so 2 to 4 threads give the one thread's mesh, bit for bit.
+  if (so.method == SmoothMethod::Optimize) {
+    so.threads = *rc::gen::inRange(2, 5).as("threads");
+    const SmoothReport again = smooth(threaded, so);
+    const check::Report same = check::same_mesh(r.mesh, threaded);
+    if (!same.ok) RC_FAIL("1 thread against " + std::to_string(so.threads) + ": " + same.first);
+    RC_ASSERT(again.moved_nodes == rep.moved_nodes);
+  }
 }
 /// A uniform grid with a few interior nodes pushed by up to 0.9 of a cell
 /// (often past a neighbour): the untangler, then the optimiser, must never
@@ -83,5 +94,9 @@ RC_DOCTEST_PROP("property: 2D untangling never inverts a valid corner", (int see
 RC_DOCTEST_PROP("property: 3D untangling never inverts a valid corner", (int seed)) {
   untangling_never_inverts<3>(seed);
 }
-RC_DOCTEST_PROP("property: 2D smoothing keeps C2 C5 and S1", (const RegionCase<2>& r)) { smoothing_keeps_claims(r); }
-RC_DOCTEST_PROP("property: 3D smoothing keeps C2 C5 and S1", (const RegionCase<3>& r)) { smoothing_keeps_claims(r); }
+RC_DOCTEST_PROP("property: 2D smoothing keeps C2 C5 and S1 on every thread count", (const RegionCase<2>& r)) {
+  smoothing_keeps_claims(r);
+}
+RC_DOCTEST_PROP("property: 3D smoothing keeps C2 C5 and S1 on every thread count", (const RegionCase<3>& r)) {
+  smoothing_keeps_claims(r);
+}
