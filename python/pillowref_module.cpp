@@ -30,6 +30,7 @@
 #include "../common/check/external/mesh_check.hpp"
 #include "../common/io/printable.hpp"
 #include "../common/io/vertex_order.hpp"
+#include "../common/numerics/conflict_order.hpp"
 #include "../common/quality/quality_report.hpp"
 
 namespace py = pybind11;
@@ -230,7 +231,7 @@ PYBIND11_MODULE(pillowref, m) {
       "refine",
       [](const py::object& shape, const py::object& select, const std::string& alternative, const std::string& smooth, int pair_offset,
          const std::optional<std::vector<int>>& axes, bool saddle_repair, bool whole_cell, const std::optional<py::array_t<double>>& nodes,
-         int refinement) {
+         int refinement, int threads) {
         return one_line_errors([&] {
           std::vector<int> extents;
           std::string name;
@@ -258,6 +259,7 @@ PYBIND11_MODULE(pillowref, m) {
           if (!method) throw std::invalid_argument("--smooth " + smooth + ": expected none, laplace or optimize");
           sopt.method = *method;
           sopt.scope = sopt.method == SmoothMethod::Laplace ? SmoothScope::Created : SmoothScope::All;
+          sopt.threads = resolve_threads(threads);
           if (dimension == 2) {
             pass_axes<2>(opt);
             return refine_d<2>(extents, name, select, opt, sopt, nodes);
@@ -268,12 +270,13 @@ PYBIND11_MODULE(pillowref, m) {
       },
       py::arg("shape"), py::arg("select") = py::none(), py::arg("alternative") = "D", py::arg("smooth") = "none", py::arg("pair_offset") = 0,
       py::arg("axes") = py::none(), py::arg("saddle_repair") = true, py::arg("whole_cell") = false, py::arg("nodes") = py::none(),
-      py::arg("refinement") = 2,
+      py::arg("refinement") = 2, py::arg("threads") = 0,
       "Two-refine a structured grid (refinement=3: three-refine it, 3^D elements per selected cell).\n\n"
       "shape: cells per axis, (nx, ny) or (nx, ny, nz), or a built-in shape's name ('stair', 'fig-1-4', ...)\n"
       "select: a mask of the grid's shape, or a list of --select specs ('box:a:b,c:d,e:f', 'sphere:cx,cy,cz,r')\n"
       "alternative: 'A'..'D' (thesis §3.1); smooth: 'none', 'laplace' or 'optimize'; axes: 1-based pass axes\n"
-      "nodes: ((nx+1)(ny+1)(nz+1), D) node coordinates, axis 1 fastest (default unit spacing)");
+      "nodes: ((nx+1)(ny+1)(nz+1), D) node coordinates, axis 1 fastest (default unit spacing)\n"
+      "threads: optimize's threads, 0: every core (the mesh is the same, bit for bit, for every count)");
 
   m.def(
       "check",

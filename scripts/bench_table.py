@@ -15,19 +15,27 @@ pr = os.path.join(build, 'pillowref')
 work = tempfile.mkdtemp(prefix='pillowref-bench-')
 
 
+last_wall = 0.0
+
+
 def timed(args):
-    """CPU seconds (user + sys), peak RSS in bytes and the exit status of one command."""
+    """CPU seconds (user + sys) and peak RSS in bytes of one command (its wall seconds in last_wall)."""
+    global last_wall
     out = os.path.join(work, 'time.txt')
-    r = subprocess.run(['/usr/bin/time', '-o', out, '-f', '%U %S %M'] + args, capture_output=True, text=True)
-    u, s, m = open(out).read().split()[-3:]
+    r = subprocess.run(['/usr/bin/time', '-o', out, '-f', '%U %S %M %e'] + args, capture_output=True, text=True)
+    u, s, m, wall = open(out).read().split()[-4:]
     if r.returncode != 0:
         sys.exit('bench: ' + ' '.join(args) + ' failed: ' + (r.stderr.strip().splitlines() or ['?'])[-1])
+    last_wall = float(wall)
     return float(u) + float(s), int(m) * 1024
 
 
-def refine(grid, select, extra=()):
+def refine(grid, select, extra=(), threads=1):
+    """One refine run: its elements, CPU seconds and peak RSS. One thread unless asked: the table's figures are
+    per core, as issue 15's targets are."""
     summary = os.path.join(work, 's.json')
-    cpu, rss = timed([pr, 'refine', '--grid', grid, '--select', select, '-q', '--summary', summary] + list(extra))
+    cpu, rss = timed([pr, 'refine', '--grid', grid, '--select', select, '-q', '--summary', summary,
+                      '--threads', str(threads)] + list(extra))
     return json.load(open(summary))['elements'], cpu, rss
 
 
@@ -63,6 +71,18 @@ for n in ([256] if quick else [256, 512, 1024]):
 e, cpu_none, _ = refine('32x32x32', 'sphere:16,16,16,8', ['--smooth', 'none'])
 e, cpu_opt, rss = refine('32x32x32', 'sphere:16,16,16,8')
 row('ball r=8 in 32³, default smoothing', e, cpu_opt, rss, f'smoothing {(cpu_opt - cpu_none) / cpu_none:.1f}× the refinement')
+# The same on every core (--threads 0): wall seconds against one thread's, and the two outputs compared byte for byte.
+cores = os.cpu_count() or 1
+outs = [os.path.join(work, f'threads{t}.vtu') for t in (1, 0)]
+walls = []
+for t, out in zip((1, 0), outs):
+    e, cpu_t, _ = refine('32x32x32', 'sphere:16,16,16,8', ['-o', out, '--binary'], threads=t)
+    walls.append((last_wall, cpu_t))
+same = open(outs[0], 'rb').read() == open(outs[1], 'rb').read()
+threads_line = (f'Threads: the default smoothing of the 32³ ball with --threads 1 took {walls[0][0]:.2f} s wall '
+                f'({walls[0][1]:.2f} CPU-s), on all {cores} cores {walls[1][0]:.2f} s wall ({walls[1][1]:.2f} CPU-s): '
+                f'{walls[0][0] / walls[1][0]:.2f}× faster; the two outputs are '
+                + ('identical, byte for byte.' if same else 'DIFFERENT (claim C7 fails).'))
 
 # pillowref check of a refined mesh (binary .vtu).
 vtu = os.path.join(work, 'ball.vtu')
@@ -100,6 +120,7 @@ print(f'Phases of `refine --smooth none` on {ph["name"].split("/")[1]}³ (ball r
       f'{ph["total_cpu_s"]:.2f} CPU-s): kernel passes {ph["kernel_pct"]:.0f} %, claims C1-C6 {ph["claims_pct"]:.0f} %, '
       f'external check {ph["external_pct"]:.0f} %, summary {ph["summary_pct"]:.0f} %, binary .vtu {ph["write_pct"]:.0f} % '
       f'(the claims and the external check together {ph["claims_pct"] + ph["external_pct"]:.0f} %).')
+print(threads_line)
 print(f'Random 3D regions on grids up to {rr["name"].split("/")[1]}³, every claim and the external check: '
       f'{rr["regions_per_cpu_s"]:.0f} regions per CPU-second.')
 for k, v in sorted(writers.items()):

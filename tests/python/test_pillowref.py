@@ -102,6 +102,15 @@ class CheckAndQuality(unittest.TestCase):
             self.assertEqual(report["violations"], [])
             self.assertIn("every check passes", cli("check", f"{d}/m.vtu", "--grid", "8x8x8", "--select", "sphere:4,4,4,2.5").stdout)
 
+    def test_every_thread_count_gives_the_same_mesh(self):
+        one = pillowref.refine(shape=(8, 8, 8), select=["sphere:4,4,4,2.5"], smooth="optimize", threads=1)
+        two = pillowref.refine(shape=(8, 8, 8), select=["sphere:4,4,4,2.5"], smooth="optimize", threads=2)
+        np.testing.assert_array_equal(one.points, two.points)
+        np.testing.assert_array_equal(one.cells, two.cells)
+        with self.assertRaises(ValueError) as e:
+            pillowref.refine(shape=(4, 4, 4), select=["box:0:1,0:1,0:1"], threads=-1)
+        self.assertIn("--threads -1", str(e.exception))
+
     def test_check_names_what_is_wrong(self):
         m = pillowref.refine(shape=(6, 6, 6), select=["box:2:4,2:4,2:4"])
         broken = np.delete(m.cells, 0, axis=0)
