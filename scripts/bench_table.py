@@ -15,28 +15,23 @@ pr = os.path.join(build, 'pillowref')
 work = tempfile.mkdtemp(prefix='pillowref-bench-')
 
 
-last_wall = 0.0
-
-
 def timed(args):
-    """CPU seconds (user + sys) and peak RSS in bytes of one command (its wall seconds in last_wall)."""
-    global last_wall
+    """CPU seconds (user + sys), peak RSS in bytes and wall seconds of one command."""
     out = os.path.join(work, 'time.txt')
     r = subprocess.run(['/usr/bin/time', '-o', out, '-f', '%U %S %M %e'] + args, capture_output=True, text=True)
     u, s, m, wall = open(out).read().split()[-4:]
     if r.returncode != 0:
         sys.exit('bench: ' + ' '.join(args) + ' failed: ' + (r.stderr.strip().splitlines() or ['?'])[-1])
-    last_wall = float(wall)
-    return float(u) + float(s), int(m) * 1024
+    return float(u) + float(s), int(m) * 1024, float(wall)
 
 
 def refine(grid, select, extra=(), threads=1):
-    """One refine run: its elements, CPU seconds and peak RSS. One thread unless asked: the table's figures are
-    per core, as issue 15's targets are."""
+    """One refine run: its elements, CPU seconds, peak RSS and wall seconds. One thread unless asked: the table's
+    figures are per core, as issue 15's targets are."""
     summary = os.path.join(work, 's.json')
-    cpu, rss = timed([pr, 'refine', '--grid', grid, '--select', select, '-q', '--summary', summary,
-                      '--threads', str(threads)] + list(extra))
-    return json.load(open(summary))['elements'], cpu, rss
+    cpu, rss, wall = timed([pr, 'refine', '--grid', grid, '--select', select, '-q', '--summary', summary,
+                            '--threads', str(threads)] + list(extra))
+    return json.load(open(summary))['elements'], cpu, rss, wall
 
 
 rows = []
@@ -54,30 +49,30 @@ def row(case, elements, cpu, rss, note=''):
 ball_sizes = [16, 32] if quick else [16, 32, 64, 96] + ([128] if full else [])
 for n in ball_sizes:
     c, r = n / 2, n / 4
-    e, cpu, rss = refine(f'{n}x{n}x{n}', f'sphere:{c},{c},{c},{r}', ['--smooth', 'none'])
+    e, cpu, rss, _ = refine(f'{n}x{n}x{n}', f'sphere:{c},{c},{c},{r}', ['--smooth', 'none'])
     row(f'ball r={n // 4} in {n}³', e, cpu, rss)
 box_cpu = {}
 for n in ([16, 32] if quick else [16, 32, 64, 128] + ([256] if full else [])):
     lo, hi = n // 2 - 4, n // 2 + 4
-    e, cpu, rss = refine(f'{n}x{n}x{n}', f'box:{lo}:{hi},{lo}:{hi},{lo}:{hi}', ['--smooth', 'none'])
+    e, cpu, rss, _ = refine(f'{n}x{n}x{n}', f'box:{lo}:{hi},{lo}:{hi},{lo}:{hi}', ['--smooth', 'none'])
     box_cpu[n] = cpu
     row(f'8³ box in {n}³', e, cpu, rss, f'{cpu / box_cpu[32]:.1f}× the 32³ case' if 32 in box_cpu else '')
 for n in ([256] if quick else [256, 512, 1024]):
     c, r = n / 2, n / 4
-    e, cpu, rss = refine(f'{n}x{n}', f'sphere:{c},{c},{r}', ['--smooth', 'none'])
+    e, cpu, rss, _ = refine(f'{n}x{n}', f'sphere:{c},{c},{r}', ['--smooth', 'none'])
     row(f'2D ball r={n // 4} in {n}²', e, cpu, rss, 'quads')
 
 # The default smoothing of the 32^3 ball against its refinement alone.
-e, cpu_none, _ = refine('32x32x32', 'sphere:16,16,16,8', ['--smooth', 'none'])
-e, cpu_opt, rss = refine('32x32x32', 'sphere:16,16,16,8')
+e, cpu_none, _, _ = refine('32x32x32', 'sphere:16,16,16,8', ['--smooth', 'none'])
+e, cpu_opt, rss, _ = refine('32x32x32', 'sphere:16,16,16,8')
 row('ball r=8 in 32³, default smoothing', e, cpu_opt, rss, f'smoothing {(cpu_opt - cpu_none) / cpu_none:.1f}× the refinement')
 # The same on every core (--threads 0): wall seconds against one thread's, and the two outputs compared byte for byte.
 cores = os.cpu_count() or 1
 outs = [os.path.join(work, f'threads{t}.vtu') for t in (1, 0)]
 walls = []
 for t, out in zip((1, 0), outs):
-    e, cpu_t, _ = refine('32x32x32', 'sphere:16,16,16,8', ['-o', out, '--binary'], threads=t)
-    walls.append((last_wall, cpu_t))
+    e, cpu_t, _, wall = refine('32x32x32', 'sphere:16,16,16,8', ['-o', out, '--binary'], threads=t)
+    walls.append((wall, cpu_t))
 same = open(outs[0], 'rb').read() == open(outs[1], 'rb').read()
 threads_line = (f'Threads: the default smoothing of the 32³ ball with --threads 1 took {walls[0][0]:.2f} s wall '
                 f'({walls[0][1]:.2f} CPU-s), on all {cores} cores {walls[1][0]:.2f} s wall ({walls[1][1]:.2f} CPU-s): '
@@ -90,7 +85,7 @@ n = 32 if quick else 64
 subprocess.run([pr, 'refine', '--grid', f'{n}x{n}x{n}', '--select', f'sphere:{n/2},{n/2},{n/2},{n/4}', '--smooth', 'none',
                 '-q', '--binary', '-o', vtu], check=True)
 mb = os.path.getsize(vtu) / 1e6
-cpu, rss = timed([pr, 'check', vtu, '--grid', f'{n}x{n}x{n}', '--select', f'sphere:{n/2},{n/2},{n/2},{n/4}'])
+cpu, rss, _ = timed([pr, 'check', vtu, '--grid', f'{n}x{n}x{n}', '--select', f'sphere:{n/2},{n/2},{n/2},{n/4}'])
 elements = e if quick else [r for r in rows if r[0] == f'ball r={n // 4} in {n}³'][0][1]
 row(f'check of the ball r={n // 4} in {n}³ (binary .vtu, {mb:.1f} MB)', elements, cpu, rss, 'check')
 

@@ -68,9 +68,9 @@ void run_in_conflict_order(const ConflictGraph& g, int threads, const std::funct
       try {
         for (std::int32_t i : batch) {
           task(i);
-          for (const std::int32_t* j = g.later_begin(i); j != g.later_end(i); ++j)
-            if (waiting[static_cast<std::size_t>(*j)].fetch_sub(1, std::memory_order_acq_rel) == 1)
-              released.push_back(*j);
+          for (std::int32_t j : g.later(i))
+            if (waiting[static_cast<std::size_t>(j)].fetch_sub(1, std::memory_order_acq_rel) == 1)
+              released.push_back(j);
         }
       } catch (...) {
         lock.lock();

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <functional>
+#include <span>
 #include <vector>
 
 namespace pillow {
@@ -35,12 +36,10 @@ class ConflictGraph {
   std::int32_t size() const { return static_cast<std::int32_t>(earlier_.size()); }
   /// How many tasks before i conflict with it.
   std::int32_t earlier(std::int32_t i) const { return earlier_[static_cast<std::size_t>(i)]; }
-  /// The tasks after i that conflict with it, increasing: [first, last).
-  const std::int32_t* later_begin(std::int32_t i) const {
-    return later_.data() + offsets_[static_cast<std::size_t>(i)];
-  }
-  const std::int32_t* later_end(std::int32_t i) const {
-    return later_.data() + offsets_[static_cast<std::size_t>(i) + 1];
+  /// The tasks after i that conflict with it, increasing.
+  std::span<const std::int32_t> later(std::int32_t i) const {
+    const auto k = static_cast<std::size_t>(i);
+    return {later_.data() + offsets_[k], later_.data() + offsets_[k + 1]};
   }
   /// Number of conflicting pairs.
   std::int64_t pairs() const { return static_cast<std::int64_t>(later_.size()); }

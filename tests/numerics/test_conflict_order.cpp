@@ -55,10 +55,11 @@ TEST_CASE("conflict graph: each pair once, from its earlier task's list") {
   const ConflictGraph g = graph_of(lists);
   REQUIRE(g.size() == 4);
   CHECK(g.pairs() == 3);
-  CHECK(std::vector<std::int32_t>(g.later_begin(0), g.later_end(0)) == std::vector<std::int32_t>{2});
-  CHECK(std::vector<std::int32_t>(g.later_begin(1), g.later_end(1)) == std::vector<std::int32_t>{2, 3});
-  CHECK(g.later_begin(2) == g.later_end(2));
-  CHECK(g.later_begin(3) == g.later_end(3));
+  auto later = [&](std::int32_t i) { return std::vector<std::int32_t>(g.later(i).begin(), g.later(i).end()); };
+  CHECK(later(0) == std::vector<std::int32_t>{2});
+  CHECK(later(1) == std::vector<std::int32_t>{2, 3});
+  CHECK(g.later(2).empty());
+  CHECK(g.later(3).empty());
   CHECK(g.earlier(0) == 0);
   CHECK(g.earlier(1) == 0);
   CHECK(g.earlier(2) == 2);
