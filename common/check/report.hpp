@@ -55,14 +55,19 @@ std::string number(double v);
 
 /// "cell (i,j,k)", 0-based indices, as every report names an original cell.
 template <int D>
-std::string cell_name(const StructuredGrid<D>& grid, std::int64_t cell) {
-  const Index<D> c = grid.cell_index(cell);
+std::string cell_name(const Index<D>& c) {
   std::string s = "cell (";
   for (int d = 0; d < D; ++d) {
     if (d) s += ',';
     s += std::to_string(c[d]);
   }
   return s + ")";
+}
+
+/// cell_name() of the cell with lexicographic index `cell` of `grid`.
+template <int D>
+std::string cell_name(const StructuredGrid<D>& grid, std::int64_t cell) {
+  return cell_name<D>(grid.cell_index(cell));
 }
 
 }  // namespace pillow::check

@@ -3,6 +3,7 @@
 /// Bodies of multilinear.hpp's element functions (instantiated for D = 2, 3
 /// in numerics2.cpp and numerics3.cpp).
 
+#include <array>
 #include <cmath>
 
 #include "bounding_box.hpp"
@@ -12,16 +13,30 @@ namespace pillow {
 
 template <int D>
 double element_measure(const CornerPoints<D>& x0) {
+  constexpr int n = Cube<D>::corners;
+  // w[q][c][a]: the derivative of corner c's weight along axis a at Gauss point q (the 2^D points, weight 1/2^D
+  // each), computed once: multilinear_jacobian() at those points, without the weights' products per element.
+  static const auto w = [] {
+    const double g[2] = {0.5 - 0.5 / std::sqrt(3.0), 0.5 + 0.5 / std::sqrt(3.0)};
+    std::array<std::array<std::array<double, D>, n>, n> t{};
+    for (int q = 0; q < n; ++q) {
+      Point<D> u;
+      for (int d = 0; d < D; ++d) u[d] = g[Cube<D>::coordinate(q, d)];
+      for (int c = 0; c < n; ++c)
+        for (int a = 0; a < D; ++a) t[q][c][a] = multilinear_weight_derivative<D>(c, a, u);
+    }
+    return t;
+  }();
   CornerPoints<D> x;
-  for (int c = 0; c < Cube<D>::corners; ++c) x[c] = x0[c] - x0[0];
-  const double g[2] = {0.5 - 0.5 / std::sqrt(3.0), 0.5 + 0.5 / std::sqrt(3.0)};
+  for (int c = 0; c < n; ++c) x[c] = x0[c] - x0[0];
   double v = 0;
-  for (int q = 0; q < Cube<D>::corners; ++q) {  // the 2^D Gauss points, weight 1/2^D each
-    Point<D> u;
-    for (int d = 0; d < D; ++d) u[d] = g[Cube<D>::coordinate(q, d)];
-    v += multilinear_jacobian<D>(x, u).determinant();
+  for (int q = 0; q < n; ++q) {
+    Eigen::Matrix<double, D, D> j = Eigen::Matrix<double, D, D>::Zero();
+    for (int c = 0; c < n; ++c)
+      for (int a = 0; a < D; ++a) j.col(a) += w[q][c][a] * x[c];
+    v += j.determinant();
   }
-  return v / Cube<D>::corners;
+  return v / n;
 }
 
 template <int D>
