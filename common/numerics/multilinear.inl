@@ -64,7 +64,9 @@ bool inside_element(const CornerPoints<D>& x, const Point<D>& p, double tol, dou
   // negative parts sum to at most s = ((1 + 2 margin)^D - 1) / 2, so x(u) lies in
   // the corners' box grown by s times its extent; p lies within tol of x(u).
   const auto [lo, hi] = bounding_box<D>(x, 0.0);
-  const double s = (std::pow(1 + 2 * std::max(margin, 0.0), D) - 1) / 2 + 1e-12;
+  double grown = 1;  // (1 + 2 margin)^D, without std::pow (this runs for every candidate of a point location)
+  for (int d = 0; d < D; ++d) grown *= 1 + 2 * std::max(margin, 0.0);
+  const double s = (grown - 1) / 2 + 1e-12;
   for (int d = 0; d < D; ++d) {
     const double pad = tol + s * (hi[d] - lo[d]);
     if (p[d] < lo[d] - pad || p[d] > hi[d] + pad) return false;  // NaN falls through to Newton, as before
