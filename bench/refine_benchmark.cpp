@@ -9,8 +9,11 @@
 // scripts/bench.sh runs the full sizes and prints one table.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <ctime>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -113,19 +116,30 @@ void BM_smooth_ball(benchmark::State& state) {
 /// One run of `pillowref refine --smooth none` split into its phases (CPU
 /// seconds each, and their shares of the whole): the kernel's passes; the
 /// claims C1-C6 (refine_and_check without the external check, less the
-/// kernel); the external check; the summary; binary .vtu into memory.
+/// kernel); the external check; the summary; binary .vtu into memory. The
+/// kernel and refine_and_check each take the least of three runs: the claims
+/// are their difference, and one run's noise in the kernel (about 2 %) would
+/// be a fifth of the claims' share.
 void BM_phases_ball(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   const auto grid = std::make_shared<const StructuredGrid<3>>(cube_extents<3>(n));
   const UniformRefinementZone<3> z = ball<3>(*grid, n / 4.0);
   double kernel = 0, claims = 0, external = 0, summary = 0, write = 0, c1 = 0, c2 = 0, c4 = 0, c5 = 0, c6 = 0;
   for (auto _ : state) {
-    double t = cpu_seconds();
-    { benchmark::DoNotOptimize(two_refine<3>(grid, z, RefinementOptions{}).mesh.element_count()); }
-    kernel = cpu_seconds() - t;
-    t = cpu_seconds();
-    const auto r = check::refine_and_check<3>(grid, z, RefinementOptions{}, {}, false);
-    claims = cpu_seconds() - t - kernel;
+    double t = 0, with_claims = INFINITY;
+    kernel = INFINITY;
+    std::optional<check::CheckedRefinement<3>> checked;
+    for (int run = 0; run < 3; ++run) {
+      t = cpu_seconds();
+      { benchmark::DoNotOptimize(two_refine<3>(grid, z, RefinementOptions{}).mesh.element_count()); }
+      kernel = std::min(kernel, cpu_seconds() - t);
+      checked.reset();
+      t = cpu_seconds();
+      checked.emplace(check::refine_and_check<3>(grid, z, RefinementOptions{}, {}, false));
+      with_claims = std::min(with_claims, cpu_seconds() - t);
+    }
+    const auto& r = *checked;
+    claims = with_claims - kernel;
     // The claims that run after the passes, each again on its own; C3 (during the passes) is the rest.
     t = cpu_seconds();
     benchmark::DoNotOptimize(check::all_cubes<3>(r.result.mesh).ok);

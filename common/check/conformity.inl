@@ -5,6 +5,8 @@
 #include "conformity.hpp"
 #include <limits>
 
+#include "../numerics/counting_order.hpp"
+
 namespace pillow::check {
 
 namespace detail {
@@ -87,36 +89,48 @@ Report conformal(const Mesh<D>& mesh) {
     Key key;
     ElementId e;
     int f;
-    bool operator<(const Entry& o) const { return key < o.key || (key == o.key && e < o.e); }
   };
+  // Every facet as element * 2D + facet, grouped by its smallest node (a counting sort), then each group sorted by
+  // the facet's nodes: the facets in (nodes, element) order, as one sort of them all would give, group by group.
+  constexpr int F = Cube<D>::facets;
+  auto entry = [&](std::size_t ef) {
+    const auto e = static_cast<ElementId>(ef / F);
+    const int f = static_cast<int>(ef % F);
+    Key k = mesh.facet_nodes(e, f);
+    std::sort(k.begin(), k.end());
+    return Entry{k, e, f};
+  };
+  CountingOrder by_node =
+      counting_order(static_cast<std::size_t>(mesh.element_count()) * F, static_cast<std::size_t>(mesh.node_count()),
+                     [&](std::size_t ef) {
+                       const auto fn = mesh.facet_nodes(static_cast<ElementId>(ef / F), static_cast<int>(ef % F));
+                       return static_cast<std::size_t>(*std::min_element(fn.begin(), fn.end()));
+                     });
   std::vector<Entry> all;
-  all.reserve(static_cast<std::size_t>(mesh.element_count()) * Cube<D>::facets);
-  for (ElementId e = 0; e < mesh.element_count(); ++e)
-    for (int f = 0; f < Cube<D>::facets; ++f) {
-      Key k = mesh.facet_nodes(e, f);
-      std::sort(k.begin(), k.end());
-      all.push_back({k, e, f});
+  for (std::size_t n = 0; n < by_node.groups(); ++n) {
+    all.clear();
+    for (std::size_t ef : by_node.group(n)) all.push_back(entry(ef));
+    stable_sort_group(all.begin(), all.end(), [](const Entry& a, const Entry& b) { return a.key < b.key; });
+    for (std::size_t i = 0; i < all.size();) {  // the runs of one key lie in one group
+      std::size_t j = i;
+      while (j < all.size() && all[j].key == all[i].key) ++j;
+      const auto where = [&](std::size_t k) {
+        return "element " + std::to_string(all[k].e) + " facet " + std::to_string(all[k].f);
+      };
+      if (j - i > 2) {
+        r.fail(where(i) + " is shared by " + std::to_string(j - i) + " elements");
+      } else if (j - i == 1) {
+        if (boundary_plane_of_facet(mesh, all[i].e, all[i].f).axis < 0)
+          r.fail(where(i) + " has no neighbour and is not on the domain boundary (hanging node or gap)");
+      } else {
+        const auto a = detail::oriented_facet(mesh, all[i].e, all[i].f);
+        const auto b = detail::oriented_facet(mesh, all[i + 1].e, all[i + 1].f);
+        if (!detail::opposite_cycles(a, b))
+          r.fail(where(i) + " and element " + std::to_string(all[i + 1].e) +
+                 " induce the same orientation on their shared facet");
+      }
+      i = j;
     }
-  std::sort(all.begin(), all.end());
-  for (std::size_t i = 0; i < all.size();) {
-    std::size_t j = i;
-    while (j < all.size() && all[j].key == all[i].key) ++j;
-    const auto where = [&](std::size_t k) {
-      return "element " + std::to_string(all[k].e) + " facet " + std::to_string(all[k].f);
-    };
-    if (j - i > 2) {
-      r.fail(where(i) + " is shared by " + std::to_string(j - i) + " elements");
-    } else if (j - i == 1) {
-      if (boundary_plane_of_facet(mesh, all[i].e, all[i].f).axis < 0)
-        r.fail(where(i) + " has no neighbour and is not on the domain boundary (hanging node or gap)");
-    } else {
-      const auto a = detail::oriented_facet(mesh, all[i].e, all[i].f);
-      const auto b = detail::oriented_facet(mesh, all[i + 1].e, all[i + 1].f);
-      if (!detail::opposite_cycles(a, b))
-        r.fail(where(i) + " and element " + std::to_string(all[i + 1].e) +
-               " induce the same orientation on their shared facet");
-    }
-    i = j;
   }
   return r;
 }
