@@ -141,11 +141,7 @@ struct GmshFile {
                            std::to_string(type) + ", which is not read (types 1-19 are)");
     std::vector<std::int64_t> nodes;
     for (int k = 0; k < et.nodes; ++k) nodes.push_back(t.integer("a node tag of element " + std::to_string(tag)));
-    cells.push_back({tag,
-                     et.dimension,
-                     type == 3 || type == 5,
-                     std::string("Gmsh ") + et.name + " (type " + std::to_string(type) + ")",
-                     {}});
+    cells.push_back({tag, et.dimension, type == 3 || type == 5, "Gmsh", et.name, type, {}});
     cell_tags.push_back(std::move(nodes));
   }
 

@@ -49,6 +49,10 @@ ReadMesh finish_read(const std::string& file, std::vector<Eigen::Vector3d> point
       read_error(file, "cell array " + name + " has " + std::to_string(values.size()) + " values for " +
                            std::to_string(cells.size()) + " cells");
   const std::size_t corners = std::size_t{1} << m.dimension;
+  m.cells.reserve(cells.size());
+  m.cell_ids.reserve(cells.size());
+  std::vector<std::pair<const std::vector<double>*, std::vector<double>*>> arrays;  // each array, read -> kept
+  for (const auto& [name, values] : cell_data) arrays.emplace_back(&values, &m.cell_data[name]);
   for (std::size_t k = 0; k < cells.size(); ++k) {
     const FileCell& c = cells[k];
     if (c.dimension < m.dimension) {
@@ -56,12 +60,12 @@ ReadMesh finish_read(const std::string& file, std::vector<Eigen::Vector3d> point
       continue;
     }
     if (!c.cube) {
-      m.other_cells.push_back({c.id, c.type});
+      m.other_cells.push_back({c.id, c.type()});
       continue;
     }
     if (c.nodes.size() != corners)
       read_error(file, "element " + std::to_string(c.id) + " has " + std::to_string(c.nodes.size()) + " nodes, a " +
-                           c.type + " needs " + std::to_string(corners));
+                           c.type() + " needs " + std::to_string(corners));
     std::vector<std::int64_t> internal(corners);
     for (std::size_t v = 0; v < corners; ++v) {
       const std::int64_t n = c.nodes[v];
@@ -73,7 +77,7 @@ ReadMesh finish_read(const std::string& file, std::vector<Eigen::Vector3d> point
     }
     m.cells.push_back(std::move(internal));
     m.cell_ids.push_back(c.id);
-    for (const auto& [name, values] : cell_data) m.cell_data[name].push_back(values[k]);
+    for (const auto& [from, to] : arrays) to->push_back((*from)[k]);
   }
   if (m.cells.empty() && m.other_cells.empty()) read_error(file, "the mesh has no quads or hexes");
   if (m.dimension == 2 && !m.points.empty()) {  // quads must lie in a plane z = const (to 1e-9 of the mesh's extent)

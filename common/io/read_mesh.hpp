@@ -12,6 +12,7 @@
 #include <Eigen/Dense>
 #include <array>
 #include <cmath>
+#include <concepts>
 #include <cstdint>
 #include <cstdio>
 #include <map>
@@ -51,6 +52,14 @@ struct ReadMesh {
 /// [-2^53, 2^53], else an error naming the file and `what`.
 std::int64_t integer_value(double v, const std::string& file, const std::string& what);
 
+/// integer_value() with its message made only for the error: what() -> std::string
+/// (readers call this once per node of every cell).
+template <class What>
+requires std::invocable<What> std::int64_t integer_value(double v, const std::string& file, What&& what) {
+  if (std::abs(v) <= 9007199254740992.0 && v == std::floor(v)) return static_cast<std::int64_t>(v);
+  return integer_value(v, file, std::string(what()));
+}
+
 /// @throws naming the first node whose coordinates are not finite numbers
 ///         within +-kMaxCoordinate (structured_grid.hpp): the commands that
 ///         measure elements refuse such a mesh; `pillowref check` reports
@@ -65,9 +74,13 @@ struct FileCell {
   std::int64_t id;                  ///< the file's element id
   int dimension;                    ///< 0..3
   bool cube;                        ///< a linear quad (dimension 2) or hex (dimension 3)
-  std::string type;                 ///< the format's name for the type, for messages
+  const char* format;               ///< "VTK" or "Gmsh", for messages (type())
+  const char* name;                 ///< the format's name for the type, for messages (a literal)
+  int type_number;                  ///< the format's number for the type
   std::vector<std::int64_t> nodes;  ///< indices into points, in the format's vertex order
   bool bit_order = false;           ///< nodes already in the internal bit order (VTK pixel and voxel)
+  /// "VTK hexahedron (type 12)": made only for a message.
+  std::string type() const { return std::string(format) + " " + name + " (type " + std::to_string(type_number) + ")"; }
 };
 
 /// The reader's common end (see the file comment).

@@ -231,12 +231,13 @@ ReadMesh read_legacy_vtk(const std::string& file, const std::string& text) {
       for (std::size_t e = 0; e < n; ++e) {
         if (at >= v.size())
           c.fail("CELLS: the cell list ends at cell " + std::to_string(e) + " of " + std::to_string(n));
-        const std::int64_t k = integer_value(v[at++], file, "CELLS: the node count of cell " + std::to_string(e));
+        const std::int64_t k =
+            integer_value(v[at++], file, [&] { return "CELLS: the node count of cell " + std::to_string(e); });
         if (k < 0 || static_cast<std::size_t>(k) > v.size() - at)
           c.fail("CELLS: cell " + std::to_string(e) + " announces " + std::to_string(k) + " nodes, past the list");
         std::vector<std::int64_t> ids;
         for (std::size_t j = at; j < at + static_cast<std::size_t>(k); ++j)
-          ids.push_back(integer_value(v[j], file, "CELLS: a node of cell " + std::to_string(e)));
+          ids.push_back(integer_value(v[j], file, [&] { return "CELLS: a node of cell " + std::to_string(e); }));
         connectivity.push_back(std::move(ids));
         at += static_cast<std::size_t>(k);
       }
@@ -296,9 +297,8 @@ ReadMesh read_legacy_vtk(const std::string& file, const std::string& text) {
       read_error(file, "cell " + std::to_string(e) + " has VTK type " + std::to_string(types[e]) +
                            ", which VTK does not define");
     const int t = types[e];
-    cells.push_back({static_cast<std::int64_t>(e), info->dimension, t == 9 || t == 12 || t == 8 || t == 11,
-                     std::string("VTK ") + info->name + " (type " + std::to_string(t) + ")", connectivity[e],
-                     t == 8 || t == 11});
+    cells.push_back({static_cast<std::int64_t>(e), info->dimension, t == 9 || t == 12 || t == 8 || t == 11, "VTK",
+                     info->name, t, connectivity[e], t == 8 || t == 11});
   }
   ReadMesh m = finish_read(file, std::move(points), {}, cells, cell_data, corners_2d(VertexOrder::Vtk),
                            corners_3d(VertexOrder::Vtk));

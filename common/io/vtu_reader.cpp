@@ -273,25 +273,26 @@ ReadMesh read_vtu(const std::string& file, const std::string& text, std::uint64_
   if (off.size() != types.size())
     read_error(file, std::to_string(off.size()) + " offsets but " + std::to_string(types.size()) + " cell types");
   std::vector<FileCell> cells;
+  cells.reserve(off.size());
   std::size_t previous = 0;
   for (std::size_t e = 0; e < off.size(); ++e) {
-    const std::int64_t oi = integer_value(off[e], file, "offsets: offset of cell " + std::to_string(e));
+    const std::int64_t oi = integer_value(off[e], file, [&] { return "offsets: offset of cell " + std::to_string(e); });
     if (oi < static_cast<std::int64_t>(previous) || oi > static_cast<std::int64_t>(con.size()))
       read_error(file, "offsets: offset " + std::to_string(oi) + " of cell " + std::to_string(e) +
                            " out of order or past the connectivity");
     const auto o = static_cast<std::size_t>(oi);
-    const auto t = static_cast<int>(
-        std::clamp<std::int64_t>(integer_value(types[e], file, "types: cell " + std::to_string(e)), -1, 1000));
+    const auto t = static_cast<int>(std::clamp<std::int64_t>(
+        integer_value(types[e], file, [&] { return "types: cell " + std::to_string(e); }), -1, 1000));
     const auto info = vtk_cell_type_info(t);
     if (!info)
       read_error(file,
                  "cell " + std::to_string(e) + " has VTK type " + std::to_string(t) + ", which VTK does not define");
     std::vector<std::int64_t> nodes;
+    nodes.reserve(o - previous);
     for (std::size_t k = previous; k < o; ++k)
-      nodes.push_back(integer_value(con[k], file, "connectivity of cell " + std::to_string(e)));
-    cells.push_back({static_cast<std::int64_t>(e), info->dimension, t == 9 || t == 12 || t == 8 || t == 11,
-                     std::string("VTK ") + info->name + " (type " + std::to_string(t) + ")", std::move(nodes),
-                     t == 8 || t == 11});
+      nodes.push_back(integer_value(con[k], file, [&] { return "connectivity of cell " + std::to_string(e); }));
+    cells.push_back({static_cast<std::int64_t>(e), info->dimension, t == 9 || t == 12 || t == 8 || t == 11, "VTK",
+                     info->name, t, std::move(nodes), t == 8 || t == 11});
     previous = o;
   }
   std::map<std::string, std::vector<double>> cell_data;
