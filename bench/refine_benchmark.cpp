@@ -55,13 +55,16 @@ Index<D> cube_extents(int n) {
   return e;
 }
 
-/// Refinement, C1-C6 and the external check: what `pillowref refine --smooth none` does before it summarises.
+/// Refinement, C1-C6 and the external check: what `pillowref refine --smooth none` does before it summarises, on a
+/// window around the zone as `refine` makes it (kernel/refinement_window.hpp). Returns the whole mesh's element
+/// count (the cells beyond the window one each).
 template <int D>
 std::int64_t refine_checked(const std::shared_ptr<const StructuredGrid<D>>& grid, const UniformRefinementZone<D>& z,
                             benchmark::State& state, const RefinementOptions& opt = {}) {
-  const auto r = check::refine_and_check<D>(grid, z, opt);
+  const auto r = check::refine_and_check<D>(grid, z, opt, {}, true, Materialise::Window);
   if (!r.ok()) state.SkipWithError("a claim failed");
-  return r.result.mesh.element_count();
+  const Mesh<D>& m = r.result.mesh;
+  return m.element_count() + (grid->cell_count() - m.window().cell_count());
 }
 
 /// Ball of radius n/4 in n^D (the series).
@@ -113,8 +116,9 @@ void BM_smooth_ball(benchmark::State& state) {
   state.counters["min_sj_after"] = after;
 }
 
-/// One run of `pillowref refine --smooth none` split into its phases (CPU
-/// seconds each, and their shares of the whole): the kernel's passes; the
+/// One run of `pillowref refine --smooth none --whole-grid` split into its
+/// phases (CPU seconds each, and their shares of the whole; the whole grid, as
+/// the series of these shares began): the kernel's passes; the
 /// claims C1-C6 (refine_and_check without the external check, less the
 /// kernel); the external check; the summary; binary .vtu into memory. The
 /// kernel and refine_and_check each take the least of three runs: the claims

@@ -35,7 +35,7 @@ doctest_discover_tests(unit_tests PROPERTIES LABELS unit FAIL_REGULAR_EXPRESSION
 # longer, larger or with another seed, or to replay a failure (README).
 find_package(rapidcheck REQUIRED)
 set(PILLOW_RC_PARAMS "seed=20261214 max_success=200" CACHE STRING "RC_PARAMS for the property tests under ctest")
-add_executable(property_tests property/property_claims.cpp property/property_placement.cpp property/property_smoothing.cpp property/property_external_check.cpp property/property_diff.cpp property/property_nested.cpp)
+add_executable(property_tests property/property_claims.cpp property/property_placement.cpp property/property_smoothing.cpp property/property_external_check.cpp property/property_diff.cpp property/property_nested.cpp property/property_window.cpp)
 target_precompile_headers(property_tests REUSE_FROM unit_tests)
 target_include_directories(property_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # Same definitions as unit_tests, or the shared precompiled header is refused.

@@ -164,6 +164,9 @@ Command refine_command(CLI::App& app, Requests& r) {
       "created nodes around the worst elements moved together (README \"Regions away from the thesis's shapes\"); "
       "off: as the pillows left them",
       "on");
+  cmd->add_flag("--whole-grid", q.whole_grid,
+                "materialise every cell of the grid instead of a window around the selection (the same mesh and "
+                "summary, slower on a large grid; README \"Work proportional to the region\")");
   add_smoothing_options(cmd, q);
   cmd->add_flag("--metrics", q.metrics,
                 "print every quality metric (min, mean, max, histogram) and write them as cell data");

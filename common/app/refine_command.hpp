@@ -42,6 +42,7 @@ struct RefineRequest {
   bool whole_cell = false;
   bool saddle_repair = true;
   bool final_repair = true;  ///< --final-repair: node placement's step 5 (node_placement.hpp)
+  bool whole_grid = false;   ///< --whole-grid: materialise every cell (the same output; kernel/refinement_window.hpp)
   int refinement = 2;  ///< --refinement: 2 or 3
   SmoothMethod smooth = SmoothMethod::Optimize;
   std::optional<SmoothScope> smooth_scope;  ///< empty: the method's default
@@ -94,9 +95,23 @@ struct Refined {
 };
 
 /// Refine, check every claim, smooth and measure as asked (no file written).
+/// @param how  Materialise::Window: refine on a window around the zone where
+///             it gives the whole grid's refinement (kernel/refinement_window.hpp),
+///             unless smoothing or metrics are asked for, which take the whole
+///             mesh. A windowed result's mesh holds the window only, its fields
+///             are empty and its external check is the window's: put_back()
+///             makes what a writer needs.
 template <int D>
 Refined<D> refine_problem(std::shared_ptr<const StructuredGrid<D>> grid, const UniformRefinementZone<D>& zone,
-                          const RefinementOptions& opt, const SmoothOptions& sopt, bool metrics);
+                          const RefinementOptions& opt, const SmoothOptions& sopt, bool metrics,
+                          Materialise how = Materialise::WholeGrid);
+
+/// A windowed refinement's whole mesh, as written: the cells beyond its window
+/// put back (whole_mesh()), its cell data, and the external check run again on
+/// it, replacing the window's in the summary.
+/// @pre r's mesh was made on a window (r.checked.result.mesh.window()).
+template <int D>
+WholeMesh<D> put_back(Refined<D>& r, const UniformRefinementZone<D>& zone, const RefinementOptions& opt);
 
 /// Run `refine` for dimension D. Writes nothing unless everything succeeded:
 /// the mesh and the summary are committed together (output_file.hpp). A mesh
@@ -118,9 +133,11 @@ int commit_refinement(const RefineRequest& q, const io::MeshArrays<D>& mesh, con
                       std::ostream& out, std::ostream& err);
 
 extern template Refined<2> refine_problem<2>(std::shared_ptr<const StructuredGrid<2>>, const UniformRefinementZone<2>&,
-                                             const RefinementOptions&, const SmoothOptions&, bool);
+                                             const RefinementOptions&, const SmoothOptions&, bool, Materialise);
+extern template WholeMesh<2> put_back<2>(Refined<2>&, const UniformRefinementZone<2>&, const RefinementOptions&);
 extern template Refined<3> refine_problem<3>(std::shared_ptr<const StructuredGrid<3>>, const UniformRefinementZone<3>&,
-                                             const RefinementOptions&, const SmoothOptions&, bool);
+                                             const RefinementOptions&, const SmoothOptions&, bool, Materialise);
+extern template WholeMesh<3> put_back<3>(Refined<3>&, const UniformRefinementZone<3>&, const RefinementOptions&);
 extern template std::pair<StructuredGrid<2>, UniformRefinementZone<2>> build_problem<2>(const RefineRequest& q,
                                                                                         bool require_selection);
 extern template std::pair<StructuredGrid<3>, UniformRefinementZone<3>> build_problem<3>(const RefineRequest& q,

@@ -70,11 +70,14 @@ RefinementOptions refinement_options(const RefineRequest& q) {
 }
 
 template <int D>
-Refined<D> refine_problem(std::shared_ptr<const StructuredGrid<D>> grid, const UniformRefinementZone<D>& zone, const RefinementOptions& opt,
-                          const SmoothOptions& sopt, bool metrics) {
+Refined<D> refine_problem(std::shared_ptr<const StructuredGrid<D>> grid, const UniformRefinementZone<D>& zone,
+                          const RefinementOptions& opt, const SmoothOptions& sopt, bool metrics, Materialise how) {
   const bool smoothing = sopt.method != SmoothMethod::None;
-  Refined<D> out{
-      in_phase("refining", [&] { return check::refine_and_check<D>(grid, zone, opt, {}, !smoothing); }), {}, {}, false};
+  if (smoothing || metrics) how = Materialise::WholeGrid;
+  Refined<D> out{in_phase("refining", [&] { return check::refine_and_check<D>(grid, zone, opt, {}, !smoothing, how); }),
+                 {},
+                 {},
+                 false};
   Mesh<D>& mesh = out.checked.result.mesh;
   Summary& s = out.summary;
   s = in_phase("summarising", [&] { return summarize(out.checked.result, zone, opt.alternative, &out.checked.reports); });
@@ -97,7 +100,8 @@ Refined<D> refine_problem(std::shared_ptr<const StructuredGrid<D>> grid, const U
       out.ok = out.ok && s.claims.back().ok;
     });
   }
-  out.fields = in_phase("computing the cell data", [&] { return io::cell_fields(mesh, zone); });
+  if (mesh.window().is_whole(grid->extents()))
+    out.fields = in_phase("computing the cell data", [&] { return io::cell_fields(mesh, zone); });
   if (metrics) {
     in_phase("measuring quality", [&] {
       std::vector<CornerPoints<D>> corners;
@@ -114,15 +118,38 @@ Refined<D> refine_problem(std::shared_ptr<const StructuredGrid<D>> grid, const U
 }
 
 template <int D>
+WholeMesh<D> put_back(Refined<D>& r, const UniformRefinementZone<D>& zone, const RefinementOptions& opt) {
+  const Mesh<D>& mesh = r.checked.result.mesh;
+  WholeMesh<D> whole = in_phase("putting back the cells beyond the window", [&] { return whole_mesh(mesh); });
+  r.fields = in_phase("computing the cell data", [&] { return io::cell_fields(whole, zone); });
+  in_phase("checking the mesh as pillowref check would", [&] {
+    std::vector<check::Report>& claims = r.summary.claims;
+    const UniformRefinementZone<D>* selection = refines_every_axis<D>(opt) ? &zone : nullptr;
+    const check::Report rep = check::external_check_claim(
+        check::check_refined_arrays<D>(whole.points, whole.elements, &mesh.grid(), selection, opt.refinement));
+    for (check::Report& c : claims)
+      if (c.claim == check::Claim::ExternalCheck) c = rep;
+    r.ok = r.ok && rep.ok;
+  });
+  return whole;
+}
+
+template <int D>
 int run_refine(const RefineRequest& q, std::ostream& out, std::ostream& err) {
   const MemoryLimit limit = memory_limit(q.max_memory);
   auto [built_grid, zone] = in_phase("reading the grid and the selection", [&] { return build_problem<D>(q); });
   const auto grid = std::make_shared<const StructuredGrid<D>>(std::move(built_grid));
   const RefinementOptions opt = refinement_options<D>(q);
   const SmoothOptions sopt = smooth_options(q);
+  // A refinement on a window that writes no mesh holds the window's cells only (refine_problem()); the estimate
+  // is the first window's, which holds every selection but those whose transition reaches unusually far.
+  const bool window_only = !q.whole_grid && q.output.empty() && q.levels.empty() && !q.metrics &&
+                           sopt.method == SmoothMethod::None && refines_on_window(Materialise::Window, *grid, zone);
   require_memory(
       "refine of " + std::to_string(grid->cell_count()) + " cells (" + std::to_string(zone.size()) + " selected)",
-      refinement_memory_estimate(*grid, zone, sopt.method != SmoothMethod::None, q.refinement), limit);
+      window_only ? window_memory_estimate(*grid, zone, windows_to_try(zone).front(), q.refinement)
+                  : refinement_memory_estimate(*grid, zone, sopt.method != SmoothMethod::None, q.refinement),
+      limit);
   output_encoding(q);  // a bad --zlib fails before the work
   // Open the outputs first: a path that cannot be written fails before the work.
   std::unique_ptr<io::OutputFile> mesh_file = q.output.empty() ? nullptr : io::open_mesh_output(q.output);
@@ -156,8 +183,15 @@ int run_refine(const RefineRequest& q, std::ostream& out, std::ostream& err) {
                                 r.failed_external_check(), r.ok, std::move(mesh_file), std::move(summary_file), out,
                                 err);
   }
-  const Refined<D> r = refine_problem<D>(grid, zone, opt, sopt, q.metrics);
+  Refined<D> r =
+      refine_problem<D>(grid, zone, opt, sopt, q.metrics, q.whole_grid ? Materialise::WholeGrid : Materialise::Window);
   const Mesh<D>& mesh = r.checked.result.mesh;
+  if (!mesh.window().is_whole(grid->extents()) && mesh_file) {
+    const WholeMesh<D> whole = put_back(r, zone, opt);
+    return commit_refinement<D>(q, io::MeshArrays<D>{whole.points, whole.elements}, r.fields, r.summary,
+                                r.failed_external_check(), r.ok, std::move(mesh_file), std::move(summary_file), out,
+                                err);
+  }
   return commit_refinement<D>(q, io::MeshArrays<D>{mesh.points(), mesh.elements()}, r.fields, r.summary,
                               r.failed_external_check(), r.ok, std::move(mesh_file), std::move(summary_file), out, err);
 }

@@ -14,13 +14,20 @@ Summary summarize(const RefinementResult<D>& r, const UniformRefinementZone<D>& 
   s.dimension = D;
   s.alternative = to_char(alt);
   s.refinement = r.refinement;
-  s.original_cells = m.grid().cell_count();
+  const StructuredGrid<D>& grid = m.grid();
+  // A refinement on a window (kernel/refinement_window.hpp) leaves the cells beyond it implicit: each is the
+  // grid's own cell, one element, outside Ω_URZ and never in a shrink set.
+  const CellWindow<D>& w = m.window();
+  const bool whole = w.is_whole(grid.extents());
+  const std::int64_t beyond = grid.cell_count() - w.cell_count();
+  s.original_cells = grid.cell_count();
   s.urz_cells = urz.size();
-  s.elements = m.element_count();
+  s.elements = m.element_count() + beyond;
   int target = 1;
   for (std::size_t p = 0; p < r.passes.size(); ++p) target *= r.refinement;
-  std::int64_t non_urz_elements = 0;
-  for (std::int64_t c = 0; c < s.original_cells; ++c) {
+  std::int64_t non_urz_elements = beyond;
+  for (std::int64_t local = 0; local < w.cell_count(); ++local) {
+    const std::int64_t c = whole ? local : grid.cell_id(w.cell_of_local(local));
     const auto n = static_cast<std::int64_t>(m.elements_of_cell(c).size());
     if (urz.contains(c)) {
       s.urz_elements += n;
@@ -40,17 +47,50 @@ Summary summarize(const RefinementResult<D>& r, const UniformRefinementZone<D>& 
   for (const auto& p : r.pairs) s.residual_saddles += p.residual_saddles;
   s.scaled_jacobian_histogram.assign(20, 0);
   double sum = 0, mn = 2;
-  for (ElementId e = 0; e < m.element_count(); ++e) {
-    const CornerPoints<D> x = corner_points(m, e);
+  auto add = [&](const CornerPoints<D>& x) {
     const double q = scaled_jacobian<D>(x);
     mn = std::min(mn, q);
     sum += q;
     s.nonpositive_corners += nonpositive_corners<D>(x);
     const int bin = std::clamp(static_cast<int>(std::floor((q + 1) * 10)), 0, 19);
     ++s.scaled_jacobian_histogram[bin];
+  };
+  if (whole) {
+    for (ElementId e = 0; e < m.element_count(); ++e) add(corner_points(m, e));
+  } else {
+    // In the whole grid's element order (refinement_window.hpp's whole_element()), so that the mean is the
+    // same sum, term for term. Every cell of a uniform grid has the same corner differences, exactly (small
+    // integers), so one cell beyond the window stands for all of them.
+    if (!grid.uniform()) throw std::logic_error("a summary of a window of a grid that is not uniform");
+    const Index<D> first_beyond = [&] {
+      Index<D> k{};  // a cell whose index on the first axis the window cuts lies outside it
+      for (int d = 0; d < D; ++d) {
+        if (w.lo[d] > 0) return k;
+        if (w.hi[d] < grid.extent(d)) {
+          k[d] = w.hi[d];
+          return k;
+        }
+      }
+      return k;
+    }();
+    const CornerPoints<D> beyond_corners = grid_cell_corners(grid, grid.cell_id(first_beyond));
+    const double q_beyond = scaled_jacobian<D>(beyond_corners);
+    const int corners_beyond = nonpositive_corners<D>(beyond_corners);
+    const int bin_beyond = std::clamp(static_cast<int>(std::floor((q_beyond + 1) * 10)), 0, 19);
+    for_each_index(Index<D>{}, grid.extents(), [&](const Index<D>& k) {
+      if (w.contains(k)) {
+        add(corner_points(m, static_cast<ElementId>(w.local_cell(k))));
+      } else {
+        mn = std::min(mn, q_beyond);
+        sum += q_beyond;
+        s.nonpositive_corners += corners_beyond;
+        ++s.scaled_jacobian_histogram[bin_beyond];
+      }
+    });
+    for (auto e = static_cast<ElementId>(w.cell_count()); e < m.element_count(); ++e) add(corner_points(m, e));
   }
   s.min_scaled_jacobian = mn;
-  s.mean_scaled_jacobian = m.element_count() ? sum / m.element_count() : 0;
+  s.mean_scaled_jacobian = s.elements ? sum / static_cast<double>(s.elements) : 0;
   auto claim = [&](check::Claim c, auto&& run) {
     if (checked)
       for (const check::Report& rep : *checked)

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "../kernel/refinement_window.hpp"
 #include "../kernel/two_refinement.hpp"
 #include "conformity.hpp"
 #include "determinism.hpp"
@@ -56,12 +57,20 @@ std::vector<Report> check_result(const RefinementResult<D>& r, const UniformRefi
 /// @param external  also run `pillowref check` on the result (check_refinement());
 ///                  a caller that moves the nodes afterwards (smoothing) runs it
 ///                  on what it writes instead.
+/// @param how       Materialise::Window: refine on a window where it gives the
+///                  whole grid's refinement (refines_on_window(),
+///                  two_refine_on_window()): the claims and the external check
+///                  are then the window's (check_window_refinement()), and a
+///                  claim that fails there is checked again on the whole grid's
+///                  refinement, whose reports name the whole grid's elements.
+///                  The observer sees every sweep the windows make.
 /// @post reports holds C1–C6 in register order, then the external check when
 ///       `external`; C7 needs two runs (same_mesh()).
 template <int D>
 CheckedRefinement<D> refine_and_check(std::shared_ptr<const StructuredGrid<D>> grid,
                                       const UniformRefinementZone<D>& urz, const RefinementOptions& opt,
-                                      const RefinementObserver<D>& observer = {}, bool external = true);
+                                      const RefinementObserver<D>& observer = {}, bool external = true,
+                                      Materialise how = Materialise::WholeGrid);
 
 /// The same on a copy of `grid`, which the result then owns.
 template <int D>
@@ -73,10 +82,10 @@ CheckedRefinement<D> refine_and_check(const StructuredGrid<D>& grid, const Unifo
 
 extern template CheckedRefinement<2> refine_and_check<2>(std::shared_ptr<const StructuredGrid<2>>,
                                                          const UniformRefinementZone<2>&, const RefinementOptions&,
-                                                         const RefinementObserver<2>&, bool);
+                                                         const RefinementObserver<2>&, bool, Materialise);
 extern template CheckedRefinement<3> refine_and_check<3>(std::shared_ptr<const StructuredGrid<3>>,
                                                          const UniformRefinementZone<3>&, const RefinementOptions&,
-                                                         const RefinementObserver<3>&, bool);
+                                                         const RefinementObserver<3>&, bool, Materialise);
 extern template std::vector<Report> check_result<2>(const RefinementResult<2>& r, const UniformRefinementZone<2>& urz,
                                                     Report pairing, const Report& pillows);
 extern template std::vector<Report> check_result<3>(const RefinementResult<3>& r, const UniformRefinementZone<3>& urz,

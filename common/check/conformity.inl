@@ -120,7 +120,7 @@ Report conformal(const Mesh<D>& mesh) {
       if (j - i > 2) {
         r.fail(where(i) + " is shared by " + std::to_string(j - i) + " elements");
       } else if (j - i == 1) {
-        if (boundary_plane_of_facet(mesh, all[i].e, all[i].f).axis < 0)
+        if (boundary_plane_of_facet(mesh, all[i].e, all[i].f).axis < 0 && !mesh.is_window_face(all[i].e, all[i].f))
           r.fail(where(i) + " has no neighbour and is not on the domain boundary (hanging node or gap)");
       } else {
         const auto a = detail::oriented_facet(mesh, all[i].e, all[i].f);

@@ -14,7 +14,12 @@ Report element_counts(const RefinementResult<D>& r, const UniformRefinementZone<
   const auto& grid = m.grid();
   std::int64_t per_cell = 1;
   for (std::size_t p = 0; p < r.passes.size(); ++p) per_cell *= r.refinement;
-  for (std::int64_t c = 0; c < grid.cell_count(); ++c) {
+  // The cells beyond a window (cell_window.hpp) are the grid's own, one element each, outside Ω_URZ
+  // (two_refine()'s precondition) and never in a shrink set: the window's cells are the ones to count.
+  const CellWindow<D>& w = m.window();
+  const bool whole = w.is_whole(grid.extents());
+  for (std::int64_t local = 0; local < w.cell_count(); ++local) {
+    const std::int64_t c = whole ? local : grid.cell_id(w.cell_of_local(local));
     const auto n = static_cast<std::int64_t>(m.elements_of_cell(c).size());
     if (urz.contains(c)) {
       if (n != per_cell)
@@ -26,10 +31,10 @@ Report element_counts(const RefinementResult<D>& r, const UniformRefinementZone<
   }
   std::int64_t added = 0;
   for (const PairRecord& p : r.pairs) added += p.surface_faces;
-  if (m.element_count() != grid.cell_count() + added)
+  if (m.element_count() != w.cell_count() + added)
     rep.fail("the mesh has " + std::to_string(m.element_count()) + " elements, but the " +
-             std::to_string(grid.cell_count()) + " cells plus |F| of every pillow make " +
-             std::to_string(grid.cell_count() + added));
+             std::to_string(w.cell_count()) + " cells plus |F| of every pillow make " +
+             std::to_string(w.cell_count() + added));
   return rep;
 }
 

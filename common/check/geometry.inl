@@ -11,8 +11,8 @@ Report geometry_preserved(const Mesh<D>& mesh, const UniformRefinementZone<D>& u
   Report r;
   r.claim = Claim::GeometryPreserved;
   const auto& grid = mesh.grid();
-  double total = 0, domain = 1;
-  for (int d = 0; d < D; ++d) domain *= grid.extent(d);
+  double total = 0;
+  const auto domain = static_cast<double>(mesh.window().cell_count());  // the grid's, or a window's (cell_window.hpp)
   for (ElementId e = 0; e < mesh.element_count(); ++e) {
     const CornerPoints<D> u = parametric_corners(mesh, e);
     total += element_measure<D>(u);
@@ -20,7 +20,7 @@ Report geometry_preserved(const Mesh<D>& mesh, const UniformRefinementZone<D>& u
       r.fail("the centroid of element " + std::to_string(e) + " lies outside " + cell_name(grid, mesh.info(e).cell) +
              ", the Ω_URZ cell it descends from");
     for (int f = 0; f < Cube<D>::facets; ++f) {
-      if (mesh.across(e, f)) continue;
+      if (mesh.across(e, f) || mesh.is_window_face(e, f)) continue;
       // Some domain plane must hold every node of the facet. (Not necessarily
       // the plane of the facet's own axis: a sheared pillow element can turn
       // a facet onto another plane.)

@@ -79,14 +79,16 @@ struct PairingCheck {
     for (ElementId e : s.elements)
       if (!in_pair(e)) return name(e) + " is in the shrink set but outside the pair";
     // The pair's elements, gathered through its cells (only the pair's layers
-    // are visited: the pairs of a pass together visit the grid once).
-    Index<D> lo{}, hi = mesh.grid().extents();
-    lo[axis()] = pair().first_layer;
-    hi[axis()] = pair().first_layer + pair().layers;
-    for_each_index(lo, hi, [&](const Index<D>& i) {
-      const auto& in_cell = mesh.elements_of_cell(mesh.grid().cell_id(i));
-      pair_elements.insert(pair_elements.end(), in_cell.begin(), in_cell.end());
-    });
+    // are visited: the pairs of a pass together visit the grid, or the mesh's
+    // window of it, once).
+    Index<D> lo = mesh.window().lo, hi = mesh.window().hi;
+    lo[axis()] = std::max(lo[axis()], pair().first_layer);
+    hi[axis()] = std::min(hi[axis()], pair().first_layer + pair().layers);
+    if (lo[axis()] < hi[axis()])
+      for_each_index(lo, hi, [&](const Index<D>& i) {
+        const auto& in_cell = mesh.elements_of_cell(mesh.grid().cell_id(i));
+        pair_elements.insert(pair_elements.end(), in_cell.begin(), in_cell.end());
+      });
     std::sort(pair_elements.begin(), pair_elements.end());
     return "";
   }

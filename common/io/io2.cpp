@@ -10,6 +10,7 @@
 namespace pillow::io {
 
 template CellFields cell_fields<2>(const Mesh<2>& mesh, const UniformRefinementZone<2>& urz);
+template CellFields cell_fields<2>(const WholeMesh<2>& mesh, const UniformRefinementZone<2>& urz);
 template void write_vtu<2>(std::ostream& o, const MeshArrays<2>& mesh, const CellFields& f, Encoding enc);
 template void write_legacy_vtk<2>(std::ostream& o, const MeshArrays<2>& mesh, const CellFields& f, Encoding enc);
 template void write_gmsh<2>(std::ostream& o, const MeshArrays<2>& mesh, const CellFields& f);

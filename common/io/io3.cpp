@@ -10,6 +10,7 @@
 namespace pillow::io {
 
 template CellFields cell_fields<3>(const Mesh<3>& mesh, const UniformRefinementZone<3>& urz);
+template CellFields cell_fields<3>(const WholeMesh<3>& mesh, const UniformRefinementZone<3>& urz);
 template void write_vtu<3>(std::ostream& o, const MeshArrays<3>& mesh, const CellFields& f, Encoding enc);
 template void write_legacy_vtk<3>(std::ostream& o, const MeshArrays<3>& mesh, const CellFields& f, Encoding enc);
 template void write_gmsh<3>(std::ostream& o, const MeshArrays<3>& mesh, const CellFields& f);

@@ -14,6 +14,7 @@
 #include <string>
 
 #include "../kernel/mesh.hpp"
+#include "../kernel/refinement_window.hpp"
 #include "../kernel/uniform_refinement_zone.hpp"
 #include "../quality/element_quality.hpp"
 #include "binary_data.hpp"
@@ -26,6 +27,11 @@ namespace pillow::io {
 /// scaled_jacobian (issue 2).
 template <int D>
 CellFields cell_fields(const Mesh<D>& mesh, const UniformRefinementZone<D>& urz);
+
+/// The same of a windowed refinement with the cells beyond its window put back
+/// (kernel/refinement_window.hpp's whole_mesh()): the whole grid's mesh's fields.
+template <int D>
+CellFields cell_fields(const WholeMesh<D>& mesh, const UniformRefinementZone<D>& urz);
 
 /// Write a D-cube mesh as a VTK XML UnstructuredGrid document to `o`.
 template <int D>
@@ -58,7 +64,9 @@ std::string to_legacy_vtk(const Mesh<D>& mesh, const CellFields& f, Encoding enc
 }
 
 extern template CellFields cell_fields<2>(const Mesh<2>& mesh, const UniformRefinementZone<2>& urz);
+extern template CellFields cell_fields<2>(const WholeMesh<2>& mesh, const UniformRefinementZone<2>& urz);
 extern template CellFields cell_fields<3>(const Mesh<3>& mesh, const UniformRefinementZone<3>& urz);
+extern template CellFields cell_fields<3>(const WholeMesh<3>& mesh, const UniformRefinementZone<3>& urz);
 extern template void write_vtu<2>(std::ostream& o, const MeshArrays<2>& mesh, const CellFields& f, Encoding enc);
 extern template void write_vtu<3>(std::ostream& o, const MeshArrays<3>& mesh, const CellFields& f, Encoding enc);
 extern template void write_legacy_vtk<2>(std::ostream& o, const MeshArrays<2>& mesh, const CellFields& f, Encoding enc);

@@ -107,17 +107,45 @@ void put_vtu_array(Writer& w, std::size_t k, const std::vector<VtuArray>& arrays
 }
 }  // namespace detail
 
-template <int D>
-CellFields cell_fields(const Mesh<D>& mesh, const UniformRefinementZone<D>& urz) {
+namespace detail {
+
+/// cell_fields() of `count` elements, each given by its ElementInfo (info(e)) and its corner points (corners(e)).
+template <int D, class Info, class Corners>
+CellFields cell_fields_of(std::int64_t count, const UniformRefinementZone<D>& urz, Info&& info, Corners&& corners) {
   CellFields f{
       {"original_cell", true, {}}, {"in_urz", true, {}}, {"created_pass", true, {}}, {"scaled_jacobian", false, {}}};
-  for (ElementId e = 0; e < mesh.element_count(); ++e) {
-    f[0].values.push_back(static_cast<double>(mesh.info(e).cell));
-    f[1].values.push_back(urz.contains(mesh.info(e).cell) ? 1 : 0);
-    f[2].values.push_back(mesh.info(e).created_pass);
-    f[3].values.push_back(element_scaled_jacobian(mesh, e));
+  for (CellField& field : f) field.values.reserve(static_cast<std::size_t>(count));
+  for (std::int64_t e = 0; e < count; ++e) {
+    const ElementInfo& i = info(e);
+    f[0].values.push_back(static_cast<double>(i.cell));
+    f[1].values.push_back(urz.contains(i.cell) ? 1 : 0);
+    f[2].values.push_back(i.created_pass);
+    f[3].values.push_back(scaled_jacobian<D>(corners(e)));
   }
   return f;
+}
+
+}  // namespace detail
+
+template <int D>
+CellFields cell_fields(const Mesh<D>& mesh, const UniformRefinementZone<D>& urz) {
+  return detail::cell_fields_of<D>(
+      mesh.element_count(), urz,
+      [&](std::int64_t e) -> const ElementInfo& { return mesh.info(static_cast<ElementId>(e)); },
+      [&](std::int64_t e) { return corner_points(mesh, static_cast<ElementId>(e)); });
+}
+
+template <int D>
+CellFields cell_fields(const WholeMesh<D>& mesh, const UniformRefinementZone<D>& urz) {
+  return detail::cell_fields_of<D>(
+      static_cast<std::int64_t>(mesh.elements.size()), urz,
+      [&](std::int64_t e) -> const ElementInfo& { return mesh.infos[static_cast<std::size_t>(e)]; },
+      [&](std::int64_t e) {
+        CornerPoints<D> x;
+        const auto& v = mesh.elements[static_cast<std::size_t>(e)];
+        for (int c = 0; c < Cube<D>::corners; ++c) x[c] = mesh.points[static_cast<std::size_t>(v[c])];
+        return x;
+      });
 }
 
 template <int D>

@@ -10,6 +10,7 @@
 #include "pillow.inl"
 #include "pillow_surface.inl"
 #include "placement_patch.inl"
+#include "refinement_window.inl"
 #include "shrink_set.inl"
 #include "structured_grid.inl"
 #include "surface_cones.inl"
@@ -46,7 +47,19 @@ template int place_worst_patches<2>(Mesh<2>& mesh);
 template PillowResult pillow<2>(Mesh<2>& mesh, const ShrinkSet& s, int pass, const PlacementOptions& placement);
 template std::vector<int> pass_axes<2>(const RefinementOptions&);
 template RefinementResult<2> two_refine<2>(std::shared_ptr<const StructuredGrid<2>>, const UniformRefinementZone<2>&,
-                                           const RefinementOptions&, const RefinementObserver<2>&);
+                                           const RefinementOptions&, const RefinementObserver<2>&,
+                                           const std::optional<CellWindow<2>>&);
+template CellWindow<2> window_around<2>(const UniformRefinementZone<2>&, int);
+template std::vector<CellWindow<2>> windows_to_try<2>(const UniformRefinementZone<2>&);
+template bool window_held<2>(const RefinementResult<2>&);
+template RefinementResult<2> two_refine_on_window<2>(std::shared_ptr<const StructuredGrid<2>>,
+                                                     const UniformRefinementZone<2>&, const RefinementOptions&,
+                                                     const std::function<RefinementObserver<2>(int)>&);
+template ElementId whole_element<2>(const Mesh<2>&, ElementId);
+template NodeId whole_node<2>(const Mesh<2>&, NodeId);
+template WholeMesh<2> whole_mesh<2>(const Mesh<2>&);
+template std::uint64_t window_memory_estimate<2>(const StructuredGrid<2>&, const UniformRefinementZone<2>&,
+                                                 const CellWindow<2>&, int);
 template std::int64_t halo_cells<2>(const UniformRefinementZone<2>& urz, int radius);
 template std::int64_t element_estimate<2>(const StructuredGrid<2>& grid, const UniformRefinementZone<2>& urz, int refinement);
 template std::uint64_t refinement_memory_estimate<2>(const StructuredGrid<2>& grid, const UniformRefinementZone<2>& urz,

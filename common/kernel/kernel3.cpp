@@ -10,6 +10,7 @@
 #include "pillow.inl"
 #include "pillow_surface.inl"
 #include "placement_patch.inl"
+#include "refinement_window.inl"
 #include "shrink_set.inl"
 #include "structured_grid.inl"
 #include "surface_cones.inl"
@@ -46,7 +47,19 @@ template int place_worst_patches<3>(Mesh<3>& mesh);
 template PillowResult pillow<3>(Mesh<3>& mesh, const ShrinkSet& s, int pass, const PlacementOptions& placement);
 template std::vector<int> pass_axes<3>(const RefinementOptions&);
 template RefinementResult<3> two_refine<3>(std::shared_ptr<const StructuredGrid<3>>, const UniformRefinementZone<3>&,
-                                           const RefinementOptions&, const RefinementObserver<3>&);
+                                           const RefinementOptions&, const RefinementObserver<3>&,
+                                           const std::optional<CellWindow<3>>&);
+template CellWindow<3> window_around<3>(const UniformRefinementZone<3>&, int);
+template std::vector<CellWindow<3>> windows_to_try<3>(const UniformRefinementZone<3>&);
+template bool window_held<3>(const RefinementResult<3>&);
+template RefinementResult<3> two_refine_on_window<3>(std::shared_ptr<const StructuredGrid<3>>,
+                                                     const UniformRefinementZone<3>&, const RefinementOptions&,
+                                                     const std::function<RefinementObserver<3>(int)>&);
+template ElementId whole_element<3>(const Mesh<3>&, ElementId);
+template NodeId whole_node<3>(const Mesh<3>&, NodeId);
+template WholeMesh<3> whole_mesh<3>(const Mesh<3>&);
+template std::uint64_t window_memory_estimate<3>(const StructuredGrid<3>&, const UniformRefinementZone<3>&,
+                                                 const CellWindow<3>&, int);
 template std::int64_t halo_cells<3>(const UniformRefinementZone<3>& urz, int radius);
 template std::int64_t element_estimate<3>(const StructuredGrid<3>& grid, const UniformRefinementZone<3>& urz, int refinement);
 template std::uint64_t refinement_memory_estimate<3>(const StructuredGrid<3>& grid, const UniformRefinementZone<3>& urz,

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "cell_window.hpp"
 #include "structured_grid.hpp"
 #include "uniform_refinement_zone.hpp"
 
@@ -45,7 +46,22 @@ template <int D>
 std::uint64_t refinement_memory_estimate(const StructuredGrid<D>& grid, const UniformRefinementZone<D>& urz,
                                          bool smoothing, int refinement = 2);
 
+/// Bytes per cell beyond the window of a refinement on one (refinement_window.hpp): Ω_URZ's flag, the
+/// shrink-set history's and halo_cells()' two, a byte each.
+inline constexpr std::uint64_t kBytesPerCellBeyondWindow = 4;
+
+/// Peak memory of `pillowref refine` on `window` of the grid, bytes: refinement_memory_estimate() of the window's
+/// cells and elements, and kBytesPerCellBeyondWindow for each other cell.
+/// @pre every Ω_URZ cell lies in the window.
+template <int D>
+std::uint64_t window_memory_estimate(const StructuredGrid<D>& grid, const UniformRefinementZone<D>& urz,
+                                     const CellWindow<D>& window, int refinement = 2);
+
+extern template std::uint64_t window_memory_estimate<2>(const StructuredGrid<2>&, const UniformRefinementZone<2>&,
+                                                        const CellWindow<2>&, int);
 extern template std::int64_t halo_cells<2>(const UniformRefinementZone<2>& urz, int radius);
+extern template std::uint64_t window_memory_estimate<3>(const StructuredGrid<3>&, const UniformRefinementZone<3>&,
+                                                        const CellWindow<3>&, int);
 extern template std::int64_t halo_cells<3>(const UniformRefinementZone<3>& urz, int radius);
 extern template std::int64_t element_estimate<2>(const StructuredGrid<2>& grid, const UniformRefinementZone<2>& urz,
                                                  int refinement);

@@ -67,4 +67,13 @@ std::uint64_t refinement_memory_estimate(const StructuredGrid<D>& grid, const Un
          (kBytesPerElement + (smoothing ? kSmoothingBytesPerElement : 0)) * elements;
 }
 
+template <int D>
+std::uint64_t window_memory_estimate(const StructuredGrid<D>& grid, const UniformRefinementZone<D>& urz,
+                                     const CellWindow<D>& window, int refinement) {
+  const auto cells = static_cast<std::uint64_t>(window.cell_count());
+  const auto beyond = static_cast<std::uint64_t>(grid.cell_count()) - cells;
+  const auto elements = static_cast<std::uint64_t>(element_estimate(grid, urz, refinement)) - beyond;
+  return kBaseBytes + kBytesPerGridCell * cells + kBytesPerElement * elements + kBytesPerCellBeyondWindow * beyond;
+}
+
 }  // namespace pillow

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "../numerics/cube.hpp"
+#include "cell_window.hpp"
 #include "structured_grid.hpp"
 
 namespace pillow {
@@ -52,11 +53,24 @@ class Mesh {
   /// The original grid as a mesh: one element per cell. The mesh shares the
   /// grid (its parametric-to-physical map and its boundary planes).
   explicit Mesh(std::shared_ptr<const StructuredGrid<D>> grid);
+  /// The cells of `window` only, as elements 0, 1, ... in the grid's
+  /// lexicographic order, and the window's nodes as nodes 0, 1, ... in the
+  /// same order (cell_window.hpp). Parameters and physical points are the
+  /// grid's. Beyond the window the mesh has no elements: a facet on a window
+  /// side that is not a grid side has nothing across it.
+  /// @pre window lies in the grid, with at least one cell per axis.
+  Mesh(std::shared_ptr<const StructuredGrid<D>> grid, const CellWindow<D>& window);
 
   const StructuredGrid<D>& grid() const { return *grid_; }
   const std::shared_ptr<const StructuredGrid<D>>& shared_grid() const { return grid_; }
   std::int32_t element_count() const { return static_cast<std::int32_t>(elements_.size()); }
   std::int32_t node_count() const { return static_cast<std::int32_t>(param_.size()); }
+  /// The cells the mesh materialises (the whole grid unless made on a window).
+  const CellWindow<D>& window() const { return window_; }
+  /// Nodes 0 .. original_node_count()-1 are the grid's nodes of the window;
+  /// the pillows create the rest.
+  NodeId original_node_count() const { return original_nodes_; }
+  bool is_original_node(NodeId n) const { return n < original_nodes_; }
 
   const Corners& element(ElementId e) const { return elements_[e]; }
   const ElementInfo& info(ElementId e) const { return info_[e]; }
@@ -75,8 +89,11 @@ class Mesh {
   void move_physical(NodeId n, const Point<D>& x) { x_[n] = x; }
 
   const std::vector<ElementId>& elements_of_node(NodeId n) const { return node_elements_[n]; }
+  /// The elements descending from original cell `cell` (a grid cell id); none for a cell beyond the window.
   const std::vector<ElementId>& elements_of_cell(std::int64_t cell) const {
-    return cell_elements_[static_cast<std::size_t>(cell)];
+    if (whole_) return cell_elements_[static_cast<std::size_t>(cell)];
+    const Index<D> c = grid_->cell_index(cell);
+    return window_.contains(c) ? cell_elements_[static_cast<std::size_t>(window_.local_cell(c))] : no_elements_;
   }
 
   /// Original-cell layer of element e along axis d.
@@ -89,6 +106,12 @@ class Mesh {
   /// nullopt when f lies on the domain boundary.
   std::optional<Facet> across(ElementId e, int f) const;
 
+  /// True when facet f of e lies on a side of the mesh's window that is not a side of the grid (cell_window.hpp).
+  bool on_window_side(ElementId e, int f) const;
+  /// True when facet f of e lies on a window side inside the grid and is the grid's own face there: e is an
+  /// original element and the facet's nodes are the grid's. Beyond it lies the grid's next cell, implicit and
+  /// untouched, whose face it matches node for node: the claims take it as an interior face.
+  bool is_window_face(ElementId e, int f) const;
   /// Local facet of e whose node set equals fn, or -1.
   int facet_with_nodes(ElementId e, const FacetNodes& fn) const;
 
@@ -103,6 +126,10 @@ class Mesh {
 
  private:
   std::shared_ptr<const StructuredGrid<D>> grid_;
+  CellWindow<D> window_;
+  bool whole_ = true;  ///< window_ is the whole grid: a cell's id is its slot in cell_elements_
+  NodeId original_nodes_ = 0;
+  std::vector<ElementId> no_elements_;
   std::vector<Point<D>> param_;
   std::vector<Point<D>> x_;
   std::vector<Corners> elements_;

@@ -9,25 +9,41 @@
 namespace pillow {
 
 template <int D>
-Mesh<D>::Mesh(std::shared_ptr<const StructuredGrid<D>> shared) : grid_(std::move(shared)) {
+Mesh<D>::Mesh(std::shared_ptr<const StructuredGrid<D>> shared)
+    : Mesh(shared, CellWindow<D>::whole(shared->extents())) {}
+
+template <int D>
+Mesh<D>::Mesh(std::shared_ptr<const StructuredGrid<D>> shared, const CellWindow<D>& window)
+    : grid_(std::move(shared)), window_(window), whole_(window.is_whole(grid_->extents())) {
   const StructuredGrid<D>& grid = *grid_;
-  const std::int64_t nn = grid.node_count();
+  const std::int64_t nn = window.node_count();
+  original_nodes_ = static_cast<NodeId>(nn);
   param_.reserve(static_cast<std::size_t>(nn));
-  x_ = grid.nodes();
-  for (std::int64_t k = 0; k < nn; ++k) param_.push_back(grid.node_index_to_param(k));
+  if (whole_) {
+    x_ = grid.nodes();
+    for (std::int64_t k = 0; k < nn; ++k) param_.push_back(grid.node_index_to_param(k));
+  } else {
+    x_.reserve(static_cast<std::size_t>(nn));
+    for (std::int64_t k = 0; k < nn; ++k) {
+      const std::int64_t id = grid.node_id(window.node_of_local(k));
+      param_.push_back(grid.node_index_to_param(id));
+      x_.push_back(grid.node(id));
+    }
+  }
   node_elements_.resize(static_cast<std::size_t>(nn));
-  const std::int64_t nc = grid.cell_count();
+  const std::int64_t nc = window.cell_count();
   cell_elements_.resize(static_cast<std::size_t>(nc));
-  for (std::int64_t id = 0; id < nc; ++id) {
-    const Index<D> c = grid.cell_index(id);
+  const Index<D> node_extents = window.node_extents();
+  for (std::int64_t local = 0; local < nc; ++local) {
+    const Index<D> c = window.cell_of_local(local);
     Corners v{};
     for (int k = 0; k < Cube<D>::corners; ++k) {
-      Index<D> n = c;
-      for (int d = 0; d < D; ++d) n[d] += Cube<D>::coordinate(k, d);
-      v[k] = static_cast<NodeId>(grid.node_id(n));
+      Index<D> n{};
+      for (int d = 0; d < D; ++d) n[d] = c[d] - window.lo[d] + Cube<D>::coordinate(k, d);
+      v[k] = static_cast<NodeId>(linear_index(node_extents, n));
     }
     ElementInfo info;
-    info.cell = id;
+    info.cell = grid.cell_id(c);
     add_element(v, info);
   }
 }
@@ -62,6 +78,26 @@ std::optional<Facet> Mesh<D>::across(ElementId e, int f) const {
 }
 
 template <int D>
+bool Mesh<D>::on_window_side(ElementId e, int f) const {
+  if (whole_) return false;
+  const int a = Cube<D>::facet_axis(f);
+  const bool high = Cube<D>::facet_side(f) != 0;
+  const double plane = high ? window_.hi[a] : window_.lo[a];
+  if (high ? window_.hi[a] == grid_->extent(a) : window_.lo[a] == 0) return false;
+  for (NodeId n : facet_nodes(e, f))
+    if (param_[n][a] != plane) return false;
+  return true;
+}
+
+template <int D>
+bool Mesh<D>::is_window_face(ElementId e, int f) const {
+  if (!on_window_side(e, f) || e >= window_.cell_count()) return false;
+  for (NodeId n : facet_nodes(e, f))
+    if (!is_original_node(n)) return false;
+  return true;
+}
+
+template <int D>
 int Mesh<D>::facet_with_nodes(ElementId e, const FacetNodes& fn) const {
   unsigned mask = 0;  // corners of e that are in fn
   for (int k = 0; k < Cube<D>::corners; ++k)
@@ -85,7 +121,9 @@ ElementId Mesh<D>::add_element(Corners v, ElementInfo info) {
   elements_.push_back(v);
   info_.push_back(info);
   for (NodeId n : v) node_elements_[n].push_back(e);
-  cell_elements_[static_cast<std::size_t>(info.cell)].push_back(e);
+  const std::size_t slot = whole_ ? static_cast<std::size_t>(info.cell)
+                                  : static_cast<std::size_t>(window_.local_cell(grid_->cell_index(info.cell)));
+  cell_elements_[slot].push_back(e);
   return e;
 }
 

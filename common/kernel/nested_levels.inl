@@ -175,7 +175,7 @@ LeveledMesh<D> compose_levels(const std::vector<LevelInput<D>>& levels) {
     NodeId& slot = node_of[k][static_cast<std::size_t>(n)];
     if (slot != -1) return slot;
     const Mesh<D>& mesh = *levels[k].mesh;
-    if (k > 0 && n < mesh.grid().node_count()) {
+    if (k > 0 && mesh.is_original_node(n)) {
       const NodeId coarse = (*levels[k].coarse_node)[static_cast<std::size_t>(n)];
       if (coarse != -1) {
         // A node of the coarser zone's boundary: it must not have moved.

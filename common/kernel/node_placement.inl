@@ -354,7 +354,7 @@ int place_duplicates(Mesh<D>& mesh, std::vector<Duplicate<D>>& dups, const std::
     for (ElementId e : affected)
       if (select(e))
         for (NodeId n : mesh.element(e))
-          if (n >= grid.node_count()) nodes.push_back(n);
+          if (!mesh.is_original_node(n)) nodes.push_back(n);
     std::sort(nodes.begin(), nodes.end());
     nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
     std::vector<MovableNode> out;
@@ -502,7 +502,7 @@ int place_duplicates(Mesh<D>& mesh, std::vector<Duplicate<D>>& dups, const std::
 
 template <int D>
 int repair_low_elements(Mesh<D>& mesh, const PlacementOptions& opt) {
-  const NodeId grid_nodes = static_cast<NodeId>(mesh.grid().node_count());
+  const NodeId grid_nodes = mesh.original_node_count();
   std::vector<ElementId> low;
   for (ElementId e = 0; e < mesh.element_count(); ++e) {
     const auto& v = mesh.element(e);

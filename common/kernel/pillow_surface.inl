@@ -48,6 +48,8 @@ std::vector<Facet> pillow_surface(const Mesh<D>& mesh, const std::vector<Element
         if (!in_s.contains(nb->element)) out.push_back({e, f});
       } else {
         const BoundaryPlane plane = boundary_plane_of_facet(mesh, e, f);
+        if (plane.axis < 0 && mesh.on_window_side(e, f))
+          throw WindowTooSmall("a shrink set reaches a side of the window inside the grid");
         if (plane.axis < 0)
           throw std::logic_error("a facet without a neighbour is not on the domain boundary (non-conformal mesh)");
         if (pillow_boundary_face(pair, mesh.grid().extent(pair.axis), plane)) out.push_back({e, f});

@@ -56,8 +56,7 @@ struct PlacementPatchProblem {
   std::vector<Eigen::Matrix<double, D, D>> tangents;  // per node with variables: the grid map's tangents, transposed
 
   explicit PlacementPatchProblem(Mesh<D>& m)
-      : mesh(m), grid(m.grid()), grid_nodes(static_cast<NodeId>(m.grid().node_count())),
-        parametric_too(!m.grid().uniform()) {
+      : mesh(m), grid(m.grid()), grid_nodes(m.original_node_count()), parametric_too(!m.grid().uniform()) {
     const auto nodes = static_cast<std::size_t>(mesh.node_count());
     u.resize(nodes);
     x.resize(nodes);

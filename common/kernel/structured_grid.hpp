@@ -49,7 +49,7 @@ class StructuredGrid {
   bool uniform() const { return uniform_; }
 
   std::int64_t cell_count() const;
-  std::int64_t node_count() const { return static_cast<std::int64_t>(nodes_.size()); }
+  std::int64_t node_count() const { return node_count_; }
 
   std::int64_t cell_id(const Index<D>& c) const { return linear_index(extents_, c); }
   Index<D> cell_index(std::int64_t id) const { return multi_index(extents_, id); }
@@ -57,8 +57,13 @@ class StructuredGrid {
   std::int64_t node_id(const Index<D>& n) const { return linear_index(node_extents_, n); }
   /// Parametric position of node `id`: its index.
   Point<D> node_index_to_param(std::int64_t id) const;
-  const Point<D>& node(std::int64_t id) const { return nodes_[static_cast<std::size_t>(id)]; }
-  const std::vector<Point<D>>& nodes() const { return nodes_; }
+  /// Physical position of node `id`: its index on the uniform grid (which stores no coordinates: a refinement on a
+  /// window touches only the nodes of the window), the user's coordinates otherwise.
+  Point<D> node(std::int64_t id) const {
+    return uniform_ ? node_index_to_param(id) : nodes_[static_cast<std::size_t>(id)];
+  }
+  /// Every node's physical position, in id order.
+  std::vector<Point<D>> nodes() const;
 
   /// Physical position of a parametric point.
   /// @param p  parametric coordinates, p_d in [0, N_d].
@@ -78,7 +83,8 @@ class StructuredGrid {
  private:
   Index<D> extents_;
   Index<D> node_extents_;  ///< extents + 1
-  std::vector<Point<D>> nodes_;
+  std::int64_t node_count_ = 0;
+  std::vector<Point<D>> nodes_;  ///< empty on the uniform grid
   bool uniform_ = true;
   /// The cell map() interpolates at p (the one whose floor p is in, clamped to the grid), its corners and p's
   /// coordinates in it.

@@ -25,17 +25,24 @@ StructuredGrid<D>::StructuredGrid(Index<D> extents) : extents_(extents) {
       throw std::invalid_argument("grid is too large: more than " + std::to_string(kMaxNodes) + " nodes");
     node_extents_[d] = extents[d] + 1;
   }
-  nodes_.resize(static_cast<std::size_t>(n));
-  for (std::int64_t k = 0; k < n; ++k) nodes_[static_cast<std::size_t>(k)] = node_index_to_param(k);
+  node_count_ = n;
 }
 
 template <int D>
 StructuredGrid<D>::StructuredGrid(Index<D> extents, std::vector<Point<D>> nodes) : StructuredGrid(extents) {
-  if (nodes.size() != nodes_.size())
-    throw std::invalid_argument("expected " + std::to_string(nodes_.size()) + " node coordinates, got " +
+  if (static_cast<std::int64_t>(nodes.size()) != node_count_)
+    throw std::invalid_argument("expected " + std::to_string(node_count_) + " node coordinates, got " +
                                 std::to_string(nodes.size()));
   nodes_ = std::move(nodes);
   uniform_ = false;
+}
+
+template <int D>
+std::vector<Point<D>> StructuredGrid<D>::nodes() const {
+  if (!uniform_) return nodes_;
+  std::vector<Point<D>> out(static_cast<std::size_t>(node_count_));
+  for (std::int64_t k = 0; k < node_count_; ++k) out[static_cast<std::size_t>(k)] = node_index_to_param(k);
+  return out;
 }
 
 template <int D>

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -91,13 +92,19 @@ bool refines_every_axis(const RefinementOptions& opt) {
 
 /// Two-refine `grid` on the zone `urz` (or three-refine it, when
 /// opt.refinement is 3: the same passes over one-layer pairs).
-/// @param grid  shared with the result: its mesh maps parameters through it.
-/// @pre urz.extents() == grid->extents().
+/// @param grid    shared with the result: its mesh maps parameters through it.
+/// @param window  the cells the mesh materialises (cell_window.hpp); none: the
+///                whole grid. The passes sweep the grid's own slice pairs
+///                either way. Whether a window held the refinement (no shrink
+///                set came near a side of it inside the grid) is
+///                window_held()'s to say (refinement_window.hpp).
+/// @pre urz.extents() == grid->extents(); every Ω_URZ cell lies in the window.
 /// @post every Ω_URZ cell is covered by exactly opt.refinement^(number of
 ///       passes) elements (claim 4), the mesh is conformal (claim 2).
 template <int D>
 RefinementResult<D> two_refine(std::shared_ptr<const StructuredGrid<D>> grid, const UniformRefinementZone<D>& urz,
-                               const RefinementOptions& opt, const RefinementObserver<D>& observer = {});
+                               const RefinementOptions& opt, const RefinementObserver<D>& observer = {},
+                               const std::optional<CellWindow<D>>& window = std::nullopt);
 
 /// The same on a copy of `grid`, which the result then owns.
 template <int D>
@@ -110,9 +117,9 @@ extern template std::vector<int> pass_axes<2>(const RefinementOptions&);
 extern template std::vector<int> pass_axes<3>(const RefinementOptions&);
 extern template RefinementResult<2> two_refine<2>(std::shared_ptr<const StructuredGrid<2>>,
                                                   const UniformRefinementZone<2>&, const RefinementOptions&,
-                                                  const RefinementObserver<2>&);
+                                                  const RefinementObserver<2>&, const std::optional<CellWindow<2>>&);
 extern template RefinementResult<3> two_refine<3>(std::shared_ptr<const StructuredGrid<3>>,
                                                   const UniformRefinementZone<3>&, const RefinementOptions&,
-                                                  const RefinementObserver<3>&);
+                                                  const RefinementObserver<3>&, const std::optional<CellWindow<3>>&);
 
 }  // namespace pillow

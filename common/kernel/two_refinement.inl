@@ -33,17 +33,23 @@ std::vector<int> pass_axes(const RefinementOptions& opt) {
 template <int D>
 RefinementResult<D> two_refine(std::shared_ptr<const StructuredGrid<D>> shared_grid,
                                const UniformRefinementZone<D>& urz, const RefinementOptions& opt,
-                               const RefinementObserver<D>& observer) {
+                               const RefinementObserver<D>& observer, const std::optional<CellWindow<D>>& window) {
   const StructuredGrid<D>& grid = *shared_grid;
   if (urz.extents() != grid.extents()) throw std::invalid_argument("selection and grid extents differ");
   const std::vector<int> axes = pass_axes<D>(opt);
-  RefinementResult<D> out{Mesh<D>(shared_grid), {}, {}, {}, {}, 0, opt.refinement};
+  const CellWindow<D> cells = window ? *window : CellWindow<D>::whole(grid.extents());
+  const std::vector<std::int64_t> urz_cells = urz.cells();
+  for (int d = 0; d < D; ++d)
+    if (cells.lo[d] < 0 || cells.hi[d] > grid.extent(d) || cells.lo[d] >= cells.hi[d])
+      throw std::invalid_argument("the window is not a box of the grid's cells");
+  for (std::int64_t c : urz_cells)
+    if (!cells.contains(grid.cell_index(c))) throw std::invalid_argument("a selected cell lies beyond the window");
+  RefinementResult<D> out{Mesh<D>(shared_grid, cells), {}, {}, {}, {}, 0, opt.refinement};
   const int width = opt.refinement == 3 ? 1 : 2;  // three-refinement: one-layer pairs
   PlacementOptions placement = opt.placement;
   if (opt.refinement == 3) placement.rho = opt.placement.rho * 2 / 3;
   Mesh<D>& mesh = out.mesh;
   out.ever_in_shrink_set.assign(static_cast<std::size_t>(grid.cell_count()), 0);
-  const std::vector<std::int64_t> urz_cells = urz.cells();
   std::vector<std::int64_t> history_cells;  // cells holding elements in, or made by, a shrink set
   Marks marks;
   ShrinkSetOptions sopt;

@@ -220,7 +220,7 @@ SmoothingProblem<D> smoothing_problem(const Mesh<D>& mesh, SmoothScope scope, co
       flat[2 * a + side] = flat_side(grid, a, side);
       planar[2 * a + side] = flat[2 * a + side] || planar_side(grid, a, side);
     }
-  const NodeId first_created = static_cast<NodeId>(grid.node_count());
+  const NodeId first_created = mesh.original_node_count();
   p.free.assign(static_cast<std::size_t>(mesh.node_count()), 0);
   p.slide.assign(static_cast<std::size_t>(mesh.node_count()), 0);
   p.whole_side.assign(static_cast<std::size_t>(mesh.node_count()), 0);

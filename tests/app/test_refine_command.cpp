@@ -2,7 +2,10 @@
 // every refusal one line naming the option.
 #include <doctest/doctest.h>
 
+#include <sstream>
+
 #include "common/app/refine_command.hpp"
+#include "support/scratch_files.hpp"
 
 using namespace pillow;
 using app::RefineRequest;
@@ -43,4 +46,73 @@ TEST_CASE("refine request: refusals name what is wrong") {
   RefineRequest iterations;
   iterations.smooth_iterations = -1;
   CHECK_THROWS_WITH(app::smooth_options(iterations), doctest::Contains("--smooth-iterations must be between 0 and 100000"));
+}
+
+namespace refine_window_cases {
+
+/// run_refine<D> of `q` with and without --whole-grid: exit codes, summaries and meshes (as .vtu and, binary, as
+/// .vtu again) must be the same bytes.
+template <int D>
+void same_as_whole_grid(RefineRequest q, const std::string& name) {
+  const auto dir = pillow_test::fresh_dir("window-" + name);
+  std::string files[2][3];
+  int status[2];
+  for (int whole = 0; whole < 2; ++whole) {
+    q.whole_grid = whole != 0;
+    const std::string stem = (dir / (whole ? "whole" : "window")).string();
+    for (int binary = 0; binary < 2; ++binary) {
+      q.binary = binary != 0;
+      q.output = stem + (binary ? "-binary.vtu" : ".vtu");
+      q.summary = stem + ".json";
+      std::ostringstream out, err;
+      status[whole] = app::run_refine<D>(q, out, err);
+      INFO(err.str());
+      files[whole][binary] = pillow_test::contents(q.output);
+      CHECK(!files[whole][binary].empty());
+    }
+    files[whole][2] = pillow_test::contents(q.summary);
+  }
+  CAPTURE(name);
+  CHECK(status[0] == status[1]);
+  CHECK(status[0] == 0);
+  CHECK(files[0][0] == files[1][0]);
+  CHECK(files[0][1] == files[1][1]);
+  CHECK(files[0][2] == files[1][2]);
+}
+
+RefineRequest request(std::vector<int> grid, std::vector<std::string> select) {
+  RefineRequest q;
+  q.grid = std::move(grid);
+  q.select = std::move(select);
+  q.smooth = SmoothMethod::None;
+  q.quiet = true;
+  return q;
+}
+
+}  // namespace refine_window_cases
+
+TEST_CASE("refine on a window: the same files as --whole-grid") {
+  using refine_window_cases::request;
+  using refine_window_cases::same_as_whole_grid;
+  // A box far from every side of a large grid: the window is a small part of it.
+  same_as_whole_grid<3>(request({40, 36, 32}, {"box:17:23,15:19,14:20"}), "box3");
+  // Scattered cells: a window around all of them.
+  same_as_whole_grid<3>(request({30, 30, 30}, {"box:8:9,8:9,8:9", "box:12:13,20:21,9:10", "box:21:22,10:11,19:20"}),
+                        "scattered3");
+  // A ball touching the grid's low sides: the window reaches them there.
+  same_as_whole_grid<3>(request({32, 28, 28}, {"sphere:0.0,0.0,0.0,6.0"}), "corner3");
+  RefineRequest c = request({36, 36, 36}, {"sphere:18.0,18.0,18.0,4.5"});
+  c.alternative = Alternative::C;
+  same_as_whole_grid<3>(c, "alternative-c");
+  RefineRequest three = request({36, 30, 30}, {"box:16:20,14:17,13:17"});
+  three.refinement = 3;
+  same_as_whole_grid<3>(three, "three-refinement");
+  RefineRequest axis = request({30, 30, 30}, {"box:12:17,12:16,13:15"});
+  axis.axes = {2};
+  axis.pair_offset = 1;
+  same_as_whole_grid<3>(axis, "one-axis");
+  same_as_whole_grid<2>(request({200, 160}, {"sphere:90.0,70.0,15.0"}), "ball2");
+  RefineRequest a = request({120, 120}, {"box:50:52,60:70", "box:70:71,40:41"});
+  a.alternative = Alternative::A;
+  same_as_whole_grid<2>(a, "alternative-a2");
 }

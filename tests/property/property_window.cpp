@@ -1,0 +1,164 @@
+// Property tests of two-refinement on a window of the grid
+// (common/kernel/refinement_window.hpp, INTERPRETATIONS I31): a region drawn
+// as the claims' properties draw it, set in a larger uniform grid, refined
+// once on the whole grid and once on the first window that holds it; the two
+// must be the same refinement, entry for entry and bit for bit.
+// Run longer or larger, or replay a failure: README, "Property tests".
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cstring>
+#include <optional>
+#include <sstream>
+
+#include "common/kernel/refinement_window.hpp"
+#include "support/rapidcheck_doctest.hpp"
+#include "support/region_generators.hpp"
+
+using namespace pillow;
+using pillow_test::RegionCase;
+
+namespace window_properties {
+
+/// The drawn region with up to 6 unselected layers added on each side of each axis (none on some: the region
+/// then touches the grid's boundary there).
+template <int D>
+RegionCase<D> padded(const RegionCase<D>& r) {
+  Index<D> below{}, above{};
+  RegionCase<D> out;
+  for (int d = 0; d < D; ++d) {
+    below[d] = *rc::gen::inRange(0, 7).as("unselected layers below");
+    above[d] = *rc::gen::inRange(0, 7).as("unselected layers above");
+    out.extents[d] = r.extents[d] + below[d] + above[d];
+  }
+  out.selected.assign(static_cast<std::size_t>(out.cell_count()), 0);
+  for (std::int64_t c = 0; c < r.cell_count(); ++c) {
+    Index<D> k = multi_index(r.extents, c);
+    for (int d = 0; d < D; ++d) k[d] += below[d];
+    out.selected[static_cast<std::size_t>(out.cell_id(k))] = r.selected[static_cast<std::size_t>(c)];
+  }
+  return out;
+}
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+template <int D>
+std::string point_text(const Point<D>& p) {
+  std::ostringstream o;
+  o.precision(17);
+  o << "(" << p.transpose() << ")";
+  return o.str();
+}
+
+/// The first difference between the whole grid's refinement and a windowed one, or "".
+template <int D>
+std::string first_difference(const RefinementResult<D>& whole, const RefinementResult<D>& windowed) {
+  const Mesh<D>& a = whole.mesh;
+  const Mesh<D>& b = windowed.mesh;
+  const WholeMesh<D> w = whole_mesh(b);
+  if (static_cast<std::int64_t>(w.elements.size()) != a.element_count() ||
+      static_cast<std::int64_t>(w.points.size()) != a.node_count())
+    return std::to_string(a.element_count()) + " elements and " + std::to_string(a.node_count()) +
+           " nodes on the whole grid, " + std::to_string(w.elements.size()) + " and " +
+           std::to_string(w.points.size()) + " put back from the window";
+  for (ElementId e = 0; e < a.element_count(); ++e) {
+    const auto s = static_cast<std::size_t>(e);
+    if (w.elements[s] != a.element(e)) return "element " + std::to_string(e) + "'s nodes differ";
+    const ElementInfo &x = a.info(e), &y = w.infos[s];
+    if (x.cell != y.cell || x.created_pass != y.created_pass || x.sheet_mask != y.sheet_mask ||
+        x.shrink_pass != y.shrink_pass)
+      return "element " + std::to_string(e) + "'s cell, pass or sheets differ";
+  }
+  for (NodeId n = 0; n < a.node_count(); ++n)
+    for (int d = 0; d < D; ++d)
+      if (!same_bits(a.x(n)[d], w.points[static_cast<std::size_t>(n)][d]))
+        return "node " + std::to_string(n) + " at " + point_text<D>(a.x(n)) + " on the whole grid, " +
+               point_text<D>(w.points[static_cast<std::size_t>(n)]) + " in the window";
+  for (NodeId n = 0; n < b.node_count(); ++n) {
+    const NodeId m = whole_node(b, n);
+    for (int d = 0; d < D; ++d)
+      if (!same_bits(a.param(m)[d], b.param(n)[d])) return "node " + std::to_string(m) + "'s parameters differ";
+  }
+  if (whole.ever_in_shrink_set != windowed.ever_in_shrink_set) return "the cells ever in a shrink set differ";
+  if (whole.pairs.size() != windowed.pairs.size()) return "the processed pairs differ in number";
+  for (std::size_t k = 0; k < whole.pairs.size(); ++k) {
+    const PairRecord &p = whole.pairs[k], &q = windowed.pairs[k];
+    if (p.pass != q.pass || !(p.pair == q.pair) || p.shrink_set_size != q.shrink_set_size ||
+        p.surface_faces != q.surface_faces || p.residual_saddles != q.residual_saddles)
+      return "processed pair " + std::to_string(k) + " differs";
+  }
+  if (whole.repairs.size() != windowed.repairs.size()) return "the repairs differ in number";
+  for (std::size_t k = 0; k < whole.repairs.size(); ++k) {
+    const Repair &p = whole.repairs[k], &q = windowed.repairs[k];
+    if (p.kind != q.kind || p.pass != q.pass || p.first_layer != q.first_layer || p.nodes != q.nodes ||
+        p.elements_added != q.elements_added)
+      return "repair " + std::to_string(k) + " differs";
+  }
+  if (whole.invalid_after_placement != windowed.invalid_after_placement)
+    return "the elements placement left invalid differ in number";
+  return "";
+}
+
+template <int D>
+void window_gives_the_whole_grids_refinement(const RegionCase<D>& drawn) {
+  const RegionCase<D> region = padded(drawn);
+  const UniformRefinementZone<D> zone = region.zone();
+  RC_PRE(!zone.empty());
+  RefinementOptions opt;
+  opt.alternative = *rc::gen::element(Alternative::A, Alternative::B, Alternative::C, Alternative::D).as("Alternative");
+  opt.refinement = *rc::gen::element(2, 3).as("refinement");
+  if (opt.refinement == 2) opt.pair_offset = *rc::gen::inRange(0, 2).as("slice-pair offset");
+  opt.saddle_repair = *rc::gen::element(true, false).as("saddle repair");
+  opt.selection = *rc::gen::element(ShrinkSetSelection::Element, ShrinkSetSelection::WholeCell).as("shrink sets");
+  if (*rc::gen::inRange(0, 4).as("passes on fewer or reordered axes (0: yes)") == 0) {
+    opt.axes = *rc::gen::container<std::vector<int>>(*rc::gen::inRange(1, D + 1).as("passes"), rc::gen::inRange(0, D));
+    std::sort(opt.axes.begin(), opt.axes.end());
+    opt.axes.erase(std::unique(opt.axes.begin(), opt.axes.end()), opt.axes.end());
+    if (*rc::gen::arbitrary<bool>().as("reverse the axes")) std::reverse(opt.axes.begin(), opt.axes.end());
+  }
+  const auto grid = std::make_shared<const StructuredGrid<D>>(region.extents);
+  const RefinementResult<D> whole = two_refine<D>(grid, zone, opt);
+  // The windows production tries (windows_to_try()), after tighter ones than it starts with (margins 0, 1, 2, 3, 5):
+  // every window window_held() accepts must give the whole grid's refinement.
+  std::vector<CellWindow<D>> windows;
+  for (int margin : {0, 1, 2, 3, 5}) windows.push_back(window_around(zone, margin));
+  for (const CellWindow<D>& w : windows_to_try(zone)) windows.push_back(w);
+  windows.erase(std::unique(windows.begin(), windows.end()), windows.end());
+  int held = 0;
+  for (const CellWindow<D>& w : windows) {
+    std::optional<RefinementResult<D>> attempt;
+    try {
+      attempt.emplace(two_refine<D>(grid, zone, opt, {}, w));
+    } catch (const WindowTooSmall&) {
+      if (w.is_whole(region.extents)) RC_FAIL("the whole grid is too small a window");
+      continue;
+    }
+    const RefinementResult<D>& windowed = *attempt;
+    if (!window_held(windowed)) {
+      if (w.is_whole(region.extents)) RC_FAIL("the whole grid did not hold its own refinement");
+      continue;
+    }
+    ++held;
+    const std::string diff = first_difference(whole, windowed);
+    if (!diff.empty()) {
+      std::ostringstream o;
+      o << "window";
+      for (int d = 0; d < D; ++d) o << (d ? " x " : " ") << w.lo[d] << ".." << w.hi[d];
+      RC_FAIL(o.str() + " of a " + std::to_string(region.cell_count()) + "-cell grid: " + diff);
+    }
+  }
+  const std::string diff = first_difference(whole, two_refine_on_window<D>(grid, zone, opt));
+  if (!diff.empty()) RC_FAIL("two_refine_on_window: " + diff);
+  RC_CLASSIFY(windows.size() == 1, "the only window is the whole grid");
+  RC_CLASSIFY(windows.size() > 1 && held == 1, "only the whole grid held");
+  RC_CLASSIFY(held > 1, "a window smaller than the grid held");
+}
+
+}  // namespace window_properties
+
+RC_DOCTEST_PROP("property: 2D refinement on a window is the whole grid's", (const RegionCase<2>& r)) {
+  window_properties::window_gives_the_whole_grids_refinement(r);
+}
+RC_DOCTEST_PROP("property: 3D refinement on a window is the whole grid's", (const RegionCase<3>& r)) {
+  window_properties::window_gives_the_whole_grids_refinement(r);
+}
