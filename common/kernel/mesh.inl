@@ -20,8 +20,8 @@ Mesh<D>::Mesh(std::shared_ptr<const StructuredGrid<D>> shared, const CellWindow<
   original_nodes_ = static_cast<NodeId>(nn);
   param_.reserve(static_cast<std::size_t>(nn));
   if (whole_) {
-    x_ = grid.nodes();
     for (std::int64_t k = 0; k < nn; ++k) param_.push_back(grid.node_index_to_param(k));
+    x_ = grid.uniform() ? param_ : grid.nodes();  // the uniform grid's nodes are at their indices
   } else {
     x_.reserve(static_cast<std::size_t>(nn));
     for (std::int64_t k = 0; k < nn; ++k) {

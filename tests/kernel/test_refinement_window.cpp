@@ -126,7 +126,7 @@ TEST_CASE("window held: a refinement kept clear of the window's sides, or not") 
   CHECK_THROWS_AS(two_refine<3>(grid, z, {}, {}, CellWindow<3>{{0, 0, 0}, {11, 20, 20}}), std::invalid_argument);
 }
 
-TEST_CASE("claims on a window: every claim holds; a window face that is not the grid's fails C2 and C6") {
+TEST_CASE("claims on a window: every claim holds, and a window face that is not the grid's fails C2 and C6") {
   using refinement_window_tests::box_zone;
   const Index<3> e{30, 26, 24};
   const auto grid = std::make_shared<const StructuredGrid<3>>(e);
