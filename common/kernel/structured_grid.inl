@@ -107,7 +107,11 @@ CornerPoints<D> grid_cell_corners(const StructuredGrid<D>& grid, std::int64_t id
   for (int k = 0; k < Cube<D>::corners; ++k) {
     Index<D> n = c;
     for (int d = 0; d < D; ++d) n[d] += Cube<D>::coordinate(k, d);
-    x[k] = grid.node(grid.node_id(n));
+    if (grid.uniform()) {
+      for (int d = 0; d < D; ++d) x[k][d] = static_cast<double>(n[d]);  // node() without its division
+    } else {
+      x[k] = grid.node(grid.node_id(n));
+    }
   }
   return x;
 }
