@@ -41,7 +41,8 @@ template std::pair<StructuredGrid<2>, UniformRefinementZone<2>> build_problem<2>
                                                                                  bool require_selection);
 template RefinementOptions refinement_options<2>(const RefineRequest& q);
 template Refined<2> refine_problem<2>(std::shared_ptr<const StructuredGrid<2>>, const UniformRefinementZone<2>&,
-                                      const RefinementOptions&, const SmoothOptions&, bool, Materialise);
+                                      const RefinementOptions&, const SmoothOptions&, bool, Materialise,
+                                      const BeforeWindow<2>&);
 template WholeMesh<2> put_back<2>(Refined<2>&, const UniformRefinementZone<2>&, const RefinementOptions&);
 template int run_refine<2>(const RefineRequest& q, std::ostream& out, std::ostream& err);
 template std::vector<char> original_selection<2>(const CheckRequest& q, const io::ReadMesh& o,

@@ -41,7 +41,8 @@ template std::pair<StructuredGrid<3>, UniformRefinementZone<3>> build_problem<3>
                                                                                  bool require_selection);
 template RefinementOptions refinement_options<3>(const RefineRequest& q);
 template Refined<3> refine_problem<3>(std::shared_ptr<const StructuredGrid<3>>, const UniformRefinementZone<3>&,
-                                      const RefinementOptions&, const SmoothOptions&, bool, Materialise);
+                                      const RefinementOptions&, const SmoothOptions&, bool, Materialise,
+                                      const BeforeWindow<3>&);
 template WholeMesh<3> put_back<3>(Refined<3>&, const UniformRefinementZone<3>&, const RefinementOptions&);
 template int run_refine<3>(const RefineRequest& q, std::ostream& out, std::ostream& err);
 template std::vector<char> original_selection<3>(const CheckRequest& q, const io::ReadMesh& o,

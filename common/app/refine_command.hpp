@@ -104,7 +104,7 @@ struct Refined {
 template <int D>
 Refined<D> refine_problem(std::shared_ptr<const StructuredGrid<D>> grid, const UniformRefinementZone<D>& zone,
                           const RefinementOptions& opt, const SmoothOptions& sopt, bool metrics,
-                          Materialise how = Materialise::WholeGrid);
+                          Materialise how = Materialise::WholeGrid, const BeforeWindow<D>& before = {});
 
 /// A windowed refinement's whole mesh, as written: the cells beyond its window
 /// put back (whole_mesh()), its cell data, and the external check run again on
@@ -133,10 +133,12 @@ int commit_refinement(const RefineRequest& q, const io::MeshArrays<D>& mesh, con
                       std::ostream& out, std::ostream& err);
 
 extern template Refined<2> refine_problem<2>(std::shared_ptr<const StructuredGrid<2>>, const UniformRefinementZone<2>&,
-                                             const RefinementOptions&, const SmoothOptions&, bool, Materialise);
+                                             const RefinementOptions&, const SmoothOptions&, bool, Materialise,
+                                             const BeforeWindow<2>&);
 extern template WholeMesh<2> put_back<2>(Refined<2>&, const UniformRefinementZone<2>&, const RefinementOptions&);
 extern template Refined<3> refine_problem<3>(std::shared_ptr<const StructuredGrid<3>>, const UniformRefinementZone<3>&,
-                                             const RefinementOptions&, const SmoothOptions&, bool, Materialise);
+                                             const RefinementOptions&, const SmoothOptions&, bool, Materialise,
+                                             const BeforeWindow<3>&);
 extern template WholeMesh<3> put_back<3>(Refined<3>&, const UniformRefinementZone<3>&, const RefinementOptions&);
 extern template std::pair<StructuredGrid<2>, UniformRefinementZone<2>> build_problem<2>(const RefineRequest& q,
                                                                                         bool require_selection);

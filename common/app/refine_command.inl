@@ -71,13 +71,15 @@ RefinementOptions refinement_options(const RefineRequest& q) {
 
 template <int D>
 Refined<D> refine_problem(std::shared_ptr<const StructuredGrid<D>> grid, const UniformRefinementZone<D>& zone,
-                          const RefinementOptions& opt, const SmoothOptions& sopt, bool metrics, Materialise how) {
+                          const RefinementOptions& opt, const SmoothOptions& sopt, bool metrics, Materialise how,
+                          const BeforeWindow<D>& before) {
   const bool smoothing = sopt.method != SmoothMethod::None;
   if (smoothing || metrics) how = Materialise::WholeGrid;
-  Refined<D> out{in_phase("refining", [&] { return check::refine_and_check<D>(grid, zone, opt, {}, !smoothing, how); }),
-                 {},
-                 {},
-                 false};
+  Refined<D> out{
+      in_phase("refining", [&] { return check::refine_and_check<D>(grid, zone, opt, {}, !smoothing, how, before); }),
+      {},
+      {},
+      false};
   Mesh<D>& mesh = out.checked.result.mesh;
   Summary& s = out.summary;
   s = in_phase("summarising", [&] { return summarize(out.checked.result, zone, opt.alternative, &out.checked.reports); });
@@ -141,15 +143,24 @@ int run_refine(const RefineRequest& q, std::ostream& out, std::ostream& err) {
   const auto grid = std::make_shared<const StructuredGrid<D>>(std::move(built_grid));
   const RefinementOptions opt = refinement_options<D>(q);
   const SmoothOptions sopt = smooth_options(q);
-  // A refinement on a window that writes no mesh holds the window's cells only (refine_problem()); the estimate
-  // is the first window's, which holds every selection but those whose transition reaches unusually far.
+  // A refinement on a window that writes no mesh holds the window's cells only (refine_problem()): each window
+  // it tries (the first holds every selection but those whose transition reaches unusually far), and the whole
+  // grid when a claim fails on one, is held to the limit before it starts.
   const bool window_only = !q.whole_grid && q.output.empty() && q.levels.empty() && !q.metrics &&
                            sopt.method == SmoothMethod::None && refines_on_window(Materialise::Window, *grid, zone);
-  require_memory(
-      "refine of " + std::to_string(grid->cell_count()) + " cells (" + std::to_string(zone.size()) + " selected)",
-      window_only ? window_memory_estimate(*grid, zone, windows_to_try(zone).front(), q.refinement)
-                  : refinement_memory_estimate(*grid, zone, sopt.method != SmoothMethod::None, q.refinement),
-      limit);
+  const std::string what =
+      "refine of " + std::to_string(grid->cell_count()) + " cells (" + std::to_string(zone.size()) + " selected)";
+  const BeforeWindow<D> within_limit = [&](const CellWindow<D>& w) {
+    require_memory(what,
+                   w.is_whole(grid->extents()) ? refinement_memory_estimate(*grid, zone, false, q.refinement)
+                                               : window_memory_estimate(*grid, zone, w, q.refinement),
+                   limit);
+  };
+  if (window_only)
+    within_limit(windows_to_try(zone).front());
+  else
+    require_memory(what, refinement_memory_estimate(*grid, zone, sopt.method != SmoothMethod::None, q.refinement),
+                   limit);
   output_encoding(q);  // a bad --zlib fails before the work
   // Open the outputs first: a path that cannot be written fails before the work.
   std::unique_ptr<io::OutputFile> mesh_file = q.output.empty() ? nullptr : io::open_mesh_output(q.output);
@@ -184,7 +195,8 @@ int run_refine(const RefineRequest& q, std::ostream& out, std::ostream& err) {
                                 err);
   }
   Refined<D> r =
-      refine_problem<D>(grid, zone, opt, sopt, q.metrics, q.whole_grid ? Materialise::WholeGrid : Materialise::Window);
+      refine_problem<D>(grid, zone, opt, sopt, q.metrics, q.whole_grid ? Materialise::WholeGrid : Materialise::Window,
+                        window_only ? within_limit : BeforeWindow<D>{});
   const Mesh<D>& mesh = r.checked.result.mesh;
   if (!mesh.window().is_whole(grid->extents()) && mesh_file) {
     const WholeMesh<D> whole = put_back(r, zone, opt);

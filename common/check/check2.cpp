@@ -41,11 +41,11 @@ template std::vector<Report> check_result<2>(const RefinementResult<2>& r, const
                                              Report pairing, const Report& pillows);
 template CheckedRefinement<2> refine_and_check<2>(std::shared_ptr<const StructuredGrid<2>>,
                                                   const UniformRefinementZone<2>&, const RefinementOptions&,
-                                                  const RefinementObserver<2>&, bool, Materialise);
+                                                  const RefinementObserver<2>&, bool, Materialise,
+                                                  const BeforeWindow<2>&);
 
-template MeshCheckReport check_refinement<2>(const Mesh<2>& mesh, const UniformRefinementZone<2>& urz,
-                                              bool every_axis, int refinement);
-template MeshCheckReport check_window_refinement<2>(const Mesh<2>&, const UniformRefinementZone<2>&, bool, int);
+template MeshCheckReport check_refinement<2>(const Mesh<2>& mesh, const UniformRefinementZone<2>& urz, bool every_axis,
+                                             int refinement);
 template MeshCheckReport check_refined_arrays<2>(const std::vector<Point<2>>&,
                                                   const std::vector<std::array<NodeId, Cube<2>::corners>>&,
                                                   const StructuredGrid<2>*, const UniformRefinementZone<2>*, int);

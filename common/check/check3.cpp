@@ -41,11 +41,11 @@ template std::vector<Report> check_result<3>(const RefinementResult<3>& r, const
                                              Report pairing, const Report& pillows);
 template CheckedRefinement<3> refine_and_check<3>(std::shared_ptr<const StructuredGrid<3>>,
                                                   const UniformRefinementZone<3>&, const RefinementOptions&,
-                                                  const RefinementObserver<3>&, bool, Materialise);
+                                                  const RefinementObserver<3>&, bool, Materialise,
+                                                  const BeforeWindow<3>&);
 
-template MeshCheckReport check_refinement<3>(const Mesh<3>& mesh, const UniformRefinementZone<3>& urz,
-                                              bool every_axis, int refinement);
-template MeshCheckReport check_window_refinement<3>(const Mesh<3>&, const UniformRefinementZone<3>&, bool, int);
+template MeshCheckReport check_refinement<3>(const Mesh<3>& mesh, const UniformRefinementZone<3>& urz, bool every_axis,
+                                             int refinement);
 template MeshCheckReport check_refined_arrays<3>(const std::vector<Point<3>>&,
                                                   const std::vector<std::array<NodeId, Cube<3>::corners>>&,
                                                   const StructuredGrid<3>*, const UniformRefinementZone<3>*, int);

@@ -60,17 +60,20 @@ std::vector<Report> check_result(const RefinementResult<D>& r, const UniformRefi
 /// @param how       Materialise::Window: refine on a window where it gives the
 ///                  whole grid's refinement (refines_on_window(),
 ///                  two_refine_on_window()): the claims and the external check
-///                  are then the window's (check_window_refinement()), and a
+///                  are then the window's (check_refinement()), and a
 ///                  claim that fails there is checked again on the whole grid's
 ///                  refinement, whose reports name the whole grid's elements.
-///                  The observer sees every sweep the windows make.
+///                  The observer sees every sweep the windows make, and
+///                  `before_window` every window before its refinement starts (the
+///                  whole grid's too, before a check again there).
 /// @post reports holds C1–C6 in register order, then the external check when
 ///       `external`; C7 needs two runs (same_mesh()).
 template <int D>
 CheckedRefinement<D> refine_and_check(std::shared_ptr<const StructuredGrid<D>> grid,
                                       const UniformRefinementZone<D>& urz, const RefinementOptions& opt,
                                       const RefinementObserver<D>& observer = {}, bool external = true,
-                                      Materialise how = Materialise::WholeGrid);
+                                      Materialise how = Materialise::WholeGrid,
+                                      const BeforeWindow<D>& before_window = {});
 
 /// The same on a copy of `grid`, which the result then owns.
 template <int D>
@@ -82,10 +85,12 @@ CheckedRefinement<D> refine_and_check(const StructuredGrid<D>& grid, const Unifo
 
 extern template CheckedRefinement<2> refine_and_check<2>(std::shared_ptr<const StructuredGrid<2>>,
                                                          const UniformRefinementZone<2>&, const RefinementOptions&,
-                                                         const RefinementObserver<2>&, bool, Materialise);
+                                                         const RefinementObserver<2>&, bool, Materialise,
+                                                         const BeforeWindow<2>&);
 extern template CheckedRefinement<3> refine_and_check<3>(std::shared_ptr<const StructuredGrid<3>>,
                                                          const UniformRefinementZone<3>&, const RefinementOptions&,
-                                                         const RefinementObserver<3>&, bool, Materialise);
+                                                         const RefinementObserver<3>&, bool, Materialise,
+                                                         const BeforeWindow<3>&);
 extern template std::vector<Report> check_result<2>(const RefinementResult<2>& r, const UniformRefinementZone<2>& urz,
                                                     Report pairing, const Report& pillows);
 extern template std::vector<Report> check_result<3>(const RefinementResult<3>& r, const UniformRefinementZone<3>& urz,

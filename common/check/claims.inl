@@ -25,7 +25,8 @@ std::vector<Report> check_result(const RefinementResult<D>& r, const UniformRefi
 template <int D>
 CheckedRefinement<D> refine_and_check(std::shared_ptr<const StructuredGrid<D>> grid,
                                       const UniformRefinementZone<D>& urz, const RefinementOptions& opt,
-                                      const RefinementObserver<D>& observer, bool external, Materialise how) {
+                                      const RefinementObserver<D>& observer, bool external, Materialise how,
+                                      const BeforeWindow<D>& before_window) {
   Report pairing, pillows;
   std::int64_t before = 0;
   // One sweep's observer; a windowed refinement may sweep more than once, each sweep's reports afresh.
@@ -55,16 +56,19 @@ CheckedRefinement<D> refine_and_check(std::shared_ptr<const StructuredGrid<D>> g
     return obs;
   };
   const bool windowed = refines_on_window(how, *grid, urz);
-  CheckedRefinement<D> out{windowed ? two_refine_on_window<D>(grid, urz, opt, sweep_observer)
+  CheckedRefinement<D> out{windowed ? two_refine_on_window<D>(grid, urz, opt, sweep_observer, before_window)
                                     : two_refine<D>(grid, urz, opt, sweep_observer(0)),
                            {}};
   out.reports = check_result(out.result, urz, std::move(pairing), pillows);
   const bool on_window = !out.result.mesh.window().is_whole(grid->extents());
   if (external)
-    out.reports.push_back(external_check_claim(
-        check_window_refinement(out.result.mesh, urz, refines_every_axis<D>(opt), opt.refinement)));
+    out.reports.push_back(
+        external_check_claim(check_refinement(out.result.mesh, urz, refines_every_axis<D>(opt), opt.refinement)));
   // A failure's report names the elements of the mesh it was found on: the whole grid's, for the user.
-  if (on_window && !out.ok()) return refine_and_check<D>(grid, urz, opt, observer, external, Materialise::WholeGrid);
+  if (on_window && !out.ok()) {
+    if (before_window) before_window(CellWindow<D>::whole(grid->extents()));
+    return refine_and_check<D>(grid, urz, opt, observer, external, Materialise::WholeGrid);
+  }
   return out;
 }
 

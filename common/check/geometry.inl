@@ -40,8 +40,10 @@ template <int D>
 CellLocality cell_locality(const Mesh<D>& mesh, const UniformRefinementZone<D>& urz) {
   CellLocality out;
   const auto& grid = mesh.grid();
-  for (std::int64_t c = 0; c < grid.cell_count(); ++c) {
-    const Index<D> ci = grid.cell_index(c);
+  const CellWindow<D>& w = mesh.window();  // the cells beyond a window are the grid's own, exactly tiled
+  for (std::int64_t local = 0; local < w.cell_count(); ++local) {
+    const Index<D> ci = w.cell_of_local(local);
+    const std::int64_t c = grid.cell_id(ci);
     double m = 0;
     for (ElementId e : mesh.elements_of_cell(c)) {
       const CornerPoints<D> u = parametric_corners(mesh, e);

@@ -54,7 +54,8 @@ template std::vector<CellWindow<2>> windows_to_try<2>(const UniformRefinementZon
 template bool window_held<2>(const RefinementResult<2>&);
 template RefinementResult<2> two_refine_on_window<2>(std::shared_ptr<const StructuredGrid<2>>,
                                                      const UniformRefinementZone<2>&, const RefinementOptions&,
-                                                     const std::function<RefinementObserver<2>(int)>&);
+                                                     const std::function<RefinementObserver<2>(int)>&,
+                                                     const BeforeWindow<2>&);
 template ElementId whole_element<2>(const Mesh<2>&, ElementId);
 template NodeId whole_node<2>(const Mesh<2>&, NodeId);
 template WholeMesh<2> whole_mesh<2>(const Mesh<2>&);

@@ -54,7 +54,8 @@ template std::vector<CellWindow<3>> windows_to_try<3>(const UniformRefinementZon
 template bool window_held<3>(const RefinementResult<3>&);
 template RefinementResult<3> two_refine_on_window<3>(std::shared_ptr<const StructuredGrid<3>>,
                                                      const UniformRefinementZone<3>&, const RefinementOptions&,
-                                                     const std::function<RefinementObserver<3>(int)>&);
+                                                     const std::function<RefinementObserver<3>(int)>&,
+                                                     const BeforeWindow<3>&);
 template ElementId whole_element<3>(const Mesh<3>&, ElementId);
 template NodeId whole_node<3>(const Mesh<3>&, NodeId);
 template WholeMesh<3> whole_mesh<3>(const Mesh<3>&);

@@ -58,7 +58,7 @@ class Mesh {
   /// same order (cell_window.hpp). Parameters and physical points are the
   /// grid's. Beyond the window the mesh has no elements: a facet on a window
   /// side that is not a grid side has nothing across it.
-  /// @pre window lies in the grid, with at least one cell per axis.
+  /// @throws std::invalid_argument unless the window lies in the grid, with at least one cell per axis.
   Mesh(std::shared_ptr<const StructuredGrid<D>> grid, const CellWindow<D>& window);
 
   const StructuredGrid<D>& grid() const { return *grid_; }

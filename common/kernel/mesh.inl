@@ -16,6 +16,9 @@ template <int D>
 Mesh<D>::Mesh(std::shared_ptr<const StructuredGrid<D>> shared, const CellWindow<D>& window)
     : grid_(std::move(shared)), window_(window), whole_(window.is_whole(grid_->extents())) {
   const StructuredGrid<D>& grid = *grid_;
+  for (int d = 0; d < D; ++d)
+    if (window.lo[d] < 0 || window.hi[d] > grid.extent(d) || window.lo[d] >= window.hi[d])
+      throw std::invalid_argument("the window is not a box of the grid's cells");
   const std::int64_t nn = window.node_count();
   original_nodes_ = static_cast<NodeId>(nn);
   param_.reserve(static_cast<std::size_t>(nn));

@@ -59,16 +59,23 @@ std::vector<CellWindow<D>> windows_to_try(const UniformRefinementZone<D>& urz);
 template <int D>
 bool window_held(const RefinementResult<D>& r);
 
+/// Called before a refinement on a window starts (it may throw to refuse
+/// it: `refine`'s memory limit for that window).
+template <int D>
+using BeforeWindow = std::function<void(const CellWindow<D>&)>;
+
 /// Two-refine on each of windows_to_try(urz) in turn, and return the first
 /// refinement its window held (window_held(); one that throws WindowTooSmall
 /// did not). The last window is the whole grid, so this always returns.
 /// @param observer  called on every attempt's sweep (a caller gathering from
 ///                  it starts afresh at each `attempt(k)`), or empty.
+/// @param before    called with each attempt's window before it starts, or empty.
 /// @pre urz is not empty.
 template <int D>
 RefinementResult<D> two_refine_on_window(std::shared_ptr<const StructuredGrid<D>> grid,
                                          const UniformRefinementZone<D>& urz, const RefinementOptions& opt,
-                                         const std::function<RefinementObserver<D>(int attempt)>& observer = {});
+                                         const std::function<RefinementObserver<D>(int attempt)>& observer = {},
+                                         const BeforeWindow<D>& before = {});
 
 /// The id element e of a windowed mesh has in the same refinement of the
 /// whole grid: an original element's is its cell's id, a created element's
@@ -104,11 +111,13 @@ extern template std::vector<CellWindow<3>> windows_to_try<3>(const UniformRefine
 extern template bool window_held<2>(const RefinementResult<2>&);
 extern template RefinementResult<2> two_refine_on_window<2>(std::shared_ptr<const StructuredGrid<2>>,
                                                             const UniformRefinementZone<2>&, const RefinementOptions&,
-                                                            const std::function<RefinementObserver<2>(int)>&);
+                                                            const std::function<RefinementObserver<2>(int)>&,
+                                                            const BeforeWindow<2>&);
 extern template bool window_held<3>(const RefinementResult<3>&);
 extern template RefinementResult<3> two_refine_on_window<3>(std::shared_ptr<const StructuredGrid<3>>,
                                                             const UniformRefinementZone<3>&, const RefinementOptions&,
-                                                            const std::function<RefinementObserver<3>(int)>&);
+                                                            const std::function<RefinementObserver<3>(int)>&,
+                                                            const BeforeWindow<3>&);
 extern template ElementId whole_element<2>(const Mesh<2>&, ElementId);
 extern template ElementId whole_element<3>(const Mesh<3>&, ElementId);
 extern template NodeId whole_node<2>(const Mesh<2>&, NodeId);

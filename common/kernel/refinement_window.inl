@@ -59,9 +59,11 @@ bool window_held(const RefinementResult<D>& r) {
 template <int D>
 RefinementResult<D> two_refine_on_window(std::shared_ptr<const StructuredGrid<D>> grid,
                                          const UniformRefinementZone<D>& urz, const RefinementOptions& opt,
-                                         const std::function<RefinementObserver<D>(int)>& observer) {
+                                         const std::function<RefinementObserver<D>(int)>& observer,
+                                         const BeforeWindow<D>& before) {
   const std::vector<CellWindow<D>> windows = windows_to_try(urz);
   for (std::size_t k = 0;; ++k) {
+    if (before) before(windows[k]);
     const RefinementObserver<D> obs = observer ? observer(static_cast<int>(k)) : RefinementObserver<D>{};
     if (k + 1 == windows.size()) return two_refine<D>(grid, urz, opt, obs, windows[k]);
     try {

@@ -39,9 +39,6 @@ RefinementResult<D> two_refine(std::shared_ptr<const StructuredGrid<D>> shared_g
   const std::vector<int> axes = pass_axes<D>(opt);
   const CellWindow<D> cells = window ? *window : CellWindow<D>::whole(grid.extents());
   const std::vector<std::int64_t> urz_cells = urz.cells();
-  for (int d = 0; d < D; ++d)
-    if (cells.lo[d] < 0 || cells.hi[d] > grid.extent(d) || cells.lo[d] >= cells.hi[d])
-      throw std::invalid_argument("the window is not a box of the grid's cells");
   for (std::int64_t c : urz_cells)
     if (!cells.contains(grid.cell_index(c))) throw std::invalid_argument("a selected cell lies beyond the window");
   RefinementResult<D> out{Mesh<D>(shared_grid, cells), {}, {}, {}, {}, 0, opt.refinement};

@@ -210,6 +210,8 @@ bool flat_side(const StructuredGrid<D>& grid, int a, int side) {
 
 template <int D>
 SmoothingProblem<D> smoothing_problem(const Mesh<D>& mesh, SmoothScope scope, const std::vector<char>* fixed) {
+  if (!mesh.window().is_whole(mesh.grid().extents()))
+    throw std::logic_error("smoothing a mesh of a window of its grid: the window's sides would move as if interior");
   SmoothingProblem<D> p;
   p.mesh = &mesh;
   p.x = mesh.points();

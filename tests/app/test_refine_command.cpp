@@ -2,6 +2,7 @@
 // every refusal one line naming the option.
 #include <doctest/doctest.h>
 
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "common/app/refine_command.hpp"
@@ -115,4 +116,27 @@ TEST_CASE("refine on a window: the same files as --whole-grid") {
   RefineRequest a = request({120, 120}, {"box:50:52,60:70", "box:70:71,40:41"});
   a.alternative = Alternative::A;
   same_as_whole_grid<2>(a, "alternative-a2");
+}
+
+TEST_CASE("refine on a window: the memory limit is the window's without -o, the whole grid's with it") {
+  RefineRequest q = refine_window_cases::request({200, 200, 200}, {"box:96:104,96:104,96:104"});
+  q.max_memory = "300M";
+  const auto dir = pillow_test::fresh_dir("window-memory");
+  q.summary = (dir / "box.json").string();
+  std::ostringstream out, err;
+  CHECK(app::run_refine<3>(q, out, err) == 0);
+  // The same box in the middle of a 40^3 grid, the whole grid held, adds as many elements to its grid's cells.
+  RefineRequest small = refine_window_cases::request({40, 40, 40}, {"box:16:24,16:24,16:24"});
+  small.whole_grid = true;
+  small.summary = (dir / "small.json").string();
+  CHECK(app::run_refine<3>(small, out, err) == 0);
+  const auto added =
+      nlohmann::json::parse(pillow_test::contents(small.summary))["elements"].get<std::int64_t>() - 64000;
+  CHECK(added > 0);
+  CHECK(nlohmann::json::parse(pillow_test::contents(q.summary))["elements"].get<std::int64_t>() == 8000000 + added);
+  q.output = (dir / "box.vtu").string();
+  q.summary.clear();
+  CHECK_THROWS_WITH(app::run_refine<3>(q, out, err),
+                    doctest::Contains("refine of 8000000 cells (512 selected) needs about"));
+  CHECK(pillow_test::entries(dir) == 2);  // the two summaries only: nothing written, no temporary
 }

@@ -153,3 +153,19 @@ TEST_CASE("claims on a window: every claim holds, and a window face that is not 
   CHECK(c2.first.find("has no neighbour and is not on the domain boundary") != std::string::npos);
   CHECK(!check::geometry_preserved(m, z).ok);
 }
+
+TEST_CASE("refinement on a window: each window is shown before its refinement starts, and may be refused") {
+  using refinement_window_tests::box_zone;
+  const Index<3> e{40, 40, 40};
+  const auto grid = std::make_shared<const StructuredGrid<3>>(e);
+  const auto z = box_zone<3>(e, {18, 18, 18}, {22, 22, 22});
+  std::vector<CellWindow<3>> shown;
+  const RefinementResult<3> r =
+      two_refine_on_window<3>(grid, z, {}, {}, [&](const CellWindow<3>& w) { shown.push_back(w); });
+  REQUIRE(shown.size() == 1);
+  CHECK(shown.front() == windows_to_try(z).front());
+  CHECK(r.mesh.window() == shown.front());
+  CHECK_THROWS_WITH(
+      two_refine_on_window<3>(grid, z, {}, {}, [](const CellWindow<3>&) { throw std::runtime_error("too much"); }),
+      "too much");
+}
