@@ -27,7 +27,7 @@ Summary summarize(const RefinementResult<D>& r, const UniformRefinementZone<D>& 
   for (std::size_t p = 0; p < r.passes.size(); ++p) target *= r.refinement;
   std::int64_t non_urz_elements = beyond;
   for (std::int64_t local = 0; local < w.cell_count(); ++local) {
-    const std::int64_t c = whole ? local : grid.cell_id(w.cell_of_local(local));
+    const std::int64_t c = m.info(static_cast<ElementId>(local)).cell;  // original element `local` is its cell's
     const auto n = static_cast<std::int64_t>(m.elements_of_cell(c).size());
     if (urz.contains(c)) {
       s.urz_elements += n;
@@ -47,14 +47,13 @@ Summary summarize(const RefinementResult<D>& r, const UniformRefinementZone<D>& 
   for (const auto& p : r.pairs) s.residual_saddles += p.residual_saddles;
   s.scaled_jacobian_histogram.assign(20, 0);
   double sum = 0, mn = 2;
-  auto add = [&](const CornerPoints<D>& x) {
-    const double q = scaled_jacobian<D>(x);
+  auto add_quality = [&](double q, int nonpositive) {
     mn = std::min(mn, q);
     sum += q;
-    s.nonpositive_corners += nonpositive_corners<D>(x);
-    const int bin = std::clamp(static_cast<int>(std::floor((q + 1) * 10)), 0, 19);
-    ++s.scaled_jacobian_histogram[bin];
+    s.nonpositive_corners += nonpositive;
+    ++s.scaled_jacobian_histogram[std::clamp(static_cast<int>(std::floor((q + 1) * 10)), 0, 19)];
   };
+  auto add = [&](const CornerPoints<D>& x) { add_quality(scaled_jacobian<D>(x), nonpositive_corners<D>(x)); };
   if (whole) {
     for (ElementId e = 0; e < m.element_count(); ++e) add(corner_points(m, e));
   } else {
@@ -76,16 +75,11 @@ Summary summarize(const RefinementResult<D>& r, const UniformRefinementZone<D>& 
     const CornerPoints<D> beyond_corners = grid_cell_corners(grid, grid.cell_id(first_beyond));
     const double q_beyond = scaled_jacobian<D>(beyond_corners);
     const int corners_beyond = nonpositive_corners<D>(beyond_corners);
-    const int bin_beyond = std::clamp(static_cast<int>(std::floor((q_beyond + 1) * 10)), 0, 19);
     for_each_index(Index<D>{}, grid.extents(), [&](const Index<D>& k) {
-      if (w.contains(k)) {
+      if (w.contains(k))
         add(corner_points(m, static_cast<ElementId>(w.local_cell(k))));
-      } else {
-        mn = std::min(mn, q_beyond);
-        sum += q_beyond;
-        s.nonpositive_corners += corners_beyond;
-        ++s.scaled_jacobian_histogram[bin_beyond];
-      }
+      else
+        add_quality(q_beyond, corners_beyond);
     });
     for (auto e = static_cast<ElementId>(w.cell_count()); e < m.element_count(); ++e) add(corner_points(m, e));
   }

@@ -17,9 +17,8 @@ Report element_counts(const RefinementResult<D>& r, const UniformRefinementZone<
   // The cells beyond a window (cell_window.hpp) are the grid's own, one element each, outside Ω_URZ
   // (two_refine()'s precondition) and never in a shrink set: the window's cells are the ones to count.
   const CellWindow<D>& w = m.window();
-  const bool whole = w.is_whole(grid.extents());
   for (std::int64_t local = 0; local < w.cell_count(); ++local) {
-    const std::int64_t c = whole ? local : grid.cell_id(w.cell_of_local(local));
+    const std::int64_t c = m.info(static_cast<ElementId>(local)).cell;  // original element `local` is its cell's
     const auto n = static_cast<std::int64_t>(m.elements_of_cell(c).size());
     if (urz.contains(c)) {
       if (n != per_cell)

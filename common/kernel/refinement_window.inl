@@ -9,8 +9,11 @@
 
 namespace pillow {
 
+namespace detail {
+
+/// Ω_URZ's bounding box (one scan of the zone).
 template <int D>
-CellWindow<D> window_around(const UniformRefinementZone<D>& urz, int margin) {
+CellWindow<D> bounding_box(const UniformRefinementZone<D>& urz) {
   const std::vector<std::int64_t> cells = urz.cells();
   if (cells.empty()) throw std::invalid_argument("a window around an empty selection");
   CellWindow<D> w{urz.index(cells.front()), urz.index(cells.front())};
@@ -18,22 +21,35 @@ CellWindow<D> window_around(const UniformRefinementZone<D>& urz, int margin) {
     const Index<D> k = urz.index(c);
     for (int d = 0; d < D; ++d) {
       w.lo[d] = std::min(w.lo[d], k[d]);
-      w.hi[d] = std::max(w.hi[d], k[d]);
+      w.hi[d] = std::max(w.hi[d], k[d] + 1);
     }
   }
-  for (int d = 0; d < D; ++d) {
-    w.lo[d] = std::max(0, w.lo[d] - margin);
-    w.hi[d] = std::min(urz.extents()[d], w.hi[d] + 1 + margin);
-  }
   return w;
+}
+
+/// `box` grown by `margin` cells per side, clamped to a grid of `extents`.
+template <int D>
+CellWindow<D> grown(CellWindow<D> box, int margin, const Index<D>& extents) {
+  for (int d = 0; d < D; ++d) {
+    box.lo[d] = std::max(0, box.lo[d] - margin);
+    box.hi[d] = std::min(extents[d], box.hi[d] + margin);
+  }
+  return box;
+}
+
+}  // namespace detail
+
+template <int D>
+CellWindow<D> window_around(const UniformRefinementZone<D>& urz, int margin) {
+  return detail::grown<D>(detail::bounding_box<D>(urz), margin, urz.extents());
 }
 
 template <int D>
 std::vector<CellWindow<D>> windows_to_try(const UniformRefinementZone<D>& urz) {
   std::vector<CellWindow<D>> out;
-  const CellWindow<D> whole = CellWindow<D>::whole(urz.extents());
+  const CellWindow<D> box = detail::bounding_box<D>(urz), whole = CellWindow<D>::whole(urz.extents());
   for (int margin = kFirstWindowMargin; out.empty() || out.back() != whole; margin *= 2) {
-    const CellWindow<D> w = window_around(urz, margin);
+    const CellWindow<D> w = detail::grown<D>(box, margin, urz.extents());
     if (out.empty() || w != out.back()) out.push_back(w);
   }
   return out;
