@@ -21,9 +21,14 @@ while [ $# -gt 0 ]; do
 done
 [ ${#harnesses[@]} -gt 0 ] || harnesses=(fuzz_legacy_vtk fuzz_vtu fuzz_msh fuzz_check fuzz_node_file fuzz_cell_file fuzz_selection)
 ./scripts/install-deps.sh --fuzz
-CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DPILLOW_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo > /dev/null
-cmake --build build-fuzz -j "$(nproc)" > /dev/null
 mkdir -p build-fuzz/artifacts build-fuzz/logs
+# The build's output is kept in a log and shown when it fails (clang may refuse what g++ takes).
+if ! { CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DPILLOW_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo &&
+       cmake --build build-fuzz -j "$(nproc)"; } > build-fuzz/logs/build.log 2>&1; then
+  grep -E 'error|FAILED' build-fuzz/logs/build.log | head -20 >&2
+  echo "fuzz.sh: the clang build of the harnesses failed (build-fuzz/logs/build.log)" >&2
+  exit 1
+fi
 dict_of() {
   case "$1" in
     fuzz_legacy_vtk) echo tests/fuzz/legacy_vtk.dict ;;

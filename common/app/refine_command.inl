@@ -139,8 +139,12 @@ WholeMesh<D> put_back(Refined<D>& r, const UniformRefinementZone<D>& zone, const
 template <int D>
 int run_refine(const RefineRequest& q, std::ostream& out, std::ostream& err) {
   const MemoryLimit limit = memory_limit(q.max_memory);
-  auto [built_grid, zone] = in_phase("reading the grid and the selection", [&] { return build_problem<D>(q); });
-  const auto grid = std::make_shared<const StructuredGrid<D>>(std::move(built_grid));
+  // Not a structured binding: the memory hook below captures the zone, and clang 14 (the fuzz build) takes no
+  // binding into a lambda.
+  std::pair<StructuredGrid<D>, UniformRefinementZone<D>> problem =
+      in_phase("reading the grid and the selection", [&] { return build_problem<D>(q); });
+  const auto grid = std::make_shared<const StructuredGrid<D>>(std::move(problem.first));
+  const UniformRefinementZone<D>& zone = problem.second;
   const RefinementOptions opt = refinement_options<D>(q);
   const SmoothOptions sopt = smooth_options(q);
   // A refinement on a window that writes no mesh holds the window's cells only (refine_problem()): each window
