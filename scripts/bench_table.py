@@ -66,6 +66,14 @@ for n in ([256] if quick else [256, 512, 1024]):
 e, cpu_none, _, _ = refine('32x32x32', 'sphere:16,16,16,8', ['--smooth', 'none'])
 e, cpu_opt, rss, _ = refine('32x32x32', 'sphere:16,16,16,8')
 row('ball r=8 in 32³, default smoothing', e, cpu_opt, rss, f'smoothing {(cpu_opt - cpu_none) / cpu_none:.1f}× the refinement')
+# The default refine (smoothing on) of the fixed 8^3 box: on a window, so the grid's size barely shows.
+smooth_box_cpu = {}
+for n in ([32] if quick else [32, 128]):
+    lo, hi = n // 2 - 4, n // 2 + 4
+    e, cpu, rss, _ = refine(f'{n}x{n}x{n}', f'box:{lo}:{hi},{lo}:{hi},{lo}:{hi}', [])
+    smooth_box_cpu[n] = cpu
+    row(f'8³ box in {n}³, default smoothing', e, cpu, rss,
+        f'{cpu / smooth_box_cpu[32]:.1f}× the 32³ case' if n != 32 else '')
 # The same on every core (--threads 0): wall seconds against one thread's, and the two outputs compared byte for byte.
 cores = os.cpu_count() or 1
 outs = [os.path.join(work, f'threads{t}.vtu') for t in (1, 0)]

@@ -5,7 +5,7 @@
 # AddressSanitizer and UndefinedBehaviorSanitizer, in build-sanitize/, every
 # label but the exhaustive grids (a slice of them runs as the unit test
 # exhaustive.smoke), with fewer property cases and without the label
-# sanitize-long (the fourteen slowest under the sanitizers, cli.table and
+# sanitize-long (the seventeen slowest under the sanitizers, cli.table and
 # cli.demo among them: tests/CMakeLists.txt); --sanitize --long runs them too.
 # The label regions-long (issue 14's regions on the curvilinear grids) runs
 # with --long only, in Release.

@@ -227,7 +227,8 @@ file(WRITE ${PILLOW_CASE_COST_FILE}
   "set_tests_properties([==[property: 3D three nested levels: every claim, C4 across levels, pillowref check]==] PROPERTIES COST 120)\n")
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${PILLOW_CASE_COST_FILE})
 if(PILLOW_SANITIZE)
-  # The unit and property cases that take 100-480 s each under the sanitizers (3-60 s in Release), label
+  # The unit and property cases that take 100-480 s each under the sanitizers (3-60 s in Release; the windows'
+  # in 3D: their 2D properties and the window's unit cases run the same code), label
   # sanitize-long there (test.sh --sanitize leaves them out, --sanitize --long runs them); smaller cases run
   # the same code. doctest's discovered tests exist only once ctest reads their file, so the labels go in a file
   # ctest includes after it.
@@ -238,7 +239,10 @@ if(PILLOW_SANITIZE)
     "level_grid: placeholder cells at the zone's concave corners stay positive (a ball, three levels)"
     "property: 3D three nested levels: every claim, C4 across levels, pillowref check"
     "property: 3D two nested levels: every claim, C4 across levels, pillowref check"
-    "smoothing problem: an element that leans into a neighbour cell is kept there (its home cell)")
+    "smoothing problem: an element that leans into a neighbour cell is kept there (its home cell)"
+    "refine on a window: the same files as --whole-grid"
+    "property: 3D refinement on a window is the whole grid's"
+    "property: 3D smoothing on a window is the whole grid's")
   set(PILLOW_SANITIZE_LONG_FILE "${CMAKE_CURRENT_BINARY_DIR}/sanitize_long_cases.cmake")
   file(WRITE ${PILLOW_SANITIZE_LONG_FILE} "")
   foreach(c ${PILLOW_SANITIZE_LONG_CASES})

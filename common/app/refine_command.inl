@@ -74,7 +74,7 @@ Refined<D> refine_problem(std::shared_ptr<const StructuredGrid<D>> grid, const U
                           const RefinementOptions& opt, const SmoothOptions& sopt, bool metrics, Materialise how,
                           const BeforeWindow<D>& before) {
   const bool smoothing = sopt.method != SmoothMethod::None;
-  if (smoothing || metrics) how = Materialise::WholeGrid;
+  if (metrics || !smooths_on_window(sopt)) how = Materialise::WholeGrid;
   Refined<D> out{
       in_phase("refining", [&] { return check::refine_and_check<D>(grid, zone, opt, {}, !smoothing, how, before); }),
       {},
@@ -89,18 +89,30 @@ Refined<D> refine_problem(std::shared_ptr<const StructuredGrid<D>> grid, const U
     in_phase("smoothing", [&] {
       const std::vector<Point<D>> before = mesh.points();
       s.smoothing = smooth(mesh, sopt);
+      if (!s.smoothing->window_held) return;
       for (check::Report rep : {check::smoothing_preserved(before, mesh), check::positive_jacobians(mesh)}) {
         if (rep.claim == check::Claim::PositiveJacobians) rep.claim = check::Claim::PositiveJacobiansAfterSmoothing;
         out.ok = out.ok && rep.ok;
         s.claims.push_back(rep);
       }
     });
+    if (!s.smoothing->window_held) {
+      // Smoothing reached within a cell of a window side: the whole grid's smoothing might differ there.
+      if (before) before(CellWindow<D>::whole(grid->extents()));
+      return refine_problem<D>(grid, zone, opt, sopt, metrics, Materialise::WholeGrid, before);
+    }
     in_phase("checking the mesh as pillowref check would", [&] {
       s.claims.push_back(
           check::external_check_claim(
               check::check_refinement(mesh, zone, refines_every_axis<D>(opt), opt.refinement)));
       out.ok = out.ok && s.claims.back().ok;
     });
+    if (!out.ok && !mesh.window().is_whole(grid->extents())) {
+      // A claim failed after smoothing on a window: again on the whole grid, so that its report names the whole
+      // grid's elements and nodes (as refine_and_check does for the refinement's claims).
+      if (before) before(CellWindow<D>::whole(grid->extents()));
+      return refine_problem<D>(grid, zone, opt, sopt, metrics, Materialise::WholeGrid, before);
+    }
   }
   if (mesh.window().is_whole(grid->extents()))
     out.fields = in_phase("computing the cell data", [&] { return io::cell_fields(mesh, zone); });
@@ -150,21 +162,21 @@ int run_refine(const RefineRequest& q, std::ostream& out, std::ostream& err) {
   // A refinement on a window that writes no mesh holds the window's cells only (refine_problem()): each window
   // it tries (the first holds every selection but those whose transition reaches unusually far), and the whole
   // grid when a claim fails on one, is held to the limit before it starts.
+  const bool smoothing = sopt.method != SmoothMethod::None;
   const bool window_only = !q.whole_grid && q.output.empty() && q.levels.empty() && !q.metrics &&
-                           sopt.method == SmoothMethod::None && refines_on_window(Materialise::Window, *grid, zone);
+                           smooths_on_window(sopt) && refines_on_window(Materialise::Window, *grid, zone);
   const std::string what =
       "refine of " + std::to_string(grid->cell_count()) + " cells (" + std::to_string(zone.size()) + " selected)";
   const BeforeWindow<D> within_limit = [&](const CellWindow<D>& w) {
     require_memory(what,
-                   w.is_whole(grid->extents()) ? refinement_memory_estimate(*grid, zone, false, q.refinement)
-                                               : window_memory_estimate(*grid, zone, w, q.refinement),
+                   w.is_whole(grid->extents()) ? refinement_memory_estimate(*grid, zone, smoothing, q.refinement)
+                                               : window_memory_estimate(*grid, zone, w, smoothing, q.refinement),
                    limit);
   };
   if (window_only)
     within_limit(windows_to_try(zone).front());
   else
-    require_memory(what, refinement_memory_estimate(*grid, zone, sopt.method != SmoothMethod::None, q.refinement),
-                   limit);
+    require_memory(what, refinement_memory_estimate(*grid, zone, smoothing, q.refinement), limit);
   output_encoding(q);  // a bad --zlib fails before the work
   // Open the outputs first: a path that cannot be written fails before the work.
   std::unique_ptr<io::OutputFile> mesh_file = q.output.empty() ? nullptr : io::open_mesh_output(q.output);

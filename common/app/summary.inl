@@ -61,18 +61,7 @@ Summary summarize(const RefinementResult<D>& r, const UniformRefinementZone<D>& 
     // same sum, term for term. Every cell of a uniform grid has the same corner differences, exactly (small
     // integers), so one cell beyond the window stands for all of them.
     if (!grid.uniform()) throw std::logic_error("a summary of a window of a grid that is not uniform");
-    const Index<D> first_beyond = [&] {
-      Index<D> k{};  // a cell whose index on the first axis the window cuts lies outside it
-      for (int d = 0; d < D; ++d) {
-        if (w.lo[d] > 0) return k;
-        if (w.hi[d] < grid.extent(d)) {
-          k[d] = w.hi[d];
-          return k;
-        }
-      }
-      return k;
-    }();
-    const CornerPoints<D> beyond_corners = grid_cell_corners(grid, grid.cell_id(first_beyond));
+    const CornerPoints<D> beyond_corners = grid_cell_corners(grid, grid.cell_id(w.first_cell_beyond(grid.extents())));
     const double q_beyond = scaled_jacobian<D>(beyond_corners);
     const int corners_beyond = nonpositive_corners<D>(beyond_corners);
     for_each_index(Index<D>{}, grid.extents(), [&](const Index<D>& k) {

@@ -82,6 +82,23 @@ struct CellWindow {
     for (int d = 0; d < D; ++d) n[d] += lo[d];
     return n;
   }
+  /// A cell of a grid of `extents` outside the window: on the first axis the window cuts, just below it or just
+  /// past it, every other index 0.
+  /// @pre !is_whole(extents)
+  Index<D> first_cell_beyond(const Index<D>& extents) const {
+    Index<D> k{};
+    for (int d = 0; d < D; ++d) {
+      if (lo[d] > 0) {
+        k[d] = lo[d] - 1;
+        return k;
+      }
+      if (hi[d] < extents[d]) {
+        k[d] = hi[d];
+        return k;
+      }
+    }
+    return k;
+  }
   bool operator==(const CellWindow&) const = default;
 };
 

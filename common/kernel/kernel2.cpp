@@ -60,7 +60,7 @@ template ElementId whole_element<2>(const Mesh<2>&, ElementId);
 template NodeId whole_node<2>(const Mesh<2>&, NodeId);
 template WholeMesh<2> whole_mesh<2>(const Mesh<2>&);
 template std::uint64_t window_memory_estimate<2>(const StructuredGrid<2>&, const UniformRefinementZone<2>&,
-                                                 const CellWindow<2>&, int);
+                                                 const CellWindow<2>&, bool, int);
 template std::int64_t halo_cells<2>(const UniformRefinementZone<2>& urz, int radius);
 template std::int64_t element_estimate<2>(const StructuredGrid<2>& grid, const UniformRefinementZone<2>& urz, int refinement);
 template std::uint64_t refinement_memory_estimate<2>(const StructuredGrid<2>& grid, const UniformRefinementZone<2>& urz,

@@ -60,7 +60,7 @@ template ElementId whole_element<3>(const Mesh<3>&, ElementId);
 template NodeId whole_node<3>(const Mesh<3>&, NodeId);
 template WholeMesh<3> whole_mesh<3>(const Mesh<3>&);
 template std::uint64_t window_memory_estimate<3>(const StructuredGrid<3>&, const UniformRefinementZone<3>&,
-                                                 const CellWindow<3>&, int);
+                                                 const CellWindow<3>&, bool, int);
 template std::int64_t halo_cells<3>(const UniformRefinementZone<3>& urz, int radius);
 template std::int64_t element_estimate<3>(const StructuredGrid<3>& grid, const UniformRefinementZone<3>& urz, int refinement);
 template std::uint64_t refinement_memory_estimate<3>(const StructuredGrid<3>& grid, const UniformRefinementZone<3>& urz,

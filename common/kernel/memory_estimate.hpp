@@ -51,17 +51,17 @@ std::uint64_t refinement_memory_estimate(const StructuredGrid<D>& grid, const Un
 inline constexpr std::uint64_t kBytesPerCellBeyondWindow = 4;
 
 /// Peak memory of `pillowref refine` on `window` of the grid, bytes: refinement_memory_estimate() of the window's
-/// cells and elements, and kBytesPerCellBeyondWindow for each other cell.
+/// cells and elements (with `smoothing` as there), and kBytesPerCellBeyondWindow for each other cell.
 /// @pre every Ω_URZ cell lies in the window.
 template <int D>
 std::uint64_t window_memory_estimate(const StructuredGrid<D>& grid, const UniformRefinementZone<D>& urz,
-                                     const CellWindow<D>& window, int refinement = 2);
+                                     const CellWindow<D>& window, bool smoothing, int refinement = 2);
 
 extern template std::uint64_t window_memory_estimate<2>(const StructuredGrid<2>&, const UniformRefinementZone<2>&,
-                                                        const CellWindow<2>&, int);
+                                                        const CellWindow<2>&, bool, int);
 extern template std::int64_t halo_cells<2>(const UniformRefinementZone<2>& urz, int radius);
 extern template std::uint64_t window_memory_estimate<3>(const StructuredGrid<3>&, const UniformRefinementZone<3>&,
-                                                        const CellWindow<3>&, int);
+                                                        const CellWindow<3>&, bool, int);
 extern template std::int64_t halo_cells<3>(const UniformRefinementZone<3>& urz, int radius);
 extern template std::int64_t element_estimate<2>(const StructuredGrid<2>& grid, const UniformRefinementZone<2>& urz,
                                                  int refinement);

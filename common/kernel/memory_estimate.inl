@@ -69,11 +69,13 @@ std::uint64_t refinement_memory_estimate(const StructuredGrid<D>& grid, const Un
 
 template <int D>
 std::uint64_t window_memory_estimate(const StructuredGrid<D>& grid, const UniformRefinementZone<D>& urz,
-                                     const CellWindow<D>& window, int refinement) {
+                                     const CellWindow<D>& window, bool smoothing, int refinement) {
   const auto cells = static_cast<std::uint64_t>(window.cell_count());
   const auto beyond = static_cast<std::uint64_t>(grid.cell_count()) - cells;
   const auto elements = static_cast<std::uint64_t>(element_estimate(grid, urz, refinement)) - beyond;
-  return kBaseBytes + kBytesPerGridCell * cells + kBytesPerElement * elements + kBytesPerCellBeyondWindow * beyond;
+  return kBaseBytes + kBytesPerGridCell * cells +
+         (kBytesPerElement + (smoothing ? kSmoothingBytesPerElement : 0)) * elements +
+         kBytesPerCellBeyondWindow * beyond;
 }
 
 }  // namespace pillow

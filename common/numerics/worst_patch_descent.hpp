@@ -31,6 +31,7 @@
 /// and, optionally,
 ///
 ///     void gradient(const std::vector<PatchVariable>& vars, Eigen::VectorXd& g);  // d objective / d vars
+///     void reached(std::int32_t n);  // every node a patch's rings reach, movable or not, once per patch
 ///
 /// the objective's gradient at the current coordinates, g[v] = d f / d z_v with z_v the variable in units of
 /// its scale. Without it the step differentiates by one-sided finite differences, 1 + 2 k evaluations of the
@@ -97,9 +98,10 @@ inline double patch_barrier_slope(double r, double a, double b, double weight) {
 namespace detail {
 
 /// The movable nodes within `rings` rings of element e (the nodes of e, then those of every element at them,
-/// and so on), each once, in the order found; `seen` (per node, all 0) is left all 0.
+/// and so on), each once, in the order found; every node within the rings, movable or not, goes to p.reached()
+/// where the problem has it; `seen` (per node, all 0) is left all 0.
 template <class Problem>
-std::vector<std::int32_t> worst_patch_nodes(const Problem& p, std::int32_t e, int rings, std::vector<char>& seen) {
+std::vector<std::int32_t> worst_patch_nodes(Problem& p, std::int32_t e, int rings, std::vector<char>& seen) {
   std::vector<std::int32_t> all;
   for (std::int32_t n : p.nodes_of(e))
     if (!seen[static_cast<std::size_t>(n)]) {
@@ -119,6 +121,7 @@ std::vector<std::int32_t> worst_patch_nodes(const Problem& p, std::int32_t e, in
   }
   std::vector<std::int32_t> movable;
   for (std::int32_t n : all) {
+    if constexpr (requires(Problem & q) { q.reached(n); }) p.reached(n);
     seen[static_cast<std::size_t>(n)] = 0;
     if (p.movable(n)) movable.push_back(n);
   }

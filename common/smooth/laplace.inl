@@ -51,6 +51,7 @@ int laplace_smooth(SmoothingProblem<D>& p, const SmoothOptions& opt) {
         if (q >= bound && q > 0 && p.edges_long_enough(n) && p.centroids_kept(n)) {
           largest_move = std::max(largest_move, t * step.norm());
           moved = true;
+          p.touch(n);
           break;
         }
       }

@@ -122,6 +122,7 @@ int optimize_smooth(SmoothingProblem<D>& p, const SmoothOptions& opt) {
       if (best.moved) {
         moved.fetch_add(1, std::memory_order_relaxed);
         settled.moved(n);
+        p.touch(n);  // its own byte: no two threads write one
       }
     };
     run_in_conflict_order(conflicts, threads, visit);

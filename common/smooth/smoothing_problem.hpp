@@ -69,6 +69,18 @@ struct SmoothingProblem {
   /// cell, found by centroid: check/external/domain_checks.hpp): every Ω_URZ
   /// cell still holds its 2^D elements, and no element drifts into one.
   std::vector<std::int64_t> home_cell;
+  /// For a mesh of a window of its grid (Mesh::window(), INTERPRETATIONS I31): the grid's cells beyond the
+  /// window, each one element the refinement left as it was, and their common quality (every cell of a uniform
+  /// grid has the same corner differences, so one cell's scaled Jacobian is every one's, bit for bit). The mesh
+  /// measures (global_min, min_and_low_tail) count them, so that they are the whole grid's; no smoother moves
+  /// their nodes (scope Created moves created nodes only, all of them inside the window). 0 and +inf for a mesh
+  /// of the whole grid.
+  std::int64_t beyond = 0;
+  double beyond_quality = std::numeric_limits<double>::infinity();
+  /// Per node: 1 once a step moved it, or a patch of the worst-patch step reached it (its rings, movable or not:
+  /// numerics/worst_patch_descent.hpp). On a window, smooth() tells from these whether the window held.
+  std::vector<char> touched;
+  void touch(NodeId n) { touched[static_cast<std::size_t>(n)] = 1; }
 
   /// How deep point `m` lies inside grid cell `cell`: the least reference
   /// coordinate distance to a face (negative outside, -inf when the map
@@ -85,10 +97,13 @@ struct SmoothingProblem {
   const std::vector<ElementId>& elements_of(NodeId n) const { return mesh->elements_of_node(n); }
 
   CornerPoints<D> corners(ElementId e) const;
-  /// Minimum scaled corner Jacobian over the mesh.
+  /// Minimum scaled corner Jacobian over the mesh (and the cells beyond its window).
   double global_min() const;
   /// In one pass over the elements: the minimum scaled Jacobian and the
-  /// mean of the worst `fraction` of the elements (at least one).
+  /// mean of the worst `fraction` of the elements (at least one), the cells
+  /// beyond the window among them. The mean is summed from the worst up,
+  /// so that it depends on the elements' qualities alone, not on their
+  /// order or on which of them a window holds.
   /// @return {minimum, low-tail mean}; {inf, inf} for an empty mesh
   std::pair<double, double> min_and_low_tail(double fraction) const;
   /// True when every edge at node n is at least its endpoints' floors.
@@ -123,9 +138,13 @@ bool flat_side(const StructuredGrid<D>& grid, int a, int side);
 
 /// The smoothing problem of a refined mesh.
 /// @param mesh   a refinement whose node parameters are still the preimages
-///               of its positions (as two_refine leaves them).
+///               of its positions (as two_refine leaves them); of the whole
+///               grid, or of a window of a uniform grid (two_refine_on_window)
+///               when scope is Created and no node is in `fixed`.
 /// @param scope  which nodes may move.
 /// @param fixed  per node, 1 for a node that stays whatever the scope; null or empty: none.
+/// @throws std::logic_error for a mesh of a window with scope All or fixed nodes: original nodes then move, and
+///         the window's sides would move as if interior.
 template <int D>
 SmoothingProblem<D> smoothing_problem(const Mesh<D>& mesh, SmoothScope scope, const std::vector<char>* fixed = nullptr);
 

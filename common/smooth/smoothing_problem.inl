@@ -43,7 +43,7 @@ CornerPoints<D> SmoothingProblem<D>::corners(ElementId e) const {
 
 template <int D>
 double SmoothingProblem<D>::global_min() const {
-  double q = std::numeric_limits<double>::infinity();
+  double q = beyond > 0 ? beyond_quality : std::numeric_limits<double>::infinity();
   for (ElementId e = 0; e < mesh->element_count(); ++e) q = std::min(q, scaled_jacobian<D>(corners(e)));
   return q;
 }
@@ -53,14 +53,24 @@ std::pair<double, double> SmoothingProblem<D>::min_and_low_tail(double fraction)
   std::vector<double> q(static_cast<std::size_t>(mesh->element_count()));
   for (ElementId e = 0; e < mesh->element_count(); ++e) q[static_cast<std::size_t>(e)] = scaled_jacobian<D>(corners(e));
   const double inf = std::numeric_limits<double>::infinity();
-  if (q.empty()) return {inf, inf};
-  const std::size_t k = std::max<std::size_t>(1, static_cast<std::size_t>(fraction * static_cast<double>(q.size())));
-  std::nth_element(q.begin(), q.begin() + static_cast<std::ptrdiff_t>(k - 1), q.end());
-  double sum = 0, low = inf;  // the k smallest are q[0..k): the minimum is among them
-  for (std::size_t i = 0; i < k; ++i) {
-    sum += q[i];
-    low = std::min(low, q[i]);
-  }
+  const auto others = static_cast<std::size_t>(beyond);  // the cells beyond the window, each of beyond_quality
+  const std::size_t total = q.size() + others;
+  if (total == 0) return {inf, inf};
+  const std::size_t k = std::max<std::size_t>(1, static_cast<std::size_t>(fraction * static_cast<double>(total)));
+  // The k smallest of the mesh's qualities and the others', summed in increasing order (equal values in any
+  // order give the same sum): the window's smallest sorted, merged with the others' run of equal values.
+  const std::size_t held = std::min(k, q.size());
+  std::partial_sort(q.begin(), q.begin() + static_cast<std::ptrdiff_t>(held), q.end());
+  double sum = 0;
+  std::size_t i = 0, j = 0;
+  for (std::size_t taken = 0; taken < k; ++taken)
+    if (j < others && (i == held || beyond_quality < q[i])) {
+      sum += beyond_quality;
+      ++j;
+    } else {
+      sum += q[i++];
+    }
+  const double low = held > 0 && !(others > 0 && beyond_quality < q[0]) ? q[0] : beyond_quality;
   return {low, sum / static_cast<double>(k)};
 }
 
@@ -210,10 +220,16 @@ bool flat_side(const StructuredGrid<D>& grid, int a, int side) {
 
 template <int D>
 SmoothingProblem<D> smoothing_problem(const Mesh<D>& mesh, SmoothScope scope, const std::vector<char>* fixed) {
-  if (!mesh.window().is_whole(mesh.grid().extents()))
-    throw std::logic_error("smoothing a mesh of a window of its grid: the window's sides would move as if interior");
+  const bool windowed = !mesh.window().is_whole(mesh.grid().extents());
+  if (windowed && fixed && !fixed->empty())
+    throw std::logic_error("smoothing a mesh of a window of its grid with fixed nodes (smooths_on_window())");
   SmoothingProblem<D> p;
   p.mesh = &mesh;
+  if (windowed) {
+    p.beyond = mesh.grid().cell_count() - mesh.window().cell_count();
+    p.beyond_quality = scaled_jacobian<D>(
+        grid_cell_corners(mesh.grid(), mesh.grid().cell_id(mesh.window().first_cell_beyond(mesh.grid().extents()))));
+  }
   p.x = mesh.points();
   const auto& grid = mesh.grid();
   bool flat[2 * D], planar[2 * D];
@@ -226,6 +242,7 @@ SmoothingProblem<D> smoothing_problem(const Mesh<D>& mesh, SmoothScope scope, co
   p.free.assign(static_cast<std::size_t>(mesh.node_count()), 0);
   p.slide.assign(static_cast<std::size_t>(mesh.node_count()), 0);
   p.whole_side.assign(static_cast<std::size_t>(mesh.node_count()), 0);
+  p.touched.assign(static_cast<std::size_t>(mesh.node_count()), 0);
   p.u.resize(static_cast<std::size_t>(mesh.node_count()));
   for (NodeId n = 0; n < mesh.node_count(); ++n) p.u[static_cast<std::size_t>(n)] = mesh.param(n);
   for (NodeId n = 0; n < mesh.node_count(); ++n) {

@@ -59,6 +59,7 @@ int untangle(SmoothingProblem<D>& p, const SmoothOptions& opt) {
       const LocalMinimum<D> best =
           minimize_locally<D>(old, f0, p.free[static_cast<std::size_t>(n)], p.shortest_edge(n), objective, lm);
       p.x[n] = best.p;
+      if (best.moved) p.touch(n);
       any = any || best.moved;
     }
     if (!any) break;

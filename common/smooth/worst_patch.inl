@@ -53,6 +53,7 @@ struct SmoothingPatchProblem {
       if (axes >> a & 1) out.push_back({n, a, slide ? p.u[n][a] : p.x[n][a], scale});
   }
   double& coordinate(const PatchVariable& v) { return (sliding(v.node) ? p.u[v.node] : p.x[v.node])[v.axis]; }
+  void reached(NodeId n) { p.touch(n); }
   void moved(NodeId n) {
     if (sliding(n)) p.x[n] = p.mesh->grid().map(p.u[n]);
   }
