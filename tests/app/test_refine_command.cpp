@@ -118,6 +118,22 @@ TEST_CASE("refine on a window: the same files as --whole-grid") {
   same_as_whole_grid<2>(a, "alternative-a2");
 }
 
+TEST_CASE("refine on a window with smoothing: the same files as --whole-grid") {
+  using refine_window_cases::request;
+  using refine_window_cases::same_as_whole_grid;
+  // The default smoothing (optimize, scope all: original nodes move too).
+  RefineRequest optimize = request({24, 22, 20}, {"box:10:13,9:12,8:11"});
+  optimize.smooth = SmoothMethod::Optimize;
+  same_as_whole_grid<3>(optimize, "optimize3");
+  RefineRequest created = request({120, 100}, {"sphere:60.0,50.0,9.0"});
+  created.smooth = SmoothMethod::Optimize;
+  created.smooth_scope = SmoothScope::Created;
+  same_as_whole_grid<2>(created, "optimize-created2");
+  RefineRequest laplace = request({100, 90}, {"box:40:50,30:36"});
+  laplace.smooth = SmoothMethod::Laplace;
+  same_as_whole_grid<2>(laplace, "laplace2");
+}
+
 TEST_CASE("refine on a window: the memory limit is the window's without -o, the whole grid's with it") {
   RefineRequest q = refine_window_cases::request({200, 200, 200}, {"box:96:104,96:104,96:104"});
   q.max_memory = "300M";
