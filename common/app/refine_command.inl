@@ -75,6 +75,11 @@ Refined<D> refine_problem(std::shared_ptr<const StructuredGrid<D>> grid, const U
                           const BeforeWindow<D>& before) {
   const bool smoothing = sopt.method != SmoothMethod::None;
   if (metrics || !smooths_on_window(sopt)) how = Materialise::WholeGrid;
+  // The same problem on the whole grid, after a window that did not do: its limit checked first.
+  auto on_whole_grid = [&] {
+    if (before) before(CellWindow<D>::whole(grid->extents()));
+    return refine_problem<D>(grid, zone, opt, sopt, metrics, Materialise::WholeGrid, before);
+  };
   Refined<D> out{
       in_phase("refining", [&] { return check::refine_and_check<D>(grid, zone, opt, {}, !smoothing, how, before); }),
       {},
@@ -96,23 +101,17 @@ Refined<D> refine_problem(std::shared_ptr<const StructuredGrid<D>> grid, const U
         s.claims.push_back(rep);
       }
     });
-    if (!s.smoothing->window_held) {
-      // Smoothing reached within a cell of a window side: the whole grid's smoothing might differ there.
-      if (before) before(CellWindow<D>::whole(grid->extents()));
-      return refine_problem<D>(grid, zone, opt, sopt, metrics, Materialise::WholeGrid, before);
-    }
+    // Smoothing reached within a cell of a window side: the whole grid's smoothing might differ there.
+    if (!s.smoothing->window_held) return on_whole_grid();
     in_phase("checking the mesh as pillowref check would", [&] {
       s.claims.push_back(
           check::external_check_claim(
               check::check_refinement(mesh, zone, refines_every_axis<D>(opt), opt.refinement)));
       out.ok = out.ok && s.claims.back().ok;
     });
-    if (!out.ok && !mesh.window().is_whole(grid->extents())) {
-      // A claim failed after smoothing on a window: again on the whole grid, so that its report names the whole
-      // grid's elements and nodes (as refine_and_check does for the refinement's claims).
-      if (before) before(CellWindow<D>::whole(grid->extents()));
-      return refine_problem<D>(grid, zone, opt, sopt, metrics, Materialise::WholeGrid, before);
-    }
+    // A claim failed after smoothing on a window: again on the whole grid, so that its report names the whole
+    // grid's elements and nodes (as refine_and_check does for the refinement's claims).
+    if (!out.ok && !mesh.window().is_whole(grid->extents())) return on_whole_grid();
   }
   if (mesh.window().is_whole(grid->extents()))
     out.fields = in_phase("computing the cell data", [&] { return io::cell_fields(mesh, zone); });

@@ -72,9 +72,10 @@ struct SmoothingProblem {
   /// For a mesh of a window of its grid (Mesh::window(), INTERPRETATIONS I31): the grid's cells beyond the
   /// window, each one element the refinement left as it was, and their common quality (every cell of a uniform
   /// grid has the same corner differences, so one cell's scaled Jacobian is every one's, bit for bit). The mesh
-  /// measures (global_min, min_and_low_tail) count them, so that they are the whole grid's; no smoother moves
-  /// their nodes (scope Created moves created nodes only, all of them inside the window). 0 and +inf for a mesh
-  /// of the whole grid.
+  /// measures (global_min, min_and_low_tail) count them, so that they are the whole grid's. No smoother moves
+  /// their nodes: scope Created moves created nodes only, all inside the window, and `optimize` leaves a node
+  /// whose elements are all untouched cells where it is (smooths_on_window() in smooth.hpp). 0 and +inf for a
+  /// mesh of the whole grid.
   std::int64_t beyond = 0;
   double beyond_quality = std::numeric_limits<double>::infinity();
   /// Per node: 1 once a step moved it, or a patch of the worst-patch step reached it (its rings, movable or not:
@@ -140,11 +141,12 @@ bool flat_side(const StructuredGrid<D>& grid, int a, int side);
 /// @param mesh   a refinement whose node parameters are still the preimages
 ///               of its positions (as two_refine leaves them); of the whole
 ///               grid, or of a window of a uniform grid (two_refine_on_window)
-///               when scope is Created and no node is in `fixed`.
+///               when no node is in `fixed` (smooth() checks the rest of
+///               smooths_on_window()).
 /// @param scope  which nodes may move.
 /// @param fixed  per node, 1 for a node that stays whatever the scope; null or empty: none.
-/// @throws std::logic_error for a mesh of a window with scope All or fixed nodes: original nodes then move, and
-///         the window's sides would move as if interior.
+/// @throws std::logic_error for a mesh of a window with fixed nodes (a nested level's: they are the whole
+///         grid's ids).
 template <int D>
 SmoothingProblem<D> smoothing_problem(const Mesh<D>& mesh, SmoothScope scope, const std::vector<char>* fixed = nullptr);
 
