@@ -4,7 +4,9 @@
 /// the low elements.
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "../numerics/direction_cone.hpp"
@@ -46,6 +48,63 @@ struct PlacementCorners {
   }
   /// True when the element has a centre condition beyond its corners' (hexes).
   static constexpr bool has_centre = D == 3;
+};
+
+/// One element at the node a search moves, its corner k: PlacementCorners with the lengths of the element's edges
+/// that do not end at k, fixed while k moves. A trial position then takes the square roots of the D edges at k
+/// alone, each shared by corner k's Jacobian, the neighbour's at its other end and the shortest-edge bound: D of
+/// them where the corners' own lengths take D (D + 1) and the bound D more. The qualities are
+/// PlacementCorners's, bit for bit (an edge and its reverse have the same length).
+template <int D>
+struct MovingElement {
+  using Lengths = Eigen::Matrix<double, D, 1>;
+  PlacementCorners<D> corners;
+  int k;
+  /// Per axis a, the column lengths of the Jacobian at corner neighbour(k, a) (entry a: the edge to k, set by
+  /// move_to), physical and parametric.
+  std::array<Lengths, D> at_neighbour_x, at_neighbour_u;
+  /// The column lengths of the Jacobian at corner k, physical and parametric (move_to).
+  Lengths at_k_x, at_k_u;
+
+  MovingElement(const Mesh<D>& mesh, ElementId e, int corner) : corners(mesh, e), k(corner) {
+    for (int a = 0; a < D; ++a) {
+      const int c = Cube<D>::neighbour(k, a);
+      for (int d = 0; d < D; ++d) {
+        if (d == a) continue;
+        const int n = Cube<D>::neighbour(c, d);
+        at_neighbour_x[a][d] = (corners.x[n] - corners.x[c]).norm();
+        if (corners.parametric_too) at_neighbour_u[a][d] = (corners.u[n] - corners.u[c]).norm();
+      }
+    }
+    move_to(corners.x[k], corners.u[k]);
+  }
+  /// Corner k to physical point x, parametric point p (p used only where parametric_too).
+  void move_to(const Point<D>& x, const Point<D>& p) {
+    corners.x[k] = x;
+    if (corners.parametric_too) corners.u[k] = p;
+    for (int a = 0; a < D; ++a) {
+      const int c = Cube<D>::neighbour(k, a);
+      at_k_x[a] = at_neighbour_x[a][a] = (corners.x[c] - x).norm();
+      if (corners.parametric_too) at_k_u[a] = at_neighbour_u[a][a] = (corners.u[c] - p).norm();
+    }
+  }
+  /// PlacementCorners::quality of corner k (d < 0) or of corner neighbour(k, d).
+  double quality(int d) const {
+    const int c = d < 0 ? k : Cube<D>::neighbour(k, d);
+    const Lengths& lx = d < 0 ? at_k_x : at_neighbour_x[d];
+    const double q = scaled_determinant<D>(corner_jacobian<D>(corners.x, c), lx);
+    if (!corners.parametric_too) return q;
+    const Lengths& lu = d < 0 ? at_k_u : at_neighbour_u[d];
+    return nan_low_min(q, scaled_determinant<D>(corner_jacobian<D>(corners.u, c), lu));
+  }
+  /// PlacementCorners::centre_quality.
+  double centre_quality() const { return corners.centre_quality(); }
+  /// The shortest physical edge at corner k.
+  double shortest_edge() const {
+    double m = std::numeric_limits<double>::infinity();
+    for (int a = 0; a < D; ++a) m = std::min(m, at_k_x[a]);
+    return m;
+  }
 };
 
 /// True when every corner's scaled Jacobian, and a hex's at its centre, as
@@ -150,8 +209,7 @@ std::vector<Point<D>> structured_steps(const Mesh<D>& mesh, const std::vector<El
         // The cone's direction is not the groups' normals: a group's extent
         // along its own tilted normal can be a sliver where the elements are
         // not; the validity halvings of step 2 shorten a step that is too long.
-        const double size =
-            std::max(too_short ? reach : std::min(len, shortest), kMinStepOfExtent * shortest_edge[i]);
+        const double size = std::max(too_short ? reach : std::min(len, shortest), kMinStepOfExtent * shortest_edge[i]);
         if (too_short || c.margin > margin(step / len)) step = (std::isfinite(size) ? size : 0.0) * c.direction;
       }
       const double l = step.norm();
@@ -234,10 +292,12 @@ int place_duplicates(Mesh<D>& mesh, std::vector<Duplicate<D>>& dups, const std::
   }
 
   // The elements at a duplicate, copied once per duplicate; a trial position
-  // only overwrites the duplicate's corner in the copies. `scale` is the
-  // shortest parametric edge at the duplicate (the search's step size).
-  std::vector<std::pair<detail::PlacementCorners<D>, int>>
-      moving;  // (element's corners, local corner of the duplicate)
+  // only overwrites the duplicate's corner in the copies (and the lengths of
+  // its edges), once for both the admissibility and the qualities at it.
+  // `scale` is the shortest parametric edge at the duplicate (the search's
+  // step size).
+  std::vector<detail::MovingElement<D>> moving;
+  Point<D> trial = Point<D>::Constant(std::numeric_limits<double>::quiet_NaN());  // where `moving` has the node
   const double inf = std::numeric_limits<double>::infinity();
   const StructuredGrid<D>& grid = mesh.grid();
   double scale = inf;
@@ -248,15 +308,16 @@ int place_duplicates(Mesh<D>& mesh, std::vector<Duplicate<D>>& dups, const std::
   std::vector<double> centre_floor, centre_start;
   auto gather = [&](NodeId node) {
     moving.clear();
+    trial = Point<D>::Constant(std::numeric_limits<double>::quiet_NaN());  // the first move_to maps the node
     centre_floor.clear();
     centre_start.clear();
     scale = inf;
     for (ElementId e : mesh.elements_of_node(node)) {
       const auto& v = mesh.element(e);
       const int k = static_cast<int>(std::find(v.begin(), v.end(), node) - v.begin());
-      moving.emplace_back(detail::PlacementCorners<D>(mesh, e), k);
+      moving.emplace_back(mesh, e, k);
       if constexpr (detail::PlacementCorners<D>::has_centre) {
-        centre_start.push_back(moving.back().first.centre_quality());
+        centre_start.push_back(moving.back().centre_quality());
         centre_floor.push_back(detail::nan_low_min(kMinScaledCorner, centre_start.back()));
       }
       for (int d = 0; d < D; ++d)
@@ -268,16 +329,21 @@ int place_duplicates(Mesh<D>& mesh, std::vector<Duplicate<D>>& dups, const std::
   // centre_floor); stops when f returns false. corner_floor is
   // kMinScaledCorner but in step 4 with opt.repair_keeps_lowest.
   double corner_floor = kMinScaledCorner;
-  auto for_each_moving = [&](const Point<D>& p, auto&& f) {
+  // The node `gather` took to p in every copy (nothing where it is there already, bit for bit).
+  auto move_to = [&](const Point<D>& p) {
+    if (std::memcmp(p.data(), trial.data(), sizeof(double) * D) == 0) return;
+    trial = p;
     const Point<D> x = grid.map(p);
+    for (auto& m : moving) m.move_to(x, p);
+  };
+  auto for_each_moving = [&](const Point<D>& p, auto&& f) {
+    move_to(p);
     for (std::size_t j = 0; j < moving.size(); ++j) {
-      auto& [corners, k] = moving[j];
-      corners.x[k] = x;
-      if (corners.parametric_too) corners.u[k] = p;
+      const detail::MovingElement<D>& m = moving[j];
       for (int d = -1; d < D; ++d)
-        if (!f(corners.quality(d < 0 ? k : Cube<D>::neighbour(k, d)), false, corner_floor)) return;
+        if (!f(m.quality(d), false, corner_floor)) return;
       if constexpr (detail::PlacementCorners<D>::has_centre)
-        if (!f(corners.centre_quality(), true, centre_floor[j])) return;
+        if (!f(m.centre_quality(), true, centre_floor[j])) return;
     }
   };
 
@@ -285,10 +351,9 @@ int place_duplicates(Mesh<D>& mesh, std::vector<Duplicate<D>>& dups, const std::
   // the scaled Jacobian normalises edges away, so the searches bound it
   // from below themselves (claim C1).
   auto shortest_edge = [&](const Point<D>& p) {
-    const Point<D> x = grid.map(p);
+    move_to(p);
     double m = inf;
-    for (const auto& [corners, k] : moving)
-      for (int d = 0; d < D; ++d) m = std::min(m, (x - corners.x[Cube<D>::neighbour(k, d)]).norm());
+    for (const auto& e : moving) m = std::min(m, e.shortest_edge());
     return m;
   };
   // Sum of (1/q)^8 over the moving corners with the node `gather` took at p,

@@ -37,14 +37,25 @@ double corner_determinant(const CornerPoints<D>& x, int c) {
   return corner_jacobian<D>(x, c).determinant();
 }
 
+/// scaled_determinant below with A's column lengths given, e.g. where corners
+/// share an edge and one square root serves both.
+/// @param lengths  lengths[d] = a.col(d).norm() (of -a.col(d) is the same); with these, the result is
+///                 scaled_determinant(a), bit for bit.
+template <int D>
+double scaled_determinant(const Eigen::Matrix<double, D, D>& a, const Eigen::Matrix<double, D, 1>& lengths) {
+  double product = 1;  // product of the edge lengths
+  for (int d = 0; d < D; ++d) product *= lengths[d];
+  if (product == 0) return 0;
+  return a.determinant() / product;
+}
+
 /// det(A) divided by the product of A's column lengths: the determinant of
 /// the unit edge vectors; 0 when a column has zero length.
 template <int D>
 double scaled_determinant(const Eigen::Matrix<double, D, D>& a) {
-  double lengths = 1;  // product of the edge lengths
-  for (int d = 0; d < D; ++d) lengths *= a.col(d).norm();
-  if (lengths == 0) return 0;
-  return a.determinant() / lengths;
+  Eigen::Matrix<double, D, 1> lengths;
+  for (int d = 0; d < D; ++d) lengths[d] = a.col(d).norm();
+  return scaled_determinant<D>(a, lengths);
 }
 
 /// Scaled corner Jacobian at corner c (thesis Fig. 1-1).
