@@ -139,7 +139,7 @@ SurfaceDefects surface_defects(const Mesh<D>& mesh, const std::vector<Facet>& fa
     // hide an empty (or nearly empty) cone of valid directions.
     const SurfaceCones<D> cones = surface_cones(mesh, faces);
     for (std::size_t i = 0; i < cones.nodes.size(); ++i)
-      if (cone_centre<D>(cones.normals[i], cones.free_axes[i]).margin < kMinConeMargin)
+      if (cone_margin_below<D>(cones.normals[i], cones.free_axes[i], kMinConeMargin))
         out.saddle.push_back(cones.nodes[i]);
     std::sort(out.saddle.begin(), out.saddle.end());
     out.saddle.erase(std::unique(out.saddle.begin(), out.saddle.end()), out.saddle.end());

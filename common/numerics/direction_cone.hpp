@@ -29,7 +29,16 @@ struct ConeCentre {
 template <int D>
 ConeCentre<D> cone_centre(const std::vector<Point<D>>& normals, unsigned free_axes = (1u << D) - 1);
 
+/// cone_centre(normals, free_axes).margin < threshold, the same answer for every input, found sooner where the
+/// cone is empty or narrow: the iterations stop once an iterate of the hull's nearest point is shorter than the
+/// threshold (the best margin is at most its length, and cone_centre's margin at most the best).
+/// @param threshold  positive (a threshold at or below zero runs every iteration).
+template <int D>
+bool cone_margin_below(const std::vector<Point<D>>& normals, unsigned free_axes, double threshold);
+
 extern template ConeCentre<2> cone_centre<2>(const std::vector<Point<2>>&, unsigned);
 extern template ConeCentre<3> cone_centre<3>(const std::vector<Point<3>>&, unsigned);
+extern template bool cone_margin_below<2>(const std::vector<Point<2>>&, unsigned, double);
+extern template bool cone_margin_below<3>(const std::vector<Point<3>>&, unsigned, double);
 
 }  // namespace pillow
