@@ -124,6 +124,10 @@ class Mesh {
   /// Replace node `from` by node `to` in element e (incidence kept in step).
   void replace_node(ElementId e, NodeId from, NodeId to);
 
+  /// Give back the spare capacity of the per-node and per-element arrays (what their growth by doubling left), e.g.
+  /// once a refinement is complete and before its checks allocate theirs. Changes no id, position or incidence.
+  void shrink_to_fit();
+
  private:
   std::shared_ptr<const StructuredGrid<D>> grid_;
   CellWindow<D> window_;

@@ -131,6 +131,15 @@ ElementId Mesh<D>::add_element(Corners v, ElementInfo info) {
 }
 
 template <int D>
+void Mesh<D>::shrink_to_fit() {
+  param_.shrink_to_fit();
+  x_.shrink_to_fit();
+  elements_.shrink_to_fit();
+  info_.shrink_to_fit();
+  node_elements_.shrink_to_fit();
+}
+
+template <int D>
 void Mesh<D>::replace_node(ElementId e, NodeId from, NodeId to) {
   for (NodeId& n : elements_[e])
     if (n == from) n = to;

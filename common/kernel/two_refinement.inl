@@ -107,6 +107,7 @@ RefinementResult<D> two_refine(std::shared_ptr<const StructuredGrid<D>> shared_g
   if (placement.final_repair) repair_low_elements<D>(mesh, placement);
   // Step 6: the worst elements' patches, their created nodes moved together.
   if (placement.final_repair && placement.final_patches) place_worst_patches<D>(mesh);
+  mesh.shrink_to_fit();  // the checks that follow allocate theirs in what the arrays' doubling left spare
   return out;
 }
 
