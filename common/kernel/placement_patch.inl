@@ -122,7 +122,11 @@ struct PlacementPatchProblem {
   double& coordinate(const PatchVariable& v) { return u[v.node][v.axis]; }
   void moved(NodeId n) { x[n] = grid.map(u[n]); }
   double edge_ratio(const CornerPoints<D>& at, const typename Mesh<D>::Corners& v, int c, int k) const {
-    return (at[k] - at[c]).norm() / std::max({edge_floor[v[c]], edge_floor[v[k]], shortest});
+    return edge_ratio((at[k] - at[c]).norm(), v, c, k);
+  }
+  /// The same with the edge's length given (edge_lengths: the same value, bit for bit).
+  double edge_ratio(double length, const typename Mesh<D>::Corners& v, int c, int k) const {
+    return length / std::max({edge_floor[v[c]], edge_floor[v[k]], shortest});
   }
   /// Node n's depth in its parametric cell along the axes it moves along.
   double cell_depth(NodeId n) const {
@@ -224,10 +228,12 @@ struct PlacementPatchProblem {
     const ElementId e = patch[slot];
     const Start& s = start[slot];
     const CornerPoints<D> xe = corners(x, e);
+    const EdgeLengths<D> lengths = edge_lengths<D>(xe);  // each edge's square root once for its two corners
     for (int c = 0; c < Cube<D>::corners; ++c) {
       const Eigen::Matrix<double, D, D> a = corner_jacobian<D>(xe, c);
-      const double q = scaled_determinant<D>(a);
-      add_corner_jacobian_gradient<D>(c, scaled_determinant_gradient<D>(a, q), term_slope(q), out);
+      const Eigen::Matrix<double, D, 1> columns = corner_column_lengths<D>(lengths, c);
+      const double q = scaled_determinant<D>(a, columns);
+      add_corner_jacobian_gradient<D>(c, scaled_determinant_gradient<D>(a, q, columns), term_slope(q), out);
     }
     if constexpr (D == 3) {
       const Eigen::Matrix<double, D, D> a = centre_jacobian<D>(xe);
@@ -237,7 +243,8 @@ struct PlacementPatchProblem {
     const auto& v = mesh.element(e);
     Cube<D>::for_each_edge([&](int j, int c, int k) {
       const Point<D> edge = xe[k] - xe[c];
-      const double length = edge.norm(), floor = std::max({edge_floor[v[c]], edge_floor[v[k]], shortest});
+      const double length = lengths[static_cast<std::size_t>(j)];
+      const double floor = std::max({edge_floor[v[c]], edge_floor[v[k]], shortest});
       const double slope = patch_barrier_slope(length / floor, 1, s.b[static_cast<std::size_t>(j)], barrier);
       if (slope == 0) return;
       const Point<D> d = slope / (length * floor) * edge;
@@ -339,10 +346,13 @@ struct PlacementPatchProblem {
       return inf;
     double sum = 0;
     low = inf;
+    EdgeLengths<D> physical_lengths{};
     for (int space = 0; space < (parametric_too ? 2 : 1); ++space) {
       const CornerPoints<D> at = corners(space ? u : x, e);
+      const EdgeLengths<D> lengths = edge_lengths<D>(at);  // each edge's square root once for its two corners
+      if (!space) physical_lengths = lengths;
       for (int c = 0; c < Cube<D>::corners; ++c) {
-        const double q = scaled_corner_jacobian<D>(at, c);
+        const double q = scaled_corner_jacobian<D>(at, c, lengths);
         if (!(q > 0) || (space && !(q >= parametric_bound))) return inf;
         if (!space) low = std::min(low, q);
         if (!space) sum += term(q);
@@ -356,7 +366,8 @@ struct PlacementPatchProblem {
     const CornerPoints<D> xe = corners(x, e);
     const auto& v = mesh.element(e);
     Cube<D>::for_each_edge([&](int j, int c, int k) {
-      sum += patch_barrier(edge_ratio(xe, v, c, k), 1, s.b[static_cast<std::size_t>(j)], barrier);
+      sum += patch_barrier(edge_ratio(physical_lengths[static_cast<std::size_t>(j)], v, c, k), 1,
+                           s.b[static_cast<std::size_t>(j)], barrier);
     });
     if (const std::int64_t h = home[static_cast<std::size_t>(e)]; h >= 0) {
       // Linearised away from the cell's faces (twice the barrier's reach deep), where the barrier is 0.

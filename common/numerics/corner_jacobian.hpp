@@ -64,6 +64,33 @@ double scaled_corner_jacobian(const CornerPoints<D>& x, int c) {
   return scaled_determinant<D>(corner_jacobian<D>(x, c));
 }
 
+template <int D>
+using EdgeLengths = std::array<double, Cube<D>::edges>;
+
+/// The lengths of an element's edges, in Cube<D>::for_each_edge's order: each edge's square root once, where the
+/// corners' scaled Jacobians take it at both its ends.
+template <int D>
+EdgeLengths<D> edge_lengths(const CornerPoints<D>& x) {
+  EdgeLengths<D> out{};
+  Cube<D>::for_each_edge([&](int i, int c, int k) { out[static_cast<std::size_t>(i)] = (x[k] - x[c]).norm(); });
+  return out;
+}
+
+/// The column lengths of corner c's Jacobian (corner_jacobian), from the element's edge_lengths.
+template <int D>
+Eigen::Matrix<double, D, 1> corner_column_lengths(const EdgeLengths<D>& edges, int c) {
+  Eigen::Matrix<double, D, 1> out;
+  for (int d = 0; d < D; ++d) out[d] = edges[static_cast<std::size_t>(Cube<D>::edge(c, d))];
+  return out;
+}
+
+/// scaled_corner_jacobian(x, c) with the element's edge_lengths(x) given: the same value, bit for bit (a column
+/// and the edge it reverses have the same length).
+template <int D>
+double scaled_corner_jacobian(const CornerPoints<D>& x, int c, const EdgeLengths<D>& edges) {
+  return scaled_determinant<D>(corner_jacobian<D>(x, c), corner_column_lengths<D>(edges, c));
+}
+
 /// Jacobian matrix at the element centre: column d is the mean of the
 /// 2^(D-1) edges along axis d (Verdict's principal axes divided by 2^(D-1)).
 /// For a quad its determinant is the mean of the corner determinants (the
@@ -104,14 +131,24 @@ Eigen::Matrix<double, D, D> determinant_gradient(const Eigen::Matrix<double, D, 
 /// cof_d / prod |a| - q a_d / |a_d|^2 (cof = determinant_gradient). Zero when a column has zero length (where
 /// scaled_determinant is 0 by definition).
 /// @param q  scaled_determinant(a), computed by the caller.
+/// @param lengths  A's column lengths (as scaled_determinant's overload takes them): the same gradient, bit for bit.
 template <int D>
-Eigen::Matrix<double, D, D> scaled_determinant_gradient(const Eigen::Matrix<double, D, D>& a, double q) {
+Eigen::Matrix<double, D, D> scaled_determinant_gradient(const Eigen::Matrix<double, D, D>& a, double q,
+                                                        const Eigen::Matrix<double, D, 1>& column_lengths) {
   double lengths = 1;
-  for (int d = 0; d < D; ++d) lengths *= a.col(d).norm();
+  for (int d = 0; d < D; ++d) lengths *= column_lengths[d];
   if (lengths == 0) return Eigen::Matrix<double, D, D>::Zero();
   Eigen::Matrix<double, D, D> g = determinant_gradient<D>(a) / lengths;
   for (int d = 0; d < D; ++d) g.col(d) -= q * a.col(d) / a.col(d).squaredNorm();
   return g;
+}
+
+/// scaled_determinant_gradient with A's column lengths computed here.
+template <int D>
+Eigen::Matrix<double, D, D> scaled_determinant_gradient(const Eigen::Matrix<double, D, D>& a, double q) {
+  Eigen::Matrix<double, D, 1> lengths;
+  for (int d = 0; d < D; ++d) lengths[d] = a.col(d).norm();
+  return scaled_determinant_gradient<D>(a, q, lengths);
 }
 
 /// scaled_determinant(A) and its gradient (scaled_determinant_gradient) in one pass: the column lengths once, and

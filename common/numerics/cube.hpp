@@ -38,6 +38,16 @@ struct Cube {
         if (!coordinate(c, d)) f(i++, c, neighbour(c, d));
   }
 
+  /// The index for_each_edge gives the edge at corner c along axis d (from either end).
+  static constexpr int edge(int c, int d) {
+    const int from = c & ~(1 << d);
+    int i = 0;
+    for (int e = 0; e < from; ++e)
+      for (int a = 0; a < D; ++a) i += !coordinate(e, a);
+    for (int a = 0; a < d; ++a) i += !coordinate(from, a);
+    return i;
+  }
+
   /// Coordinate x_d (0 or 1) of corner c.
   static constexpr int coordinate(int c, int d) { return (c >> d) & 1; }
   /// The corner reached from c along the edge in axis d.
@@ -98,6 +108,18 @@ static_assert([] {
   Cube<3>::for_each_edge([&](int i, int c, int k) { n += i == n && c < k && __builtin_popcount(c ^ k) == 1; });
   return n;
 }() == Cube<3>::edges);
+static_assert([] {
+  bool ok = true;
+  Cube<3>::for_each_edge([&](int i, int c, int k) {
+    for (int d = 0; d < 3; ++d)
+      if (Cube<3>::neighbour(c, d) == k) ok = ok && Cube<3>::edge(c, d) == i && Cube<3>::edge(k, d) == i;
+  });
+  Cube<2>::for_each_edge([&](int i, int c, int k) {
+    for (int d = 0; d < 2; ++d)
+      if (Cube<2>::neighbour(c, d) == k) ok = ok && Cube<2>::edge(c, d) == i && Cube<2>::edge(k, d) == i;
+  });
+  return ok;
+}());
 static_assert(gray(2) == 3 && gray(3) == 2);
 static_assert(Cube<3>::facet_mask(Cube<3>::facet(2, 1)) == 0xf0 && Cube<2>::facet_mask(Cube<2>::facet(0, 0)) == 0x5);
 

@@ -102,3 +102,35 @@ TEST_CASE(
   CHECK(scaled_determinant_and_gradient<2>(Eigen::Matrix2d::Zero(), g) == 0.0);
   CHECK(g.isZero());
 }
+
+namespace {
+/// On random elements (unit cubes or squares with every corner moved by up to 0.6, many of them folded), the
+/// scaled corner Jacobians and their gradients from edge_lengths equal those from scratch, bit for bit; returns
+/// how many differ.
+template <int D>
+int shared_length_differences(int draws) {
+  std::mt19937 random(20261224);
+  std::uniform_real_distribution<double> jitter(-0.6, 0.6);
+  int differ = 0;
+  for (int i = 0; i < draws; ++i) {
+    CornerPoints<D> x;
+    for (int c = 0; c < Cube<D>::corners; ++c)
+      for (int d = 0; d < D; ++d) x[c][d] = Cube<D>::coordinate(c, d) + jitter(random);
+    const EdgeLengths<D> edges = edge_lengths<D>(x);
+    for (int c = 0; c < Cube<D>::corners; ++c) {
+      const Eigen::Matrix<double, D, D> a = corner_jacobian<D>(x, c);
+      const double q = scaled_corner_jacobian<D>(x, c);
+      differ += !(scaled_corner_jacobian<D>(x, c, edges) == q);
+      const Eigen::Matrix<double, D, 1> columns = corner_column_lengths<D>(edges, c);
+      differ += !(scaled_determinant<D>(a, columns) == q);
+      differ += !(scaled_determinant_gradient<D>(a, q, columns) == scaled_determinant_gradient<D>(a, q));
+    }
+  }
+  return differ;
+}
+}  // namespace
+
+TEST_CASE("corner Jacobian: each edge's length once, shared by its two corners, gives the same values bit for bit") {
+  CHECK(shared_length_differences<2>(500) == 0);
+  CHECK(shared_length_differences<3>(500) == 0);
+}
