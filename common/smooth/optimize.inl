@@ -39,8 +39,7 @@ int optimize_smooth(SmoothingProblem<D>& p, const SmoothOptions& opt) {
   auto star_sum = [&](const NodeStar<D>& star, double& low) {
     double sum = 0;
     low = inf;
-    star.for_each_moving(p, [&](const Eigen::Matrix<double, D, D>& a) {
-      const double q = scaled_determinant<D>(a);
+    star.for_each_moving_scaled(p, [&](const Eigen::Matrix<double, D, D>& a, double q) {
       low = std::isnan(q) ? -inf : std::min(low, q);
       sum += q > 0 ? term(a, q) : inf;
       return true;

@@ -159,6 +159,51 @@ TEST_CASE("node star: its fixed floor and its moving corners make up the node's 
   check_star_split<3>({3, 3, 3}, rng);
 }
 
+namespace {
+/// On a jiggled grid, at every node moved to 10 random points (one star per node, as a sweep's turn has): the
+/// scaled determinants for_each_moving_scaled gives, from the lengths it keeps, are scaled_determinant's of
+/// for_each_moving's matrices, bit for bit; returns how many differ.
+template <int D>
+int scaled_star_differences(const Index<D>& extents, std::mt19937& rng) {
+  std::uniform_real_distribution<double> jiggle(-0.15, 0.15), move(-0.5, 0.5);
+  const auto grid = std::make_shared<const StructuredGrid<D>>(extents);
+  Mesh<D> mesh(grid);
+  for (NodeId n = 0; n < mesh.node_count(); ++n)
+    mesh.move_physical(n, mesh.x(n) + Point<D>::NullaryExpr([&](Eigen::Index) { return jiggle(rng); }));
+  SmoothingProblem<D> p = smoothing_problem(mesh, SmoothScope::All);
+  int differ = 0, compared = 0;
+  for (NodeId n = 0; n < p.node_count(); ++n) {
+    const NodeStar<D> star(p, n);
+    const Point<D> old = p.x[n];
+    for (int t = 0; t < 10; ++t) {
+      p.x[n] = old + Point<D>::NullaryExpr([&](Eigen::Index) { return move(rng); });
+      std::vector<double> plain, scaled;
+      star.for_each_moving(p, [&](const Eigen::Matrix<double, D, D>& a) {
+        plain.push_back(scaled_determinant<D>(a));
+        return true;
+      });
+      star.for_each_moving_scaled(p, [&](const Eigen::Matrix<double, D, D>& a, double q) {
+        scaled.push_back(q);
+        return q == scaled_determinant<D>(a) || (std::isnan(q) && std::isnan(scaled_determinant<D>(a)));
+      });
+      compared += static_cast<int>(plain.size());
+      differ += plain.size() != scaled.size();
+      for (std::size_t i = 0; i < std::min(plain.size(), scaled.size()); ++i)
+        differ += !(plain[i] == scaled[i] || (std::isnan(plain[i]) && std::isnan(scaled[i])));
+    }
+    p.x[n] = old;
+  }
+  REQUIRE(compared > 0);
+  return differ;
+}
+}  // namespace
+
+TEST_CASE("node star: the scaled determinants from its kept edge lengths are scaled_determinant's, bit for bit") {
+  std::mt19937 rng(16);
+  CHECK(scaled_star_differences<2>({3, 3}, rng) == 0);
+  CHECK(scaled_star_differences<3>({3, 3, 3}, rng) == 0);
+}
+
 TEST_CASE("settled nodes: a move unsettles every node of the mover's elements and no other") {
   // A 4 x 3 grid of quads: settle every node, move one interior node, and only the nodes of its four quads are
   // looked at again.
