@@ -50,61 +50,40 @@ struct PlacementCorners {
   static constexpr bool has_centre = D == 3;
 };
 
-/// One element at the node a search moves, its corner k: PlacementCorners with the lengths of the element's edges
-/// that do not end at k, fixed while k moves. A trial position then takes the square roots of the D edges at k
-/// alone, each shared by corner k's Jacobian, the neighbour's at its other end and the shortest-edge bound: D of
-/// them where the corners' own lengths take D (D + 1) and the bound D more. The qualities are
-/// PlacementCorners's, bit for bit (an edge and its reverse have the same length).
+/// One element at the node a search moves, its corner k: PlacementCorners with the column lengths of the corners
+/// that move with k (MovingCornerLengths), in each space it judges. A trial position measures the D edges at k
+/// alone, each shared by corner k's Jacobian, the neighbour's at its other end and the shortest-edge bound. The
+/// qualities are PlacementCorners's, bit for bit.
 template <int D>
 struct MovingElement {
-  using Lengths = Eigen::Matrix<double, D, 1>;
   PlacementCorners<D> corners;
   int k;
-  /// Per axis a, the column lengths of the Jacobian at corner neighbour(k, a) (entry a: the edge to k, set by
-  /// move_to), physical and parametric.
-  std::array<Lengths, D> at_neighbour_x, at_neighbour_u;
-  /// The column lengths of the Jacobian at corner k, physical and parametric (move_to).
-  Lengths at_k_x, at_k_u;
+  MovingCornerLengths<D> in_x, in_u;  // physical; parametric (where corners.parametric_too)
 
   MovingElement(const Mesh<D>& mesh, ElementId e, int corner) : corners(mesh, e), k(corner) {
-    for (int a = 0; a < D; ++a) {
-      const int c = Cube<D>::neighbour(k, a);
-      for (int d = 0; d < D; ++d) {
-        if (d == a) continue;
-        const int n = Cube<D>::neighbour(c, d);
-        at_neighbour_x[a][d] = (corners.x[n] - corners.x[c]).norm();
-        if (corners.parametric_too) at_neighbour_u[a][d] = (corners.u[n] - corners.u[c]).norm();
-      }
-    }
-    move_to(corners.x[k], corners.u[k]);
+    in_x.start(corners.x, k);
+    if (corners.parametric_too) in_u.start(corners.u, k);
   }
   /// Corner k to physical point x, parametric point p (p used only where parametric_too).
   void move_to(const Point<D>& x, const Point<D>& p) {
     corners.x[k] = x;
-    if (corners.parametric_too) corners.u[k] = p;
-    for (int a = 0; a < D; ++a) {
-      const int c = Cube<D>::neighbour(k, a);
-      at_k_x[a] = at_neighbour_x[a][a] = (corners.x[c] - x).norm();
-      if (corners.parametric_too) at_k_u[a] = at_neighbour_u[a][a] = (corners.u[c] - p).norm();
+    in_x.move(corners.x, k);
+    if (corners.parametric_too) {
+      corners.u[k] = p;
+      in_u.move(corners.u, k);
     }
   }
   /// PlacementCorners::quality of corner k (d < 0) or of corner neighbour(k, d).
   double quality(int d) const {
     const int c = d < 0 ? k : Cube<D>::neighbour(k, d);
-    const Lengths& lx = d < 0 ? at_k_x : at_neighbour_x[d];
-    const double q = scaled_determinant<D>(corner_jacobian<D>(corners.x, c), lx);
-    if (!corners.parametric_too) return q;
-    const Lengths& lu = d < 0 ? at_k_u : at_neighbour_u[d];
-    return nan_low_min(q, scaled_determinant<D>(corner_jacobian<D>(corners.u, c), lu));
+    const double q = scaled_determinant<D>(corner_jacobian<D>(corners.x, c), in_x.of(d));
+    return corners.parametric_too ? nan_low_min(q, scaled_determinant<D>(corner_jacobian<D>(corners.u, c), in_u.of(d)))
+                                  : q;
   }
   /// PlacementCorners::centre_quality.
   double centre_quality() const { return corners.centre_quality(); }
   /// The shortest physical edge at corner k.
-  double shortest_edge() const {
-    double m = std::numeric_limits<double>::infinity();
-    for (int a = 0; a < D; ++a) m = std::min(m, at_k_x[a]);
-    return m;
-  }
+  double shortest_edge() const { return in_x.shortest_at_k(); }
 };
 
 /// True when every corner's scaled Jacobian, and a hex's at its centre, as

@@ -7,6 +7,7 @@
 /// value. One generic loop over Cube<D> corners; no corner is unrolled.
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -91,6 +92,39 @@ double scaled_corner_jacobian(const CornerPoints<D>& x, int c, const EdgeLengths
   return scaled_determinant<D>(corner_jacobian<D>(x, c), corner_column_lengths<D>(edges, c));
 }
 
+/// The column lengths of the Jacobians of the corners that move with corner k of an element (k itself and its D
+/// edge neighbours: no other corner's edges end at k) while k moves: the edges away from k are measured once
+/// (start), and each of the D edges at k once per position (move), shared by corner k and the neighbour at its
+/// other end. scaled_determinant(corner_jacobian(x, c), of(d)) is scaled_corner_jacobian(x, c), bit for bit.
+template <int D>
+struct MovingCornerLengths {
+  using Lengths = Eigen::Matrix<double, D, 1>;
+  /// Entry 0: corner k's column lengths; entry 1 + a: corner neighbour(k, a)'s.
+  std::array<Lengths, D + 1> columns;
+
+  /// Every length, from the corners x.
+  void start(const CornerPoints<D>& x, int k) {
+    for (int a = 0; a < D; ++a) {
+      const int c = Cube<D>::neighbour(k, a);
+      for (int d = 0; d < D; ++d)
+        if (d != a) columns[1 + a][d] = (x[Cube<D>::neighbour(c, d)] - x[c]).norm();
+    }
+    move(x, k);
+  }
+  /// The lengths of the edges at k, with k at x[k] (the other corners where start() saw them).
+  void move(const CornerPoints<D>& x, int k) {
+    for (int a = 0; a < D; ++a) columns[0][a] = columns[1 + a][a] = (x[Cube<D>::neighbour(k, a)] - x[k]).norm();
+  }
+  /// The column lengths of corner k's Jacobian (d < 0) or of corner neighbour(k, d)'s.
+  const Lengths& of(int d) const { return columns[static_cast<std::size_t>(d + 1)]; }
+  /// The shortest edge at corner k.
+  double shortest_at_k() const {
+    double m = std::numeric_limits<double>::infinity();
+    for (int a = 0; a < D; ++a) m = std::min(m, columns[0][a]);
+    return m;
+  }
+};
+
 /// Jacobian matrix at the element centre: column d is the mean of the
 /// 2^(D-1) edges along axis d (Verdict's principal axes divided by 2^(D-1)).
 /// For a quad its determinant is the mean of the corner determinants (the
@@ -131,7 +165,8 @@ Eigen::Matrix<double, D, D> determinant_gradient(const Eigen::Matrix<double, D, 
 /// cof_d / prod |a| - q a_d / |a_d|^2 (cof = determinant_gradient). Zero when a column has zero length (where
 /// scaled_determinant is 0 by definition).
 /// @param q  scaled_determinant(a), computed by the caller.
-/// @param lengths  A's column lengths (as scaled_determinant's overload takes them): the same gradient, bit for bit.
+/// @param column_lengths  A's column lengths (as scaled_determinant's overload takes them): the same gradient, bit
+///                        for bit.
 template <int D>
 Eigen::Matrix<double, D, D> scaled_determinant_gradient(const Eigen::Matrix<double, D, D>& a, double q,
                                                         const Eigen::Matrix<double, D, 1>& column_lengths) {

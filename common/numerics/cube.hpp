@@ -108,18 +108,17 @@ static_assert([] {
   Cube<3>::for_each_edge([&](int i, int c, int k) { n += i == n && c < k && __builtin_popcount(c ^ k) == 1; });
   return n;
 }() == Cube<3>::edges);
-static_assert([] {
+/// True when Cube<D>::edge(c, d) is for_each_edge's index of the edge at c along d, from either end.
+template <int D>
+constexpr bool edge_indices_agree() {
   bool ok = true;
-  Cube<3>::for_each_edge([&](int i, int c, int k) {
-    for (int d = 0; d < 3; ++d)
-      if (Cube<3>::neighbour(c, d) == k) ok = ok && Cube<3>::edge(c, d) == i && Cube<3>::edge(k, d) == i;
-  });
-  Cube<2>::for_each_edge([&](int i, int c, int k) {
-    for (int d = 0; d < 2; ++d)
-      if (Cube<2>::neighbour(c, d) == k) ok = ok && Cube<2>::edge(c, d) == i && Cube<2>::edge(k, d) == i;
+  Cube<D>::for_each_edge([&](int i, int c, int k) {
+    for (int d = 0; d < D; ++d)
+      if (Cube<D>::neighbour(c, d) == k) ok = ok && Cube<D>::edge(c, d) == i && Cube<D>::edge(k, d) == i;
   });
   return ok;
-}());
+}
+static_assert(edge_indices_agree<2>() && edge_indices_agree<3>());
 static_assert(gray(2) == 3 && gray(3) == 2);
 static_assert(Cube<3>::facet_mask(Cube<3>::facet(2, 1)) == 0xf0 && Cube<2>::facet_mask(Cube<2>::facet(0, 0)) == 0x5);
 

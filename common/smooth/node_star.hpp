@@ -6,7 +6,6 @@
 /// corners alone; the other corners of the same elements are a fixed floor.
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -44,36 +43,23 @@ struct NodeStar {
   }
 
   /// for_each_moving with each corner's scaled determinant: visit(A, q), q = scaled_determinant(A) bit for bit,
-  /// with the square roots of the edges that do not end at the node taken once per star (at the first call), and
-  /// each of the D edges at it once per element and call, shared by its two corners: D a call and element where
-  /// scaled_determinant takes D (D + 1).
+  /// the lengths of the edges that do not end at the node measured once per star (at the first call), each of
+  /// the D edges at it once per element and call (MovingCornerLengths).
   /// @pre between calls, no node of the star's elements but `node` has moved (a node's turn of a sweep).
   template <class Visit>
   void for_each_moving_scaled(const SmoothingProblem<D>& p, Visit&& visit) const {
-    using Lengths = Eigen::Matrix<double, D, 1>;
-    if (fixed_lengths_.empty()) {
-      fixed_lengths_.resize(corners.size());
-      for (std::size_t i = 0; i < corners.size(); ++i) {
-        const CornerPoints<D> x = p.corners(corners[i].first);
-        for (int a = 0; a < D; ++a) {
-          const int c = Cube<D>::neighbour(corners[i].second, a);
-          for (int d = 0; d < D; ++d)
-            if (d != a) fixed_lengths_[i][a][d] = (x[Cube<D>::neighbour(c, d)] - x[c]).norm();
-        }
-      }
-    }
+    const bool first = lengths_.empty();
+    lengths_.resize(corners.size());
     for (std::size_t i = 0; i < corners.size(); ++i) {
       const int k = corners[i].second;
       const CornerPoints<D> x = p.corners(corners[i].first);
-      Lengths at_k;
-      for (int a = 0; a < D; ++a) at_k[a] = (x[Cube<D>::neighbour(k, a)] - x[k]).norm();
-      const Eigen::Matrix<double, D, D> own = corner_jacobian<D>(x, k);
-      if (!visit(own, scaled_determinant<D>(own, at_k))) return;
-      for (int d = 0; d < D; ++d) {
-        const Eigen::Matrix<double, D, D> a = corner_jacobian<D>(x, Cube<D>::neighbour(k, d));
-        Lengths l = fixed_lengths_[i][d];
-        l[d] = at_k[d];
-        if (!visit(a, scaled_determinant<D>(a, l))) return;
+      if (first)
+        lengths_[i].start(x, k);
+      else
+        lengths_[i].move(x, k);
+      for (int d = -1; d < D; ++d) {
+        const Eigen::Matrix<double, D, D> a = corner_jacobian<D>(x, d < 0 ? k : Cube<D>::neighbour(k, d));
+        if (!visit(a, scaled_determinant<D>(a, lengths_[i].of(d)))) return;
       }
     }
   }
@@ -110,9 +96,8 @@ struct NodeStar {
   }
 
  private:
-  /// Per element of `corners` and axis a: the column lengths of corner neighbour(k, a)'s Jacobian but column a
-  /// (for_each_moving_scaled).
-  mutable std::vector<std::array<Eigen::Matrix<double, D, 1>, D>> fixed_lengths_;
+  /// Per element of `corners`: the column lengths of its moving corners (for_each_moving_scaled).
+  mutable std::vector<MovingCornerLengths<D>> lengths_;
 };
 
 extern template struct NodeStar<2>;
